@@ -1,0 +1,1 @@
+"""Reference policies, the reproduction of the paper's figures, and learned-policy tooling."""

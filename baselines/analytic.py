@@ -1,0 +1,134 @@
+"""The paper's adaptive region-following controller (Hou, Cheah, Slotine 2009, eq. 8–17).
+
+Vectorised over robots; it uses only each robot's observation (own Δx, ẋ, the region's
+published state, neighbours' relative positions and velocities) and the published scenario
+(region functions, gains, r, k_l, k_ij). It is not given the true M_i, β_i: each robot
+adapts its own estimate θ̂_i = (M̂_i, β̂_i) by eq. 17 at the control rate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from baselines.policies import Policy
+from swarm_region_env.config import ControllerConfig, SwarmConfig
+from swarm_region_env.env import SwarmRegionEnv
+from swarm_region_env.motion import RegionState
+from swarm_region_env.observations import split
+from swarm_region_env.regions import Region
+
+
+@dataclass
+class ControlTerms:
+    """What one control evaluation computed, per robot (rows as the observations)."""
+
+    u: np.ndarray  # (N, 2) control force, N, before the env's saturation
+    s: np.ndarray  # (N, 2) sliding vector ẋ − ẋ_r, m/s
+    delta_eps: np.ndarray  # (N, 2) Δε = α Δξ + γ Δρ
+    xr_dot: np.ndarray  # (N, 2) reference velocity, m/s
+    xr_ddot: np.ndarray  # (N, 2) reference acceleration, m/s²
+
+
+def control_terms(
+    obs: np.ndarray,
+    theta_hat: np.ndarray,
+    region: Region,
+    gains: ControllerConfig,
+    r: float,
+    k_region: float,
+    k_spacing: float,
+    k_neighbors: int,
+) -> ControlTerms:
+    """Eq. 8–16 for all robots at once.
+
+    Args:
+        obs: (N, D) observations (float64 for full precision).
+        theta_hat: (N, 2) current (M̂, β̂).
+    """
+    o = split(obs, k_neighbors)
+    dx, xd = o["rel_position"], o["velocity"]
+    st = RegionState.from_published(o["region"][0]) if len(obs) else None
+    if st is None:
+        empty = np.zeros((0, 2))
+        return ControlTerms(empty, empty, empty, empty, empty)
+    C, Cd, Cdd = st.frame()
+    B = np.linalg.inv(C)  # S⁻¹ Rᵀ
+    A = B @ Cd  # S⁻¹ Rᵀ (Ṙ S + R Ṡ)
+    Bd = -B @ Cd @ B
+    Ad = Bd @ Cd + B @ Cdd
+    dxd = xd - st.xo_dot
+    y = dx @ C.T
+    yd = dx @ Cd.T + dxd @ C.T
+
+    f, grad, hess = region.evaluate(y)
+    fp = np.maximum(f, 0.0)
+    active = (f > 0.0).astype(float)
+    d_xi = k_region * np.einsum("nm,nmi->ni", fp, grad)
+    grad_yd = np.einsum("nmi,ni->nm", grad, yd)
+    d_xi_dot = k_region * (
+        np.einsum("nm,nmij,nj->ni", fp, hess, yd) + np.einsum("nmi,nm->ni", grad, active * grad_yd)
+    )
+
+    mask = o["neighbor_mask"] > 0.5
+    dy = -(o["neighbor_rel_position"] @ C.T)  # y_i − y_j, (N, K, 2)
+    dyd = -(o["neighbor_rel_position"] @ Cd.T + o["neighbor_rel_velocity"] @ C.T)
+    g = r * r - np.einsum("nki,nki->nk", dy, dy)
+    on = mask & (g > 0.0)
+    gp = np.where(on, g, 0.0)
+    d_rho = k_spacing * np.einsum("nk,nki->ni", gp, -2.0 * dy)
+    dy_dyd = np.einsum("nki,nki->nk", dy, dyd)
+    d_rho_dot = k_spacing * (
+        np.einsum("nk,nki->ni", np.where(on, 4.0 * dy_dyd, 0.0), dy) - 2.0 * np.einsum("nk,nki->ni", gp, dyd)
+    )
+
+    de = gains.alpha * d_xi + gains.gamma * d_rho
+    de_dot = gains.alpha * d_xi_dot + gains.gamma * d_rho_dot
+    xr_dot = st.xo_dot - dx @ A.T - de @ B.T
+    xr_ddot = st.xo_ddot - dx @ Ad.T - dxd @ A.T - de @ Bd.T - de_dot @ B.T
+    s = xd - xr_dot
+    u = -gains.K_s * s - gains.k_p * de @ C + theta_hat[:, :1] * xr_ddot + theta_hat[:, 1:] * xr_dot
+    return ControlTerms(u, s, de, xr_dot, xr_ddot)
+
+
+class AnalyticController(Policy):
+    """The adaptive controller as a policy over the array path; keeps θ̂ per robot.
+
+    Args:
+        gains: override the scenario's published gains (defaults: the paper's).
+    """
+
+    name = "analytic"
+
+    def __init__(self, gains: ControllerConfig | None = None) -> None:
+        self._gains_override = gains
+        self.last: ControlTerms | None = None
+
+    def reset(self, env: SwarmRegionEnv, seed: int | None = None) -> None:
+        self.configure(env.config, len(env.possible_agents))
+
+    def configure(self, cfg: SwarmConfig, num_agents: int) -> None:
+        """Set up from a published scenario for ``num_agents`` possible robots."""
+        self.cfg = cfg
+        self.gains = self._gains_override or cfg.controller
+        self.region = cfg.region.build()
+        self.dt = cfg.control_dt
+        self.theta_hat = np.tile(np.asarray(self.gains.theta_hat0, dtype=float), (num_agents, 1))
+        self.last = None
+
+    def terms(self, obs: np.ndarray, agent_indices: np.ndarray) -> ControlTerms:
+        cfg = self.cfg
+        return control_terms(obs, self.theta_hat[agent_indices], self.region, self.gains, cfg.spacing_radius,
+                             cfg.k_region, cfg.k_spacing, cfg.sensing.k_neighbors)
+
+    def act(self, obs: np.ndarray, agent_indices: np.ndarray) -> np.ndarray:
+        """Forces from eq. 16 in the env's action units; then θ̂ advances one control period by eq. 17."""
+        terms = self.terms(obs, agent_indices)
+        self.last = terms
+        # dθ̂/dt = −L Yᵀ s with Y = [ẍ_r, ẋ_r]
+        y_s = np.stack([np.einsum("ni,ni->n", terms.xr_ddot, terms.s), np.einsum("ni,ni->n", terms.xr_dot, terms.s)], 1)
+        self.theta_hat[agent_indices] -= self.dt * np.asarray(self.gains.L) * y_s
+        if self.cfg.action_mode == "normalized":
+            return terms.u / self.cfg.u_max
+        return terms.u.copy()

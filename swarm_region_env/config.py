@@ -1,0 +1,399 @@
+"""Scenario configuration: one documented default, validated with pydantic.
+
+A config is built in layers, later ones overriding earlier ones key by key:
+the defaults below (they are the paper's door_circle scenario), the scenario's
+YAML file in ``configs/``, an optional user YAML path or dict, then keyword
+overrides (``num_robots=300``, ``substeps=2``, ``robot={"radius": 0.04}`` or the
+dotted form ``"robot.radius"``). Values marked *(chosen)* are not in the paper.
+Units: m, s, kg, N, rad.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from swarm_region_env import regions
+from swarm_region_env.schedules import RAMPS, Schedule
+
+REGION_SHAPES = ("circle", "ellipse", "square", "ring", "superellipse")
+OBSTACLE_KINDS = ("none", "door", "tunnel")
+
+
+class ConfigError(ValueError):
+    """A config that does not validate; the message names the field and what is allowed."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+
+
+class RobotConfig(_Strict):
+    """Robot body and its (hidden from the controller) dynamics M ẍ + β ẋ = u."""
+
+    radius: float = Field(0.05, gt=0, description="body radius, m (chosen)")
+    mass: float | tuple[float, float] = Field(
+        1.0, description="M_i in kg, or [lo, hi] drawn per robot by the seed (chosen)"
+    )
+    damping: float | tuple[float, float] = Field(
+        0.5, description="β_i in N·s/m, or [lo, hi] drawn per robot by the seed (chosen)"
+    )
+
+    @field_validator("mass", "damping")
+    @classmethod
+    def _positive_or_range(cls, v: float | tuple[float, float]) -> float | tuple[float, float]:
+        values = v if isinstance(v, tuple) else (v,)
+        if any(x < 0 for x in values) or (isinstance(v, tuple) and v[0] > v[1]):
+            raise ValueError("must be ≥ 0, or a range [lo, hi] with 0 ≤ lo ≤ hi")
+        return v
+
+
+class RegionConfig(_Strict):
+    """Region shape in its own frame y; sizes in m. Which sizes apply depends on ``shape``."""
+
+    shape: Literal["circle", "ellipse", "square", "ring", "superellipse"] = "circle"
+    radius: float = Field(1.5, gt=0, description="circle radius")
+    a: float = Field(1.0, gt=0, description="ellipse/ring/superellipse semi-axis along y1")
+    b: float = Field(2.25, gt=0, description="ellipse/ring/superellipse semi-axis along y2")
+    c: float = Field(0.5, gt=0, description="ring hole semi-axis along y1")
+    d: float = Field(2.0, gt=0, description="ring hole semi-axis along y2")
+    half_side: float = Field(1.4, gt=0, description="square half side (side 2.8 m)")
+    p: int = Field(4, ge=2, description="superellipse exponent, even")
+
+    def build(self) -> regions.Region:
+        """The region objects with analytic gradients and Hessians."""
+        if self.shape == "circle":
+            return regions.circle(self.radius)
+        if self.shape == "ellipse":
+            return regions.ellipse(self.a, self.b)
+        if self.shape == "square":
+            return regions.square(self.half_side)
+        if self.shape == "ring":
+            return regions.ring(self.a, self.b, self.c, self.d)
+        return regions.superellipse(self.a, self.b, self.p)
+
+    @model_validator(mode="after")
+    def _check_shape(self) -> RegionConfig:
+        try:
+            self.build()
+        except ValueError as err:
+            raise ValueError(str(err)) from None
+        return self
+
+
+class ScheduleConfig(_Strict):
+    """Knots [[t, value], ...] (t in s, strictly increasing); held outside, ramped between."""
+
+    knots: tuple[tuple[float, float], ...] = Field(min_length=1)
+    ramp: Literal["quintic", "linear"] = "quintic"
+
+    def build(self) -> Schedule:
+        return Schedule.from_knots(list(self.knots), self.ramp)
+
+    @model_validator(mode="after")
+    def _check(self) -> ScheduleConfig:
+        times = [k[0] for k in self.knots]
+        if any(t1 <= t0 for t0, t1 in itertools.pairwise(times)):
+            raise ValueError(f"knot times must increase strictly, got {times}")
+        return self
+
+
+def _hold(value: float) -> ScheduleConfig:
+    return ScheduleConfig(knots=((0.0, value),))
+
+
+_DOOR_SCALE = ScheduleConfig(knots=((4.0, 1.0), (8.0, 0.5), (10.0, 0.5), (14.0, 1.0)))
+
+
+class MotionConfig(_Strict):
+    """Region motion: centre x_o(t) = start + velocity·t, rotation θ(t), scalings s1(t), s2(t)."""
+
+    start: tuple[float, float] = (0.0, 0.0)
+    velocity: tuple[float, float] = (1.0, 0.0)
+    theta: ScheduleConfig = Field(default_factory=lambda: _hold(0.0))
+    s1: ScheduleConfig = _DOOR_SCALE
+    s2: ScheduleConfig = _DOOR_SCALE
+
+    @model_validator(mode="after")
+    def _positive_scale(self) -> MotionConfig:
+        for name in ("s1", "s2"):
+            if any(v <= 0 for _, v in getattr(self, name).knots):
+                raise ValueError(f"{name}: scaling values must be > 0")
+        return self
+
+
+class ObstacleConfig(_Strict):
+    """A wall slab x1 ∈ [x_min, x_max] across |x2| ≤ extent with an opening |x2| < opening.
+
+    ``door`` and ``tunnel`` are the same geometry with the paper's two sizes.
+    """
+
+    kind: Literal["none", "door", "tunnel"] = "door"
+    x_min: float = 8.0
+    x_max: float = 9.0
+    opening: float = Field(1.0, gt=0, description="half width of the gap, m (chosen)")
+    extent: float = Field(5.0, gt=0, description="walls reach |x2| = extent, m (chosen)")
+
+    @model_validator(mode="after")
+    def _check(self) -> ObstacleConfig:
+        if self.x_max <= self.x_min:
+            raise ValueError(f"x_max ({self.x_max}) must exceed x_min ({self.x_min})")
+        if self.extent <= self.opening:
+            raise ValueError(f"extent ({self.extent}) must exceed opening ({self.opening})")
+        return self
+
+    def boxes(self) -> list[tuple[float, float, float, float]]:
+        """Wall rectangles (x_min, x_max, y_min, y_max) in m."""
+        if self.kind == "none":
+            return []
+        return [
+            (self.x_min, self.x_max, self.opening, self.extent),
+            (self.x_min, self.x_max, -self.extent, -self.opening),
+        ]
+
+
+class StartConfig(_Strict):
+    """Start placement at t = 0: a jittered hexagonal packing inside the region, or a grid.
+
+    ``hex``: the densest lattice spacing at which ``num_robots`` points fit inside the
+    region at t = 0 with ``margin`` (m, region frame) from the boundary, randomly
+    rotated and offset by the seed, jittered by ``jitter`` × spacing. ``grid``: the
+    paper-literal 10×10 grid of pitch ``grid_spacing`` at ``grid_center``; far outside
+    thin regions it makes the controller stiff (see the README).
+    """
+
+    kind: Literal["hex", "grid"] = "hex"
+    jitter: float = Field(0.1, ge=0, le=0.3)
+    margin: float = Field(0.0, ge=0)
+    grid_spacing: float = Field(0.35, gt=0)
+    grid_center: tuple[float, float] = (-0.5, 0.0)
+
+
+class SensingConfig(_Strict):
+    """What a robot observes of the others: K nearest within ``radius`` (m), walls within ``wall_range``."""
+
+    radius: float = Field(0.45, gt=0, description="neighbour sensing radius, m (chosen, ≥ r·s at s ≤ 1.5)")
+    k_neighbors: int = Field(12, ge=1, description="K, neighbour slots in the observation (chosen)")
+    wall_range: float = Field(5.0, gt=0, description="walls farther than this read as absent, m (chosen)")
+
+
+class RewardConfig(_Strict):
+    """Weights of r_i = −Δt (w_region Σ k_l f⁺² + w_spacing Σ k_ij g⁺² + w_effort ‖u‖² + w_collision·contacts)."""
+
+    w_region: float = Field(10.0, ge=0)
+    w_spacing: float = Field(10.0, ge=0)
+    w_effort: float = Field(1e-4, ge=0)
+    w_collision: float = Field(1.0, ge=0)
+
+
+class ControllerConfig(_Strict):
+    """Gains of the paper's adaptive controller (baselines/), published with the scenario."""
+
+    K_s: float = Field(1.0, gt=0, description="sliding gain K_s (times identity)")
+    k_p: float = Field(100.0, gt=0)
+    gamma: float = Field(15.0, ge=0, description="spacing weight γ")
+    alpha: float = Field(5.0, ge=0, description="region weight α_i")
+    L: tuple[float, float] = Field((0.05, 0.05), description="adaptation gains diag(L) for (M, β) (chosen)")
+    theta_hat0: tuple[float, float] = Field((0.5, 0.0), description="initial estimate (M̂, β̂) (chosen)")
+
+
+class PhysicsConfig(_Strict):
+    """pymunk solver settings; the collision slop is in m (pymunk's default 0.1 is a robot diameter)."""
+
+    iterations: int = Field(10, ge=1)
+    collision_slop: float = Field(1e-4, ge=0)
+    spatial_hash: bool = Field(False, description="pymunk spatial hash instead of the BB tree (large N)")
+
+
+class EventConfig(_Strict):
+    """A robot leaving (``leave``, by index) or joining (``join``, at ``position``) at ``time`` s."""
+
+    time: float = Field(ge=0)
+    kind: Literal["leave", "join"]
+    robot: int | None = Field(None, ge=0)
+    position: tuple[float, float] | None = None
+
+    @model_validator(mode="after")
+    def _check(self) -> EventConfig:
+        if self.kind == "leave" and self.robot is None:
+            raise ValueError("a 'leave' event needs 'robot' (the index of the robot that leaves)")
+        if self.kind == "join" and self.position is None:
+            raise ValueError("a 'join' event needs 'position' [x1, x2] in m")
+        return self
+
+
+class SwarmConfig(_Strict):
+    """The whole scenario. Defaults reproduce the paper's door_circle scenario."""
+
+    name: str = "door_circle"
+    description: str = "circle region shrinks to pass a door (paper, section III)"
+    num_robots: int = Field(100, ge=1)
+    duration: float = Field(16.0, gt=0, description="episode length, s; all agents truncate then")
+    max_cycles: int | None = Field(None, ge=1, description="if set, truncate after this many env steps instead")
+    physics_dt: float = Field(0.001, gt=0, le=0.05, description="pymunk step, s")
+    substeps: int = Field(2, ge=1, description="physics steps per env.step; the action is held across them")
+    u_max: float = Field(200.0, gt=0, description="force limit on ‖u_i‖, N (chosen)")
+    action_mode: Literal["normalized", "newtons"] = "normalized"
+    spacing_radius: float = Field(0.3, gt=0, description="r in g_ij = r² − ‖y_i − y_j‖², m")
+    k_region: float = Field(1.0, ge=0, description="k_l, weight of each region constraint")
+    k_spacing: float = Field(1.0, ge=0, description="k_ij, weight of each spacing pair")
+    inside_tolerance: float = Field(0.02, ge=0, description="'inside' counts robots within this distance, m")
+    robot: RobotConfig = RobotConfig()
+    region: RegionConfig = RegionConfig()
+    motion: MotionConfig = MotionConfig()
+    obstacle: ObstacleConfig = ObstacleConfig()
+    start: StartConfig = StartConfig()
+    sensing: SensingConfig = SensingConfig()
+    reward: RewardConfig = RewardConfig()
+    controller: ControllerConfig = ControllerConfig()
+    physics: PhysicsConfig = PhysicsConfig()
+    events: tuple[EventConfig, ...] = ()
+    snapshots: tuple[float, ...] = Field((0.0, 4.0, 8.0, 10.0, 14.0, 16.0), description="paper's figure times, s")
+
+    @property
+    def control_dt(self) -> float:
+        """Time between two env.step calls, s."""
+        return self.physics_dt * self.substeps
+
+    @property
+    def num_steps(self) -> int:
+        """Env steps per episode."""
+        if self.max_cycles is not None:
+            return self.max_cycles
+        return max(1, round(self.duration / self.control_dt))
+
+    @model_validator(mode="after")
+    def _check_events(self) -> SwarmConfig:
+        for i, ev in enumerate(self.events):
+            if ev.kind == "leave" and ev.robot >= self.num_robots + sum(e.kind == "join" for e in self.events):
+                raise ValueError(f"events[{i}].robot = {ev.robot} does not exist (num_robots = {self.num_robots})")
+        return self
+
+
+CONFIG_KEYS = tuple(SwarmConfig.model_fields)
+
+
+def configs_dir() -> Path:
+    """Folder holding the scenario YAML files (inside the wheel, or the repository's ``configs/``)."""
+    here = Path(__file__).resolve().parent
+    for candidate in (here / "configs", here.parent / "configs"):
+        if candidate.is_dir():
+            return candidate
+    raise FileNotFoundError("scenario folder 'configs/' not found beside the package")
+
+
+def list_scenarios() -> list[str]:
+    """Names of the scenarios shipped in ``configs/``."""
+    return sorted(p.stem for p in configs_dir().glob("*.yaml"))
+
+
+def _deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
+    out = copy.deepcopy(base)
+    for key, value in update.items():
+        if "." in key:
+            head, rest = key.split(".", 1)
+            value, key = {rest: value}, head
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = _deep_merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def _read_yaml(path: Path) -> dict[str, Any]:
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{path}: not valid YAML: {err}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: a config file must hold a mapping of keys, got {type(data).__name__}")
+    return data
+
+
+def _format_error(err: ValidationError) -> str:
+    lines = []
+    for e in err.errors():
+        loc = ".".join(str(x) for x in e["loc"]) or "config"
+        msg = e["msg"]
+        if e["type"] == "extra_forbidden":
+            parent = _model_at(e["loc"][:-1])
+            allowed = ", ".join(parent.model_fields) if parent else ""
+            msg = f"unknown key; allowed keys here: {allowed}"
+        lines.append(f"{loc}: {msg} (got {e.get('input')!r})" if e["type"] != "extra_forbidden" else f"{loc}: {msg}")
+    return "invalid swarm config:\n  " + "\n  ".join(lines)
+
+
+def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
+    model: type[BaseModel] | None = SwarmConfig
+    for part in loc:
+        if model is None or not isinstance(part, str) or part not in model.model_fields:
+            return None if not isinstance(part, int) else model
+        ann = model.model_fields[part].annotation
+        model = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else _inner_model(ann)
+    return model
+
+
+def _inner_model(annotation: Any) -> type[BaseModel] | None:
+    for arg in getattr(annotation, "__args__", ()):
+        if isinstance(arg, type) and issubclass(arg, BaseModel):
+            return arg
+    return None
+
+
+def load_config(
+    scenario: str | None = "door_circle",
+    config: str | Path | dict[str, Any] | SwarmConfig | None = None,
+    **overrides: Any,
+) -> SwarmConfig:
+    """Build and validate a config: defaults ← scenario YAML ← ``config`` ← ``overrides``.
+
+    Args:
+        scenario: a name from :func:`list_scenarios`, or None for the bare defaults.
+        config: a YAML path, a dict, or a ready SwarmConfig, merged key by key.
+        overrides: top-level keys, nested dicts, or dotted keys (``"robot.radius"``).
+
+    Raises:
+        ConfigError: naming the field and the allowed values.
+    """
+    data: dict[str, Any] = {}
+    if scenario is not None:
+        names = list_scenarios()
+        if scenario not in names:
+            raise ConfigError(f"scenario: unknown scenario {scenario!r}; allowed: {', '.join(names)}")
+        data = _read_yaml(configs_dir() / f"{scenario}.yaml")
+    if isinstance(config, SwarmConfig):
+        data = _deep_merge(data, config.model_dump(exclude_unset=True))
+    elif isinstance(config, (str, Path)):
+        path = Path(config)
+        if not path.is_file():
+            raise ConfigError(f"config: file {str(path)!r} not found")
+        data = _deep_merge(data, _read_yaml(path))
+    elif isinstance(config, dict):
+        data = _deep_merge(data, config)
+    elif config is not None:
+        raise ConfigError(f"config: expected a YAML path, a dict or a SwarmConfig, got {type(config).__name__}")
+    data = _deep_merge(data, overrides)
+    try:
+        return SwarmConfig.model_validate(data)
+    except ValidationError as err:
+        raise ConfigError(_format_error(err)) from None
+
+
+__all__ = [
+    "CONFIG_KEYS",
+    "OBSTACLE_KINDS",
+    "RAMPS",
+    "REGION_SHAPES",
+    "ConfigError",
+    "SwarmConfig",
+    "configs_dir",
+    "list_scenarios",
+    "load_config",
+]

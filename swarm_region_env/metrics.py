@@ -1,0 +1,148 @@
+"""Swarm metrics: one module for the environment's infos, the reproduction, benchmarks and tests.
+
+Per-step values come from :func:`step_metrics`; :class:`EpisodeMetrics` accumulates them
+into per-episode values. Distances in m, times in s, forces in N.
+
+Names (keys of the dicts returned):
+    fraction_inside       robots within ``inside_tolerance`` of the region
+    fraction_strictly_inside  robots with every f_l ≤ 0
+    max_outside_distance, mean_outside_distance  distance of outside robots to the region
+    outside_distance_p50/p90/p99  distribution of the outside distance over all robots
+    min_pair_distance     smallest centre distance between two robots
+    min_pair_distance_over_rs  smallest ‖y_i − y_j‖ / r (physical distance over r·s)
+    spacing_violations    pairs with g_ij > 0
+    robots_in_contact, robots_touching_wall  robots in contact now
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+
+def outside_distances(region, C: np.ndarray, y: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """Distance (N,) of each robot to the region in the world frame; 0 inside.
+
+    The nearest boundary point is found in the region frame, then mapped back with C⁻¹,
+    which is exact for equal scalings s1 = s2 (all the paper's scenarios).
+    """
+    out = np.zeros(y.shape[0])
+    outside = np.any(f > 0.0, axis=1)
+    if np.any(outside):
+        q = region.nearest_boundary_points(y[outside])
+        out[outside] = np.linalg.norm((y[outside] - q) @ np.linalg.inv(C).T, axis=1)
+    return out
+
+
+def step_metrics(
+    f: np.ndarray,
+    outside: np.ndarray,
+    nearest_distance: np.ndarray,
+    y: np.ndarray,
+    pairs: np.ndarray,
+    r: float,
+    tolerance: float,
+    robot_contacts: np.ndarray,
+    wall_contacts: np.ndarray,
+    distribution: bool = True,
+) -> dict[str, float]:
+    """Swarm-level metrics of one state.
+
+    Args:
+        f: (N, M) region constraint values. outside: (N,) outside distance, m.
+        nearest_distance: (N,) distance to the nearest robot (inf if none sensed), m.
+        y: (N, 2) region-frame positions; pairs: (P, 2) pairs within r in that frame.
+        robot_contacts, wall_contacts: (N,) contact counts.
+        distribution: include the percentiles of the outside distance (the costly part).
+    """
+    n = max(f.shape[0], 1)
+    if pairs.size:
+        d = y[pairs[:, 0]] - y[pairs[:, 1]]
+        min_y = float(np.sqrt(np.min(np.einsum("pi,pi->p", d, d))))
+    else:
+        min_y = float("inf")
+    out_only = outside[outside > 0]
+    metrics = {
+        "fraction_inside": float(np.count_nonzero(outside <= tolerance) / n),
+        "fraction_strictly_inside": float(np.count_nonzero(np.all(f <= 0.0, axis=1)) / n),
+        "max_outside_distance": float(outside.max(initial=0.0)),
+        "mean_outside_distance": float(out_only.mean()) if out_only.size else 0.0,
+        "min_pair_distance": float(nearest_distance.min(initial=np.inf)),
+        "min_pair_distance_over_rs": min(min_y / r, 1.0) if np.isfinite(min_y) else 1.0,
+        "spacing_violations": int(pairs.shape[0]),
+        "robots_in_contact": int(np.count_nonzero(robot_contacts)),
+        "robots_touching_wall": int(np.count_nonzero(wall_contacts)),
+    }
+    if distribution:
+        p50, p90, p99 = np.percentile(outside, [50, 90, 99]) if outside.size else (0.0, 0.0, 0.0)
+        metrics.update(
+            outside_distance_p50=float(p50), outside_distance_p90=float(p90), outside_distance_p99=float(p99)
+        )
+    return metrics
+
+
+@dataclass
+class EpisodeMetrics:
+    """Accumulates per-step values into episode values (see :meth:`summary`)."""
+
+    convergence_level: float = 0.95
+    times: list[float] = field(default_factory=list)
+    steps: list[dict[str, float]] = field(default_factory=list)
+    collisions: int = 0
+    wall_hits: int = 0
+    effort_integral: float = 0.0
+    peak_force: float = 0.0
+
+    def add(self, t: float, metrics: dict[str, float], forces: np.ndarray, dt: float, new_collisions: int,
+            new_wall_hits: int, extra: dict[str, float] | None = None) -> None:
+        """Record one step: its metrics, the force applied over it (N, 2) and the new contacts."""
+        row = dict(metrics)
+        if extra:
+            row.update(extra)
+        norms = np.linalg.norm(forces, axis=1) if forces.size else np.zeros(1)
+        row["max_force"] = float(norms.max(initial=0.0))
+        row["mean_force"] = float(norms.mean()) if norms.size else 0.0
+        self.times.append(float(t))
+        self.steps.append(row)
+        self.collisions += new_collisions
+        self.wall_hits += new_wall_hits
+        self.effort_integral += float(np.sum(norms**2) * dt)
+        self.peak_force = max(self.peak_force, row["max_force"])
+
+    def series(self, key: str) -> np.ndarray:
+        """One metric over time, (T,)."""
+        return np.array([row.get(key, np.nan) for row in self.steps])
+
+    def time_to_convergence(self) -> float:
+        """First time after which ``fraction_inside`` stays ≥ the convergence level (nan if never)."""
+        frac = self.series("fraction_inside")
+        if frac.size == 0 or frac[-1] < self.convergence_level:
+            return float("nan")
+        below = np.flatnonzero(frac < self.convergence_level)
+        return self.times[0] if below.size == 0 else self.times[min(below[-1] + 1, len(self.times) - 1)]
+
+    def summary(self) -> dict[str, Any]:
+        """Episode values: final step's metrics (``final_*``), extremes over time, totals."""
+        if not self.steps:
+            return {}
+        last = self.steps[-1]
+        out: dict[str, Any] = {f"final_{k}": v for k, v in last.items()}
+        out.update(
+            {
+                "duration": self.times[-1],
+                "min_fraction_inside": float(np.min(self.series("fraction_inside"))),
+                "min_pair_distance": float(np.min(self.series("min_pair_distance"))),
+                "min_pair_distance_over_rs": float(np.min(self.series("min_pair_distance_over_rs"))),
+                "collisions": self.collisions,
+                "wall_contacts": self.wall_hits,
+                "peak_force": self.peak_force,
+                "effort_integral": self.effort_integral,
+                "time_to_convergence": self.time_to_convergence(),
+            }
+        )
+        for key in ("centroid_lag", "last_clear_time"):
+            if key in last:
+                out[f"final_{key}"] = last[key]
+        return out

@@ -1,0 +1,123 @@
+"""Region motion: from the schedules to the frame y = R S Δx and its time derivatives.
+
+``S⁻¹ = diag(s1, s2)`` and ``R = [[cos θ, sin θ], [−sin θ, cos θ]]`` (eq. 3). With
+``C = R S``: ``y = C Δx`` and ``ẏ = Ċ Δx + C Δẋ``. Shapes: 2-vectors and 2×2 matrices.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from swarm_region_env.config import MotionConfig
+
+# Fields of the published region state, in observation order (13 values).
+PUBLISHED_FIELDS: tuple[tuple[str, int], ...] = (
+    ("xo_dot", 2),
+    ("xo_ddot", 2),
+    ("theta", 1),
+    ("theta_dot", 1),
+    ("theta_ddot", 1),
+    ("s", 2),
+    ("s_dot", 2),
+    ("s_ddot", 2),
+)
+
+
+@dataclass(frozen=True)
+class RegionState:
+    """The region's published state at one time: centre, rotation and scaling with two derivatives.
+
+    Units: m, m/s, m/s²; rad, rad/s, rad/s²; s (dimensionless) and its rates in 1/s, 1/s².
+    """
+
+    t: float
+    xo: np.ndarray
+    xo_dot: np.ndarray
+    xo_ddot: np.ndarray
+    theta: float
+    theta_dot: float
+    theta_ddot: float
+    s: np.ndarray
+    s_dot: np.ndarray
+    s_ddot: np.ndarray
+
+    def published(self) -> np.ndarray:
+        """The 13 published values (float64) in :data:`PUBLISHED_FIELDS` order (x_o itself is not published)."""
+        return np.concatenate(
+            [self.xo_dot, self.xo_ddot, [self.theta, self.theta_dot, self.theta_ddot], self.s, self.s_dot, self.s_ddot]
+        )
+
+    @classmethod
+    def from_published(cls, values: np.ndarray, t: float = 0.0) -> RegionState:
+        """Inverse of :meth:`published` (x_o unknown, set to zero)."""
+        v = np.asarray(values, dtype=float)
+        return cls(t, np.zeros(2), v[0:2], v[2:4], v[4], v[5], v[6], v[7:9], v[9:11], v[11:13])
+
+    def frame(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """C = R S, Ċ and C̈ (each 2×2)."""
+        return frame_matrices(self.theta, self.theta_dot, self.theta_ddot, self.s, self.s_dot, self.s_ddot)
+
+
+def rotation(theta: float) -> np.ndarray:
+    """R(θ) = [[cos θ, sin θ], [−sin θ, cos θ]] (the paper's convention)."""
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([[c, s], [-s, c]])
+
+
+def frame_matrices(theta: float, theta_dot: float, theta_ddot: float, s: np.ndarray, s_dot: np.ndarray,
+                   s_ddot: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """C = R S with S = diag(1/s), and its first and second time derivatives."""
+    c, sn = np.cos(theta), np.sin(theta)
+    R = np.array([[c, sn], [-sn, c]])
+    dR = np.array([[-sn, c], [-c, -sn]])  # dR/dθ
+    ddR = -R  # d²R/dθ²
+    R_dot = theta_dot * dR
+    R_ddot = theta_ddot * dR + theta_dot**2 * ddR
+    S = np.diag(1.0 / s)
+    S_dot = np.diag(-s_dot / s**2)
+    S_ddot = np.diag(-s_ddot / s**2 + 2.0 * s_dot**2 / s**3)
+    C = R @ S
+    C_dot = R_dot @ S + R @ S_dot
+    C_ddot = R_ddot @ S + 2.0 * R_dot @ S_dot + R @ S_ddot
+    return C, C_dot, C_ddot
+
+
+class RegionMotion:
+    """Evaluates the region's state at any time from a :class:`MotionConfig`."""
+
+    def __init__(self, motion: MotionConfig) -> None:
+        self.start = np.asarray(motion.start, dtype=float)
+        self.velocity = np.asarray(motion.velocity, dtype=float)
+        self.theta = motion.theta.build()
+        self.s1 = motion.s1.build()
+        self.s2 = motion.s2.build()
+
+    def __call__(self, t: float) -> RegionState:
+        th, dth, ddth = (float(v) for v in self.theta(t))
+        s1, s2 = self.s1(t), self.s2(t)
+        return RegionState(
+            t=float(t),
+            xo=self.start + self.velocity * t,
+            xo_dot=self.velocity.copy(),
+            xo_ddot=np.zeros(2),
+            theta=th,
+            theta_dot=dth,
+            theta_ddot=ddth,
+            s=np.array([s1[0], s2[0]], dtype=float),
+            s_dot=np.array([s1[1], s2[1]], dtype=float),
+            s_ddot=np.array([s1[2], s2[2]], dtype=float),
+        )
+
+
+def to_region_frame(state: RegionState, x: np.ndarray) -> np.ndarray:
+    """y (N, 2) of world positions x (N, 2)."""
+    C, _, _ = state.frame()
+    return (x - state.xo) @ C.T
+
+
+def to_world(state: RegionState, y: np.ndarray) -> np.ndarray:
+    """World positions x (N, 2) of region-frame points y (N, 2)."""
+    C, _, _ = state.frame()
+    return y @ np.linalg.inv(C).T + state.xo

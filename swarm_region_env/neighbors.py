@@ -1,0 +1,58 @@
+"""Neighbour search with scipy's cKDTree: pairs within a radius, then the K nearest per robot.
+
+``query_pairs`` at the sensing radius is several times cheaper than a k-nearest query
+(measured: issue 5), so the K nearest are picked from the pairs by one lexsort.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+
+def pairs_within(points: np.ndarray, radius: float) -> np.ndarray:
+    """Unordered index pairs (P, 2), i < j, with ‖p_i − p_j‖ < radius; points (N, 2)."""
+    if points.shape[0] < 2:
+        return np.empty((0, 2), dtype=np.intp)
+    pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
+    if pairs.size:
+        # query_pairs includes distance == radius; the spacing rule g_ij > 0 is strict.
+        d = np.linalg.norm(points[pairs[:, 0]] - points[pairs[:, 1]], axis=1)
+        pairs = pairs[d < radius]
+    return pairs
+
+
+def nearest_neighbors(points: np.ndarray, radius: float, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """The K nearest other robots within ``radius`` of each robot.
+
+    Args:
+        points: (N, 2) positions, m.
+        radius: sensing radius, m. k: slots per robot.
+
+    Returns:
+        index (N, K) of neighbours by increasing distance, −1 for an empty slot;
+        distance (N, K), inf for an empty slot. Ties are broken by the offset vector
+        (not by index), so relabelling robots permutes the result and nothing else.
+    """
+    return nearest_from_pairs(points, pairs_within(points, radius), k)
+
+
+def nearest_from_pairs(points: np.ndarray, pairs: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """As :func:`nearest_neighbors`, from pairs (P, 2) already found within the radius."""
+    n = points.shape[0]
+    index = np.full((n, k), -1, dtype=np.intp)
+    distance = np.full((n, k), np.inf)
+    if pairs.size == 0:
+        return index, distance
+    src = np.concatenate([pairs[:, 0], pairs[:, 1]])
+    dst = np.concatenate([pairs[:, 1], pairs[:, 0]])
+    offset = points[dst] - points[src]
+    dist = np.hypot(offset[:, 0], offset[:, 1])
+    order = np.lexsort((offset[:, 1], offset[:, 0], dist, src))
+    src, dst, dist = src[order], dst[order], dist[order]
+    first = np.searchsorted(src, src, side="left")
+    rank = np.arange(src.size) - first
+    keep = rank < k
+    index[src[keep], rank[keep]] = dst[keep]
+    distance[src[keep], rank[keep]] = dist[keep]
+    return index, distance

@@ -1,0 +1,79 @@
+"""The per-robot observation: layout as named slices, and its vectorised assembly.
+
+Layout of one robot's flat vector (K = ``sensing.k_neighbors``), all in SI units, world frame:
+
+    rel_position          2    Δx_i = x_i − x_o, m
+    velocity              2    ẋ_i, m/s
+    region               13    ẋ_o(2), ẍ_o(2), θ, θ̇, θ̈, s(2), ṡ(2), s̈(2)
+    neighbor_rel_position 2K   x_j − x_i of the K nearest within the sensing radius, m (0 if empty)
+    neighbor_rel_velocity 2K   ẋ_j − ẋ_i, m/s (0 if empty)
+    neighbor_mask         K    1 where the slot holds a robot
+    wall_vector           2    from x_i to the nearest wall point, m (0 if none in range)
+    wall_distance         1    its length, m (the wall range if none)
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+
+from swarm_region_env.motion import PUBLISHED_FIELDS
+
+
+@cache
+def observation_layout(k: int) -> dict[str, tuple[slice, tuple[int, ...]]]:
+    """Name → (slice into the flat vector, shape of the field) for K neighbour slots."""
+    sizes = [
+        ("rel_position", (2,)),
+        ("velocity", (2,)),
+        ("region", (sum(n for _, n in PUBLISHED_FIELDS),)),
+        ("neighbor_rel_position", (k, 2)),
+        ("neighbor_rel_velocity", (k, 2)),
+        ("neighbor_mask", (k,)),
+        ("wall_vector", (2,)),
+        ("wall_distance", (1,)),
+    ]
+    layout, start = {}, 0
+    for name, shape in sizes:
+        n = int(np.prod(shape))
+        layout[name] = (slice(start, start + n), shape)
+        start += n
+    return layout
+
+
+@cache
+def observation_size(k: int) -> int:
+    return max(s.stop for s, _ in observation_layout(k).values())
+
+
+def build_observations(
+    rel_position: np.ndarray,
+    velocity: np.ndarray,
+    published: np.ndarray,
+    neighbor_index: np.ndarray,
+    wall_vector: np.ndarray,
+    wall_distance: np.ndarray,
+) -> np.ndarray:
+    """Observations (N, D) float64 from the state; ``neighbor_index`` (N, K) with −1 for empty."""
+    n, k = neighbor_index.shape
+    layout = observation_layout(k)
+    obs = np.zeros((n, observation_size(k)))
+    obs[:, layout["rel_position"][0]] = rel_position
+    obs[:, layout["velocity"][0]] = velocity
+    obs[:, layout["region"][0]] = published
+    valid = neighbor_index >= 0
+    j = np.where(valid, neighbor_index, 0)
+    rel_p = np.where(valid[..., None], rel_position[j] - rel_position[:, None, :], 0.0)
+    rel_v = np.where(valid[..., None], velocity[j] - velocity[:, None, :], 0.0)
+    obs[:, layout["neighbor_rel_position"][0]] = rel_p.reshape(n, -1)
+    obs[:, layout["neighbor_rel_velocity"][0]] = rel_v.reshape(n, -1)
+    obs[:, layout["neighbor_mask"][0]] = valid
+    obs[:, layout["wall_vector"][0]] = wall_vector
+    obs[:, layout["wall_distance"][0]] = wall_distance[:, None]
+    return obs
+
+
+def split(obs: np.ndarray, k: int) -> dict[str, np.ndarray]:
+    """Views of a batch of observations (N, D) by field, each (N, *shape)."""
+    return {name: obs[:, s].reshape(obs.shape[0], *shape) for name, (s, shape) in observation_layout(k).items()}

@@ -1,0 +1,157 @@
+"""Region objective functions f_l(y) ≤ 0 with analytic gradients and Hessians.
+
+Everything here works in the region frame ``y = R S Δx`` (eq. 3, 4 of the paper), in m.
+A region is the intersection of its constraints ``f_l(y) ≤ 0``. Evaluation is
+vectorised over robots: ``y`` has shape (N, 2); values are (N, M), gradients
+(N, M, 2) and Hessians (N, M, 2, 2), with M the number of constraints.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """One smooth constraint f(y) = σ((y1/a)^p + (y2/b)^p − 1), σ = ±1, p even.
+
+    σ = +1 keeps robots inside the curve (ellipse, superellipse), σ = −1 keeps them
+    outside it (the hole of a ring). A slab ``y_k² − c² ≤ 0`` is the limit a or b = ∞,
+    written with ``a = inf`` or ``b = inf``.
+    """
+
+    a: float
+    b: float
+    p: int = 2
+    sign: float = 1.0
+
+    def evaluate(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return f (N,), ∇f (N, 2), ∇²f (N, 2, 2) at y (N, 2)."""
+        n = y.shape[0]
+        f = np.full(n, -1.0)
+        grad = np.zeros((n, 2))
+        hess = np.zeros((n, 2, 2))
+        p = self.p
+        for k, scale in enumerate((self.a, self.b)):
+            if not np.isfinite(scale):
+                continue
+            yk = y[:, k]
+            f = f + (yk / scale) ** p
+            grad[:, k] = p * yk ** (p - 1) / scale**p
+            hess[:, k, k] = p * (p - 1) * yk ** (p - 2) / scale**p
+        if not np.isfinite(self.a) or not np.isfinite(self.b):
+            # A slab y_k² − c²: written as c²((y_k/c)² − 1) so that k_l keeps the
+            # paper's meaning for the square (f = y1² − c²).
+            c = self.b if np.isfinite(self.b) else self.a
+            f, grad, hess = f * c**2, grad * c**2, hess * c**2
+        return self.sign * f, self.sign * grad, self.sign * hess
+
+
+@dataclass(frozen=True, eq=False)
+class Region:
+    """A region shape: its constraints and its boundary curves for drawing and distances.
+
+    Attributes:
+        shape: the name used in configs (circle, ellipse, square, ring, superellipse).
+        constraints: the f_l, l = 1..M.
+        boundaries: closed polylines in the y frame, each (P, 2), drawn and used for
+            the distance of an outside robot to the region.
+    """
+
+    shape: str
+    constraints: tuple[Constraint, ...]
+    boundaries: tuple[np.ndarray, ...] = field(repr=False)
+
+    @property
+    def num_constraints(self) -> int:
+        return len(self.constraints)
+
+    def evaluate(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return f (N, M), ∇f (N, M, 2), ∇²f (N, M, 2, 2) at y (N, 2)."""
+        parts = [c.evaluate(y) for c in self.constraints]
+        f = np.stack([p[0] for p in parts], axis=1)
+        grad = np.stack([p[1] for p in parts], axis=1)
+        hess = np.stack([p[2] for p in parts], axis=1)
+        return f, grad, hess
+
+    def values(self, y: np.ndarray) -> np.ndarray:
+        """Constraint values f (N, M) only."""
+        return np.stack([c.evaluate(y)[0] for c in self.constraints], axis=1)
+
+    def contains(self, y: np.ndarray) -> np.ndarray:
+        """Boolean (N,): all constraints satisfied (strictly inside or on the boundary)."""
+        return np.all(self.values(y) <= 0.0, axis=1)
+
+    def nearest_boundary_points(self, y: np.ndarray) -> np.ndarray:
+        """Nearest point (N, 2) on any boundary polyline to each y (N, 2), in the y frame."""
+        tree, vertex, incoming, outgoing = self._boundary_index
+        _, idx = tree.query(y)
+        best = np.empty_like(y)
+        best_d = np.full(y.shape[0], np.inf)
+        # The nearest vertex's two adjacent segments hold the nearest point of the polyline.
+        for start, end in ((incoming[idx], vertex[idx]), (vertex[idx], outgoing[idx])):
+            edge = end - start
+            t = np.einsum("ij,ij->i", y - start, edge) / np.einsum("ij,ij->i", edge, edge)
+            q = start + np.clip(t, 0.0, 1.0)[:, None] * edge
+            d = np.linalg.norm(y - q, axis=1)
+            better = d < best_d
+            best[better], best_d[better] = q[better], d[better]
+        return best
+
+    @cached_property
+    def _boundary_index(self) -> tuple[cKDTree, np.ndarray, np.ndarray, np.ndarray]:
+        vertex = np.concatenate(self.boundaries)
+        incoming = np.concatenate([np.roll(c, 1, axis=0) for c in self.boundaries])
+        outgoing = np.concatenate([np.roll(c, -1, axis=0) for c in self.boundaries])
+        return cKDTree(vertex), vertex, incoming, outgoing
+
+
+def _ellipse_curve(a: float, b: float, p: int = 2, n: int = 2048) -> np.ndarray:
+    phi = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
+    c, s = np.cos(phi), np.sin(phi)
+    e = 2.0 / p
+    return np.stack([a * np.sign(c) * np.abs(c) ** e, b * np.sign(s) * np.abs(s) ** e], axis=1)
+
+
+def _square_curve(c: float, n: int = 2048) -> np.ndarray:
+    t = np.linspace(-c, c, n // 4, endpoint=False)
+    side = np.full_like(t, c)
+    return np.concatenate(
+        [np.stack([side, t], 1), np.stack([-t, side], 1), np.stack([-side, -t], 1), np.stack([t, -side], 1)]
+    )
+
+
+def circle(radius: float) -> Region:
+    return ellipse(radius, radius, shape="circle")
+
+
+def ellipse(a: float, b: float, shape: str = "ellipse") -> Region:
+    return Region(shape, (Constraint(a, b),), (_ellipse_curve(a, b),))
+
+
+def square(half_side: float) -> Region:
+    """Two slabs f1 = y1² − c², f2 = y2² − c² (the paper's square, side 2c)."""
+    inf = float("inf")
+    return Region("square", (Constraint(half_side, inf), Constraint(inf, half_side)), (_square_curve(half_side),))
+
+
+def ring(a: float, b: float, c: float, d: float) -> Region:
+    """Outer ellipse (a, b) minus inner ellipse (c, d): f1 = y1²/a² + y2²/b² − 1, f2 = 1 − y1²/c² − y2²/d²."""
+    if c >= a or d >= b:
+        raise ValueError(f"ring: the hole (c={c}, d={d}) must lie inside the outer ellipse (a={a}, b={b})")
+    return Region(
+        "ring",
+        (Constraint(a, b), Constraint(c, d, sign=-1.0)),
+        (_ellipse_curve(a, b), _ellipse_curve(c, d)),
+    )
+
+
+def superellipse(a: float, b: float, p: int) -> Region:
+    """f = (y1/a)^p + (y2/b)^p − 1, p even ≥ 2 (p = 2 is the ellipse; large p tends to a rectangle)."""
+    if p < 2 or p % 2:
+        raise ValueError(f"superellipse exponent p must be an even integer ≥ 2, got {p}")
+    return Region("superellipse", (Constraint(a, b, p),), (_ellipse_curve(a, b, p),))

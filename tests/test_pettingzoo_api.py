@@ -1,0 +1,136 @@
+"""PettingZoo's own API tests, plus the multi-step determinism its seed test does not cover."""
+
+import numpy as np
+import pytest
+from pettingzoo.test import api_test, max_cycles_test, parallel_api_test, parallel_seed_test, render_test, state_test
+
+from swarm_region_env import make, swarm_region_v0
+from tests.conftest import SMALL
+
+EVENTS = {"events": [{"time": 0.01, "kind": "leave", "robot": 3}, {"time": 0.02, "kind": "join", "position": [0.0, 0.0]}]}
+
+
+@pytest.mark.parametrize("scenario", ["door_circle", "door_square", "tunnel_ellipse", "tunnel_ring"])
+def test_parallel_api(scenario):
+    env = swarm_region_v0.parallel_env(scenario=scenario, num_robots=10)
+    parallel_api_test(env, num_cycles=60)
+
+
+def test_parallel_api_with_robots_leaving_and_joining():
+    env = swarm_region_v0.parallel_env(**SMALL, **EVENTS)
+    parallel_api_test(env, num_cycles=30)
+    env.reset(seed=1)
+    seen = set()
+    for _ in range(10):
+        _, _, term, _, _ = env.step({a: env.action_space(a).sample() for a in env.agents})
+        seen |= {a for a, t in term.items() if t}
+    assert seen == {"robot_3"}
+    assert "robot_3" not in env.agents and "robot_12" in env.agents
+    assert len(env.possible_agents) == 13
+
+
+def test_aec_api():
+    api_test(swarm_region_v0.env(**SMALL, max_cycles=20), num_cycles=40)
+
+
+def test_max_cycles():
+    max_cycles_test(swarm_region_v0)
+
+
+def test_render_modes():
+    render_test(lambda render_mode=None: swarm_region_v0.env(**SMALL, render_mode=render_mode))
+
+
+def test_rgb_array_frame_shows_robots_and_walls():
+    env = swarm_region_v0.parallel_env(render_mode="rgb_array")
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+    # walls (grey), robots inside (green) and the region boundary (blue) are all drawn
+    colors = {tuple(c) for c in frame.reshape(-1, 3)[::7]}
+    assert (90, 90, 90) in colors and (40, 150, 60) in colors and (30, 80, 200) in colors
+    env.close()
+    env.close()  # idempotent
+
+
+def test_state():
+    state_test(swarm_region_v0.env(**SMALL, max_cycles=10), swarm_region_v0.parallel_env(**SMALL, max_cycles=10))
+    env = make(**SMALL)
+    env.reset(seed=0)
+    assert env.state().shape == env.state_space.shape
+    assert env.state_space.contains(env.state())
+
+
+def test_parallel_seed():
+    parallel_seed_test(lambda: swarm_region_v0.parallel_env(**SMALL), num_cycles=50)
+
+
+def test_spaces_are_cached_and_documented():
+    env = make(**SMALL)
+    a = env.possible_agents[0]
+    assert env.observation_space(a) is env.observation_space(a)
+    assert env.action_space(a) is env.action_space(a)
+    size = max(s.stop for s, _ in env.observation_layout.values())
+    assert env.observation_space(a).shape == (size,)
+    assert env.metadata["name"] == "swarm_region_v0" and env.metadata["is_parallelizable"]
+
+
+def _rollout(seed, steps=200, **kw):
+    env = make(**SMALL, **kw)
+    obs, _ = env.reset(seed=seed)
+    rng = np.random.default_rng(123)
+    history = [np.stack(list(obs.values()))]
+    for _ in range(steps):
+        obs, *_ = env.step({a: rng.uniform(-1, 1, 2) for a in env.agents})
+        history.append(np.stack(list(obs.values())))
+    return np.stack(history)
+
+
+def test_same_seed_same_observations_for_200_steps():
+    np.testing.assert_array_equal(_rollout(7), _rollout(7))
+
+
+def test_different_seeds_different_starts():
+    a, b = _rollout(1, steps=0), _rollout(2, steps=0)
+    assert not np.allclose(a, b)
+
+
+def test_seed_persists_across_resets():
+    env = make(**SMALL)
+    first = env.reset_arrays(seed=5)
+    second = env.reset_arrays()
+    env2 = make(**SMALL)
+    env2.reset_arrays(seed=5)
+    np.testing.assert_array_equal(second, env2.reset_arrays())
+    assert not np.array_equal(first, second)
+
+
+def test_registered_with_pettingzoo():
+    import pettingzoo
+
+    env = pettingzoo.make("parallel", "swarm_region/swarm_region-v0", num_robots=8, region={"radius": 0.6})
+    obs, _ = env.reset(seed=0)
+    assert len(obs) == 8
+
+
+def test_episode_truncates_at_duration_with_swarm_metrics():
+    env = make(**SMALL, duration=0.05)
+    env.reset(seed=0)
+    steps = 0
+    while env.agents:
+        _, _, term, trunc, infos = env.step({a: np.zeros(2) for a in env.agents})
+        steps += 1
+    assert steps == round(0.05 / env.config.control_dt)
+    assert all(trunc.values()) and not any(term.values())
+    swarm = infos["robot_0"]["swarm"]
+    assert swarm is not infos["robot_1"]["swarm"]
+    assert {"final_fraction_inside", "collisions", "wall_contacts", "min_pair_distance_over_rs"} <= set(swarm)
+
+
+def test_infos_are_fresh_per_agent():
+    env = make(**SMALL)
+    env.reset(seed=0)
+    _, _, _, _, infos = env.step({a: np.zeros(2) for a in env.agents})
+    infos["robot_0"]["region_violation"] = -1.0
+    assert infos["robot_1"]["region_violation"] != -1.0
+    assert {"region_violation", "spacing_violation", "contacts", "inside"} <= set(infos["robot_1"])
