@@ -126,6 +126,7 @@ class AnalyticController(Policy):
         """Forces from eq. 16 in the env's action units; then θ̂ advances one control period by eq. 17."""
         terms = self.terms(obs, agent_indices)
         self.last = terms
+        self.last_theta_hat = self.theta_hat[agent_indices].copy()
         # dθ̂/dt = −L Yᵀ s with Y = [ẍ_r, ẋ_r]
         y_s = np.stack([np.einsum("ni,ni->n", terms.xr_ddot, terms.s), np.einsum("ni,ni->n", terms.xr_dot, terms.s)], 1)
         self.theta_hat[agent_indices] -= self.dt * np.asarray(self.gains.L) * y_s

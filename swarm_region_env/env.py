@@ -177,7 +177,13 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
     # ----- array path -----------------------------------------------------------------
 
     def reset_arrays(self, seed: int | None = None, options: dict | None = None) -> np.ndarray:
-        """Rebuild the world; return observations (N, D) float64 in ``env.agents`` order."""
+        """Rebuild the world; return observations (N, D) float64 in ``env.agents`` order.
+
+        Args:
+            seed: seeds the start placement and any drawn masses and damping; ``None``
+                continues the generator of the last seeded reset (Gymnasium's rule).
+            options: ``{"positions": (N, 2) array}`` places the robots there (m) instead.
+        """
         if seed is not None:
             self._rng = np.random.default_rng(seed)
         cfg = self.config
@@ -192,6 +198,10 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             self.region, cfg.start, n, lambda y: to_world(self._region_state, y), self._rng,
             min_spacing=2.0 * cfg.robot.radius / float(np.min(s0)) * 1.02,
         )
+        if options and options.get("positions") is not None:
+            x0 = np.asarray(options["positions"], dtype=float)
+            if x0.shape != (n, 2) or not np.all(np.isfinite(x0)):
+                raise ValueError(f"options['positions']: expected a finite array of shape ({n}, 2), got {x0.shape}")
         self._join_params = [
             (self._draw(cfg.robot.mass, 1)[0], self._draw(cfg.robot.damping, 1)[0]) for _ in self._joins
         ]
@@ -304,6 +314,10 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
     def last_forces(self) -> np.ndarray:
         """(N, 2) forces applied over the last step, N (zeros after reset and for joiners)."""
         return self._last_force.copy()
+
+    def current_penalties(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per-robot Σ_l k_l f_l⁺² and Σ_j k_ij g_ij⁺² (N,) at the current state."""
+        return self._region_pen.copy(), self._spacing_pen.copy()
 
     def metrics(self, distribution: bool = True) -> dict[str, float]:
         """Swarm metrics of the current state (see :mod:`swarm_region_env.metrics`)."""

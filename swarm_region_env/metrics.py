@@ -146,3 +146,32 @@ class EpisodeMetrics:
             if key in last:
                 out[f"final_{key}"] = last[key]
         return out
+
+
+def lyapunov(
+    s: np.ndarray,
+    theta_hat: np.ndarray,
+    mass: np.ndarray,
+    damping: np.ndarray,
+    region_penalty: np.ndarray,
+    spacing_penalty: np.ndarray,
+    alpha: float,
+    gamma: float,
+    k_p: float,
+    L: np.ndarray,
+) -> float:
+    """V of eq. 19, with the true M_i, β_i (evaluation only).
+
+    V = Σ ½ M_i ‖s_i‖² + Σ ½ Δθ_iᵀ L⁻¹ Δθ_i + (α k_p / 2) Σ_i Σ_l k_l f_l⁺² + (γ k_p / 4) Σ_i Σ_j k_ij g_ij⁺²,
+    where ``region_penalty`` (N,) is Σ_l k_l f_l⁺² and ``spacing_penalty`` (N,) is Σ_j k_ij g_ij⁺²
+    per robot (so the double sum over ordered pairs is their total).
+    """
+    d_theta = theta_hat - np.stack([mass, damping], axis=1)
+    kinetic = 0.5 * np.sum(mass * np.einsum("ni,ni->n", s, s))
+    adaptation = 0.5 * np.sum(d_theta**2 / np.asarray(L))
+    return float(kinetic + adaptation + 0.5 * alpha * k_p * region_penalty.sum() + 0.25 * gamma * k_p * spacing_penalty.sum())
+
+
+def lyapunov_rate(s: np.ndarray, delta_eps: np.ndarray, damping: np.ndarray, K_s: float, k_p: float) -> float:
+    """dV/dt of eq. 20: −Σ s_iᵀ (K_s + β_i) s_i − k_p Σ ‖Δε_i‖²."""
+    return float(-np.sum((K_s + damping) * np.einsum("ni,ni->n", s, s)) - k_p * np.sum(delta_eps**2))

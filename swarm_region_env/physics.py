@@ -2,8 +2,9 @@
 
 Each robot obeys ``M_i ẍ_i + β_i ẋ_i = u_i`` in free space: the damping ``−β_i ẋ_i`` is
 recomputed from the velocity before every physics step and added to the held control
-force, so pymunk's own (global, velocity-scaling) damping stays off. pymunk integrates
-semi-implicit Euler: ``v ← v + dt F/M``, then ``x ← x + dt v``. All body I/O goes through
+force, so pymunk's own (global, velocity-scaling) damping stays off. Each pymunk step
+moves bodies with their current velocity, then applies the forces: ``x ← x + dt v``,
+then ``v ← v + dt F/M`` (symplectic Euler, first order). All body I/O goes through
 ``pymunk.batch`` in one call per field set; rows are robots in the order they were given.
 Bodies are inserted in a label-free order (sorted by start position) so that relabelling
 the robots cannot change the solver's order, and so the trajectories.

@@ -1,0 +1,114 @@
+"""Run a policy through an episode on the array path, recording what the figures and tables need."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from baselines.analytic import AnalyticController
+from baselines.policies import Policy
+from swarm_region_env.env import SwarmRegionEnv
+from swarm_region_env.metrics import lyapunov
+
+
+@dataclass
+class Rollout:
+    """One episode: per-step series, snapshots at requested times, frames and the summary."""
+
+    times: list[float] = field(default_factory=list)
+    series: dict[str, list[float]] = field(default_factory=dict)
+    snapshots: dict[float, Any] = field(default_factory=dict)
+    frames: list[np.ndarray] = field(default_factory=list)
+    theta_hat: list[np.ndarray] = field(default_factory=list)
+    summary: dict[str, Any] = field(default_factory=dict)
+
+    def add(self, key: str, value: float) -> None:
+        self.series.setdefault(key, []).append(float(value))
+
+
+def run_episode(
+    env: SwarmRegionEnv,
+    policy: Policy,
+    seed: int | None = 0,
+    snapshot_times: tuple[float, ...] = (),
+    gif_every: int = 0,
+    progress: bool = False,
+    track_robots: int = 5,
+) -> Rollout:
+    """Run one full episode of ``policy`` on ``env`` from ``env.reset_arrays(seed)``.
+
+    Args:
+        snapshot_times: times (s) at which to keep the rendered state (:class:`~swarm_region_env.render.Frame`).
+        gif_every: keep an rgb frame every this many steps (0: none; needs render_mode="rgb_array").
+        progress: show a tqdm progress bar.
+        track_robots: how many robots' θ̂ to record (analytic controller only).
+    """
+    obs = env.reset_arrays(seed=seed)
+    policy.reset(env, seed=seed)
+    out = Rollout()
+    pending = sorted(snapshot_times)
+    dt = env.config.control_dt
+    analytic = isinstance(policy, AnalyticController)
+    bar = tqdm(total=env.max_cycles, desc=f"{env.config.name} · {policy.name}", disable=not progress, leave=False)
+
+    def record(step: int) -> None:
+        while pending and env.time >= pending[0] - 0.5 * dt:
+            out.snapshots[pending.pop(0)] = env.frame()
+        if gif_every and step % gif_every == 0:
+            out.frames.append(env.render())
+
+    record(0)
+    step = 0
+    while env.agents:
+        indices = env.agent_indices
+        actions = policy.act(obs, indices)
+        if analytic:
+            _record_controller(out, env, policy, track_robots)
+        res = env.step_arrays(actions)
+        obs = res.observations[~res.terminated]
+        step += 1
+        m = env.episode_metrics.steps[-1]
+        out.times.append(env.time)
+        for key in ("fraction_inside", "fraction_strictly_inside", "min_pair_distance_over_rs", "max_outside_distance",
+                    "max_force", "mean_force", "centroid_lag"):
+            out.add(key, m[key])
+        record(step)
+        bar.update(1)
+    bar.close()
+    out.summary = env.episode_metrics.summary()
+    if analytic and "max_s" in out.series:
+        out.summary["final_max_s"] = out.series["max_s"][-1]
+        out.summary["final_max_delta_eps"] = out.series["max_delta_eps"][-1]
+    out.summary["last_clear_time"] = _last_clear_time(env, out)
+    return out
+
+
+def _record_controller(out: Rollout, env: SwarmRegionEnv, policy: AnalyticController,
+                       track: int) -> None:
+    """Controller terms at the current state (computed by ``act``, before its θ̂ update)."""
+    terms = policy.last
+    g = policy.gains
+    s_norm = np.linalg.norm(terms.s, axis=1)
+    de_norm = np.linalg.norm(terms.delta_eps, axis=1)
+    out.add("max_s", s_norm.max(initial=0.0))
+    out.add("mean_s", s_norm.mean() if s_norm.size else 0.0)
+    out.add("max_delta_eps", de_norm.max(initial=0.0))
+    out.add("mean_delta_eps", de_norm.mean() if de_norm.size else 0.0)
+    info = env.current_penalties()
+    out.add("V", lyapunov(terms.s, policy.last_theta_hat, env.world.masses, env.world.damping, info[0], info[1],
+                          g.alpha, g.gamma, g.k_p, np.asarray(g.L)))
+    out.add("control_time", env.time)
+    out.theta_hat.append(policy.theta_hat[:track].copy())
+
+
+def _last_clear_time(env: SwarmRegionEnv, out: Rollout) -> float:
+    """Time the last robot passed the obstacle's far side (nan if some never did, or no obstacle)."""
+    if not env.walls:
+        return float("nan")
+    before = env.episode_metrics.series("robots_before_obstacle")
+    if before.size == 0 or before[-1] > 0:
+        return float("nan")
+    return float(out.times[int(np.argmax(before == 0))])

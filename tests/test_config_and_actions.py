@@ -1,0 +1,133 @@
+"""Malformed configs and actions give clear errors and never corrupt the environment."""
+
+import numpy as np
+import pytest
+
+from swarm_region_env import ConfigError, list_scenarios, load_config, make, swarm_region_v0
+from tests.conftest import SMALL
+
+
+def test_scenarios_listed():
+    assert list_scenarios() == ["door_circle", "door_square", "tunnel_ellipse", "tunnel_ring"]
+
+
+@pytest.mark.parametrize(
+    "kwargs,fragment",
+    [
+        ({"scenario": "door_triangle"}, "allowed: door_circle, door_square, tunnel_ellipse, tunnel_ring"),
+        ({"num_robot": 5}, "num_robot: unknown key; allowed keys here: name, description, num_robots"),
+        ({"num_robots": "many"}, "num_robots: Input should be a valid integer"),
+        ({"num_robots": 0}, "num_robots: Input should be greater than or equal to 1"),
+        ({"robot": {"radius": -0.1}}, "robot.radius: Input should be greater than 0"),
+        ({"robot.radius": -0.1}, "robot.radius: Input should be greater than 0"),
+        ({"robot": {"size": 1}}, "robot.size: unknown key; allowed keys here: radius, mass, damping"),
+        ({"region": {"shape": "hexagon"}}, "region.shape: Input should be 'circle', 'ellipse', 'square', 'ring'"),
+        ({"region": {"shape": "ring", "c": 2.0}}, "the hole (c=2.0, d=2.0) must lie inside"),
+        ({"obstacle": {"kind": "moat"}}, "obstacle.kind: Input should be 'none', 'door' or 'tunnel'"),
+        ({"action_mode": "raw"}, "action_mode: Input should be 'normalized' or 'newtons'"),
+        ({"motion": {"s1": {"knots": [[2, 1], [1, 0.5]]}}}, "knot times must increase strictly"),
+        ({"motion": {"s1": {"knots": [[0, 0.0]]}}}, "s1: scaling values must be > 0"),
+        ({"motion": {"theta": {"knots": [[0, 0]], "ramp": "cubic"}}}, "ramp: Input should be 'quintic' or 'linear'"),
+        ({"events": [{"time": 1, "kind": "leave"}]}, "a 'leave' event needs 'robot'"),
+        ({"physics_dt": 0.5}, "physics_dt: Input should be less than or equal to 0.05"),
+    ],
+)
+def test_malformed_config_names_field_and_allowed_values(kwargs, fragment):
+    scenario = kwargs.pop("scenario", "door_circle")
+    with pytest.raises(ConfigError) as err:
+        load_config(scenario, **kwargs)
+    assert fragment in str(err.value)
+
+
+def test_config_from_yaml_path_and_dict(tmp_path):
+    path = tmp_path / "mine.yaml"
+    path.write_text("num_robots: 7\nrobot:\n  radius: 0.04\n")
+    cfg = load_config("tunnel_ring", path)
+    assert cfg.num_robots == 7 and cfg.robot.radius == 0.04 and cfg.region.shape == "ring"
+    cfg = load_config("tunnel_ring", {"robot": {"mass": [0.8, 1.2]}}, substeps=3)
+    assert cfg.robot.mass == (0.8, 1.2) and cfg.robot.radius == 0.05 and cfg.substeps == 3
+    path.write_text("- not a mapping\n")
+    with pytest.raises(ConfigError, match="must hold a mapping"):
+        load_config("door_circle", path)
+    with pytest.raises(ConfigError, match="not found"):
+        load_config("door_circle", tmp_path / "missing.yaml")
+
+
+def test_overrides_at_construction():
+    env = swarm_region_v0.parallel_env(scenario="tunnel_ring", num_robots=30, substeps=3)
+    assert env.config.num_robots == 30 and env.config.substeps == 3 and len(env.possible_agents) == 30
+
+
+def test_too_many_robots_for_the_region_is_a_clear_error():
+    env = make(num_robots=400, region={"radius": 0.5})
+    with pytest.raises(ValueError, match="do not fit"):
+        env.reset(seed=0)
+
+
+def test_masses_drawn_from_a_range_by_the_seed():
+    env = make(**SMALL, robot={"mass": [0.5, 2.0], "damping": [0.1, 0.9]})
+    env.reset(seed=3)
+    m1 = env.world.masses.copy()
+    env.reset(seed=3)
+    np.testing.assert_array_equal(env.world.masses, m1)
+    assert m1.min() >= 0.5 and m1.max() <= 2.0 and np.ptp(m1) > 0
+
+
+def _snapshot(env):
+    return env.positions, env.velocities, env.time, list(env.agents)
+
+
+@pytest.mark.parametrize(
+    "bad,fragment",
+    [
+        (lambda a: {**a, "robot_0": np.array([np.nan, 0.0])}, "non-finite"),
+        (lambda a: {**a, "robot_1": np.array([np.inf, 0.0])}, "non-finite"),
+        (lambda a: {**a, "robot_0": np.zeros(3)}, "shape"),
+        (lambda a: {**a, "robot_99": np.zeros(2)}, "unknown or finished agents"),
+        (lambda a: {k: v for k, v in a.items() if k != "robot_2"}, "missing actions"),
+        (lambda a: {**a, "robot_0": "left"}, "numeric"),
+    ],
+)
+def test_bad_actions_raise_and_leave_state_untouched(bad, fragment):
+    env = make(**SMALL)
+    env.reset(seed=0)
+    env.step({a: np.zeros(2) for a in env.agents})
+    before = _snapshot(env)
+    with pytest.raises((ValueError, KeyError)) as err:
+        env.step(bad({a: np.zeros(2) for a in env.agents}))
+    assert fragment in str(err.value)
+    after = _snapshot(env)
+    np.testing.assert_array_equal(before[0], after[0])
+    np.testing.assert_array_equal(before[1], after[1])
+    assert before[2:] == after[2:]
+
+
+def test_array_path_rejects_wrong_shape_and_dtype():
+    env = make(**SMALL)
+    env.reset_arrays(seed=0)
+    with pytest.raises(ValueError, match=r"expected shape \(12, 2\)"):
+        env.step_arrays(np.zeros((11, 2)))
+    with pytest.raises(ValueError, match="numeric"):
+        env.step_arrays(np.zeros((12, 2), dtype=object))
+
+
+def test_force_saturates_at_u_max_in_both_action_modes():
+    env = make(**SMALL)
+    env.reset_arrays(seed=0)
+    u = env.action_to_force(np.full((12, 2), 5.0))
+    np.testing.assert_allclose(np.linalg.norm(u, axis=1), env.config.u_max)
+    env = make(**SMALL, action_mode="newtons")
+    env.reset_arrays(seed=0)
+    assert env.action_space("robot_0").high[0] == env.config.u_max
+    u = env.action_to_force(np.full((12, 2), 3.0))
+    np.testing.assert_allclose(u, 3.0)
+
+
+def test_step_after_the_end_asks_for_reset():
+    env = make(**SMALL, max_cycles=2)
+    env.reset(seed=0)
+    env.step({a: np.zeros(2) for a in env.agents})
+    env.step({a: np.zeros(2) for a in env.agents})
+    assert env.agents == []
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step({})

@@ -1,0 +1,103 @@
+"""Region functions and schedules against finite differences and the paper's numbers."""
+
+import numpy as np
+import pytest
+
+from swarm_region_env import regions
+from swarm_region_env.motion import RegionMotion, frame_matrices, rotation
+from swarm_region_env.config import load_config
+from swarm_region_env.schedules import Schedule
+
+SHAPES = {
+    "circle": regions.circle(1.5),
+    "ellipse": regions.ellipse(1.0, 2.25),
+    "square": regions.square(1.4),
+    "ring": regions.ring(1.2, 2.7, 0.5, 2.0),
+    "superellipse": regions.superellipse(1.0, 2.0, 4),
+}
+
+
+@pytest.mark.parametrize("name", SHAPES)
+def test_gradient_and_hessian_match_finite_differences(name):
+    region = SHAPES[name]
+    y = np.random.default_rng(0).uniform(-3, 3, (50, 2))
+    f, grad, hess = region.evaluate(y)
+    h = 1e-6
+    for k in range(2):
+        e = np.zeros(2)
+        e[k] = h
+        fp, gp, _ = region.evaluate(y + e)
+        fm, gm, _ = region.evaluate(y - e)
+        np.testing.assert_allclose(grad[..., k], (fp - fm) / (2 * h), rtol=1e-6, atol=1e-6)
+        np.testing.assert_allclose(hess[..., k], (gp - gm) / (2 * h), rtol=1e-6, atol=1e-5)
+
+
+def test_paper_values():
+    f, _, _ = SHAPES["circle"].evaluate(np.array([[1.5, 0.0], [0.0, 0.0]]))
+    np.testing.assert_allclose(f[:, 0], [0.0, -1.0])
+    f, _, _ = SHAPES["square"].evaluate(np.array([[1.4, 0.5]]))
+    np.testing.assert_allclose(f[0], [0.0, 0.25 - 1.96])  # f1 = y1² − c², f2 = y2² − c²
+    ring = SHAPES["ring"]
+    assert ring.contains(np.array([[0.8, 0.0]]))[0]  # between hole and outer ellipse
+    assert not ring.contains(np.array([[0.0, 0.0]]))[0]  # in the hole
+    assert not ring.contains(np.array([[1.3, 0.0]]))[0]
+
+
+@pytest.mark.parametrize("name", SHAPES)
+def test_boundaries_lie_on_the_region_edge(name):
+    region = SHAPES[name]
+    for curve in region.boundaries:
+        assert np.abs(np.max(region.values(curve), axis=1)).max() < 1e-9
+
+
+@pytest.mark.parametrize("name", SHAPES)
+def test_nearest_boundary_point_is_nearest(name):
+    region = SHAPES[name]
+    y = np.random.default_rng(1).uniform(-4, 4, (40, 2))
+    q = region.nearest_boundary_points(y)
+    d = np.linalg.norm(y - q, axis=1)
+    dense = np.concatenate(region.boundaries)
+    brute = np.min(np.linalg.norm(y[:, None] - dense[None], axis=2), axis=1)
+    assert np.all(d <= brute + 1e-12) and np.all(brute - d < 2e-3)
+
+
+@pytest.mark.parametrize("ramp", ["quintic", "linear"])
+def test_schedule_derivatives_match_finite_differences(ramp):
+    sched = Schedule.from_knots([(4, 1.0), (8, 0.5), (10, 0.5), (14, 1.0)], ramp)
+    t = np.linspace(0.01, 15.99, 777)
+    t = t[np.min(np.abs(t[:, None] - np.array([4, 8, 10, 14])[None]), axis=1) > 1e-3]
+    v, dv, ddv = sched(t)
+    h = 1e-5
+    np.testing.assert_allclose(dv, (sched(t + h)[0] - sched(t - h)[0]) / (2 * h), atol=1e-6)
+    np.testing.assert_allclose(ddv, (sched(t + h)[1] - sched(t - h)[1]) / (2 * h), atol=1e-4)
+
+
+def test_door_schedule_hits_breakpoints():
+    motion = RegionMotion(load_config("door_circle").motion)
+    for t, s in [(0, 1.0), (4, 1.0), (6, 0.75), (8, 0.5), (10, 0.5), (14, 1.0), (16, 1.0)]:
+        st = motion(t)
+        np.testing.assert_allclose(st.s, [s, s], atol=1e-12)
+    np.testing.assert_allclose(motion(3.0).xo, [3.0, 0.0])
+    for t in (4, 8, 10, 14):  # quintic ramps start and end at rest
+        assert abs(motion(t).s_dot[0]) < 1e-12 and abs(motion(t).s_ddot[0]) < 1e-9
+
+
+def test_tunnel_schedule_hits_breakpoints():
+    motion = RegionMotion(load_config("tunnel_ellipse").motion)
+    for t, th in [(0, 0.0), (2, 0.0), (3, np.pi / 4), (4, np.pi / 2), (8, np.pi / 2), (10, 0.0), (12, 0.0)]:
+        assert motion(t).theta == pytest.approx(th, abs=1e-12)
+
+
+def test_frame_derivatives_match_finite_differences():
+    motion = RegionMotion(load_config("tunnel_ellipse", motion={"s1": {"knots": [[1, 1], [5, 0.6]]}}).motion)
+    t, h = 3.1, 1e-5
+
+    def C(tt):
+        st = motion(tt)
+        return frame_matrices(st.theta, st.theta_dot, st.theta_ddot, st.s, st.s_dot, st.s_ddot)
+
+    c, cd, cdd = C(t)
+    np.testing.assert_allclose(cd, (C(t + h)[0] - C(t - h)[0]) / (2 * h), atol=1e-6)
+    np.testing.assert_allclose(cdd, (C(t + h)[1] - C(t - h)[1]) / (2 * h), atol=1e-5)
+    st = motion(t)
+    np.testing.assert_allclose(c, rotation(st.theta) @ np.diag(1 / st.s))
