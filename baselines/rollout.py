@@ -52,7 +52,8 @@ def run_episode(
     pending = sorted(snapshot_times)
     dt = env.config.control_dt
     analytic = isinstance(policy, AnalyticController)
-    bar = tqdm(total=env.max_cycles, desc=f"{env.config.name} · {policy.name}", disable=not progress, leave=False)
+    bar = tqdm(total=env.max_cycles, desc=f"{env.config.name} · {policy.name}", disable=not progress, leave=False,
+               mininterval=1.0)
 
     def record(step: int) -> None:
         while pending and env.time >= pending[0] - 0.5 * dt:

@@ -343,11 +343,20 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             radius=self.config.robot.radius,
             boundaries=[to_world(st, c) for c in self.region.boundaries],
             walls=list(self.walls),
-            violation_pairs=self._spacing_pairs.copy(),
+            violation_pairs=self._visible_violations(),
             time=self._t,
         )
 
     # ----- internals ------------------------------------------------------------------
+
+    def _visible_violations(self, fraction: float = 0.9) -> np.ndarray:
+        """Pairs closer than ``fraction`` · r in the region frame: at packing capacity nearly every
+        neighbour pair has a tiny g_ij > 0, so drawing them all would hide the real violations."""
+        pairs = self._spacing_pairs
+        if pairs.size == 0:
+            return pairs.copy()
+        d = self._y[pairs[:, 0]] - self._y[pairs[:, 1]]
+        return pairs[np.einsum("pi,pi->p", d, d) < (fraction * self.config.spacing_radius) ** 2]
 
     def _draw(self, spec: float | tuple[float, float], n: int) -> np.ndarray:
         if isinstance(spec, tuple):
