@@ -98,7 +98,8 @@ def _parse_set(items: list[str]) -> dict[str, Any]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawTextHelpFormatter)
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawTextHelpFormatter)
     parser.add_argument("--scenario", default="door_circle", help="a scenario name, or 'all' (default door_circle)")
     parser.add_argument("--out", type=Path, default=Path("runs/reproduce"), help="output folder (one sub-folder per "
                         "scenario with 'all')")

@@ -169,7 +169,8 @@ def lyapunov(
     d_theta = theta_hat - np.stack([mass, damping], axis=1)
     kinetic = 0.5 * np.sum(mass * np.einsum("ni,ni->n", s, s))
     adaptation = 0.5 * np.sum(d_theta**2 / np.asarray(L))
-    return float(kinetic + adaptation + 0.5 * alpha * k_p * region_penalty.sum() + 0.25 * gamma * k_p * spacing_penalty.sum())
+    potential = 0.5 * alpha * k_p * region_penalty.sum() + 0.25 * gamma * k_p * spacing_penalty.sum()
+    return float(kinetic + adaptation + potential)
 
 
 def lyapunov_rate(s: np.ndarray, delta_eps: np.ndarray, damping: np.ndarray, K_s: float, k_p: float) -> float:

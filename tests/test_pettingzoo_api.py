@@ -7,7 +7,9 @@ from pettingzoo.test import api_test, max_cycles_test, parallel_api_test, parall
 from swarm_region_env import make, swarm_region_v0
 from tests.conftest import SMALL
 
-EVENTS = {"events": [{"time": 0.01, "kind": "leave", "robot": 3}, {"time": 0.02, "kind": "join", "position": [0.0, 0.0]}]}
+EVENTS = {
+    "events": [{"time": 0.01, "kind": "leave", "robot": 3}, {"time": 0.02, "kind": "join", "position": [0.0, 0.0]}]
+}
 
 
 @pytest.mark.parametrize("scenario", ["door_circle", "door_square", "tunnel_ellipse", "tunnel_ring"])

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from swarm_region_env import regions
-from swarm_region_env.motion import RegionMotion, frame_matrices, rotation
 from swarm_region_env.config import load_config
+from swarm_region_env.motion import RegionMotion, frame_matrices, rotation
 from swarm_region_env.schedules import Schedule
 
 SHAPES = {
@@ -21,7 +21,7 @@ SHAPES = {
 def test_gradient_and_hessian_match_finite_differences(name):
     region = SHAPES[name]
     y = np.random.default_rng(0).uniform(-3, 3, (50, 2))
-    f, grad, hess = region.evaluate(y)
+    _f, grad, hess = region.evaluate(y)
     h = 1e-6
     for k in range(2):
         e = np.zeros(2)
@@ -66,7 +66,7 @@ def test_schedule_derivatives_match_finite_differences(ramp):
     sched = Schedule.from_knots([(4, 1.0), (8, 0.5), (10, 0.5), (14, 1.0)], ramp)
     t = np.linspace(0.01, 15.99, 777)
     t = t[np.min(np.abs(t[:, None] - np.array([4, 8, 10, 14])[None]), axis=1) > 1e-3]
-    v, dv, ddv = sched(t)
+    _v, dv, ddv = sched(t)
     h = 1e-5
     np.testing.assert_allclose(dv, (sched(t + h)[0] - sched(t - h)[0]) / (2 * h), atol=1e-6)
     np.testing.assert_allclose(ddv, (sched(t + h)[1] - sched(t - h)[1]) / (2 * h), atol=1e-4)
