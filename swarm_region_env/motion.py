@@ -56,8 +56,12 @@ class RegionState:
         return cls(t, np.zeros(2), v[0:2], v[2:4], v[4], v[5], v[6], v[7:9], v[9:11], v[11:13])
 
     def frame(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """C = R S, Ċ and C̈ (each 2×2)."""
-        return frame_matrices(self.theta, self.theta_dot, self.theta_ddot, self.s, self.s_dot, self.s_ddot)
+        """C = R S, Ċ and C̈ (each 2×2; computed once per state, do not modify)."""
+        cached = self.__dict__.get("_frame")
+        if cached is None:
+            cached = frame_matrices(self.theta, self.theta_dot, self.theta_ddot, self.s, self.s_dot, self.s_ddot)
+            object.__setattr__(self, "_frame", cached)
+        return cached
 
 
 def rotation(theta: float) -> np.ndarray:
@@ -95,8 +99,8 @@ class RegionMotion:
         self.s2 = motion.s2.build()
 
     def __call__(self, t: float) -> RegionState:
-        th, dth, ddth = (float(v) for v in self.theta(t))
-        s1, s2 = self.s1(t), self.s2(t)
+        th, dth, ddth = self.theta.at(float(t))
+        s1, s2 = self.s1.at(float(t)), self.s2.at(float(t))
         return RegionState(
             t=float(t),
             xo=self.start + self.velocity * t,

@@ -48,7 +48,12 @@ def nearest_from_pairs(points: np.ndarray, pairs: np.ndarray, k: int) -> tuple[n
     dst = np.concatenate([pairs[:, 1], pairs[:, 0]])
     offset = points[dst] - points[src]
     dist = np.hypot(offset[:, 0], offset[:, 1])
-    order = np.lexsort((offset[:, 1], offset[:, 0], dist, src))
+    order = np.lexsort((dist, src))
+    s_src, s_dist = src[order], dist[order]
+    if np.any((s_src[1:] == s_src[:-1]) & (s_dist[1:] == s_dist[:-1])):
+        # Exact distance ties (lattice starts): break them by the offset, not by labels.
+        # Rare, and a four-key sort costs ten times the two-key one, so only then.
+        order = np.lexsort((offset[:, 1], offset[:, 0], dist, src))
     src, dst, dist = src[order], dst[order], dist[order]
     first = np.searchsorted(src, src, side="left")
     rank = np.arange(src.size) - first

@@ -88,26 +88,26 @@ class Region:
 
     def nearest_boundary_points(self, y: np.ndarray) -> np.ndarray:
         """Nearest point (N, 2) on any boundary polyline to each y (N, 2), in the y frame."""
-        tree, vertex, incoming, outgoing = self._boundary_index
+        tree, starts, edges = self._boundary_index
         _, idx = tree.query(y)
-        best = np.empty_like(y)
-        best_d = np.full(y.shape[0], np.inf)
-        # The nearest vertex's two adjacent segments hold the nearest point of the polyline.
-        for start, end in ((incoming[idx], vertex[idx]), (vertex[idx], outgoing[idx])):
-            edge = end - start
-            t = np.einsum("ij,ij->i", y - start, edge) / np.einsum("ij,ij->i", edge, edge)
-            q = start + np.clip(t, 0.0, 1.0)[:, None] * edge
-            d = np.linalg.norm(y - q, axis=1)
-            better = d < best_d
-            best[better], best_d[better] = q[better], d[better]
-        return best
+        # The nearest vertex's two adjacent segments (incoming, outgoing) hold the nearest point.
+        start, edge = starts[idx], edges[idx]  # (N, 2, 2)
+        rel = y[:, None, :] - start
+        t = np.clip(np.einsum("nsi,nsi->ns", rel, edge) / np.einsum("nsi,nsi->ns", edge, edge), 0.0, 1.0)
+        q = start + t[..., None] * edge
+        gap = y[:, None, :] - q
+        pick = np.argmin(np.einsum("nsi,nsi->ns", gap, gap), axis=1)
+        return q[np.arange(len(y)), pick]
 
     @cached_property
-    def _boundary_index(self) -> tuple[cKDTree, np.ndarray, np.ndarray, np.ndarray]:
+    def _boundary_index(self) -> tuple[cKDTree, np.ndarray, np.ndarray]:
+        """Tree of the vertices; per vertex the start (P, 2, 2) and vector of its two segments."""
         vertex = np.concatenate(self.boundaries)
         incoming = np.concatenate([np.roll(c, 1, axis=0) for c in self.boundaries])
         outgoing = np.concatenate([np.roll(c, -1, axis=0) for c in self.boundaries])
-        return cKDTree(vertex), vertex, incoming, outgoing
+        starts = np.stack([incoming, vertex], axis=1)
+        edges = np.stack([vertex - incoming, outgoing - vertex], axis=1)
+        return cKDTree(vertex), starts, edges
 
 
 def _ellipse_curve(a: float, b: float, p: int = 2, n: int = 2048) -> np.ndarray:

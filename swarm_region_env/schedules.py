@@ -9,6 +9,7 @@ continuous. ``"linear"`` is the paper-literal ramp, whose derivative jumps at th
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 from typing import Literal
 
@@ -59,6 +60,25 @@ class Schedule:
     def from_knots(cls, knots: list[tuple[float, float]], ramp: RampKind = "quintic") -> Schedule:
         times, values = zip(*knots, strict=True) if knots else ((), ())
         return cls(tuple(map(float, times)), tuple(map(float, values)), ramp)
+
+    def at(self, t: float) -> tuple[float, float, float]:
+        """(v, dv/dt, d²v/dt²) at one time t (s): the per-step path, in plain floats."""
+        times, values = self.times, self.values
+        if len(times) == 1 or t < times[0]:
+            return values[0], 0.0, 0.0
+        if t >= times[-1]:
+            return values[-1], 0.0, 0.0
+        k = bisect.bisect_right(times, t) - 1
+        width = times[k + 1] - times[k]
+        jump = values[k + 1] - values[k]
+        tau = (t - times[k]) / width
+        if self.ramp == "quintic":
+            p = tau**3 * (10.0 - 15.0 * tau + 6.0 * tau**2)
+            dp = 30.0 * tau**2 * (1.0 - tau) ** 2
+            ddp = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau)
+        else:
+            p, dp, ddp = tau, 1.0, 0.0
+        return values[k] + jump * p, jump * dp / width, jump * ddp / width**2
 
     def __call__(self, t: float | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Return (v, dv/dt, d²v/dt²) at time(s) t (s); shapes follow ``t``."""
