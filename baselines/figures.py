@@ -71,15 +71,17 @@ def timeseries_figure(rollout: Rollout, path: Path, scenario: str) -> Path:
     axes = axes.ravel()
     tc = np.asarray(rollout.series.get("control_time", []))
     for ax, (title, keys) in zip(axes, panels, strict=False):
+        labelled = False
         for key, label in keys:
             if key not in ser:
                 continue
             x = tc if key in ("max_delta_eps", "mean_delta_eps", "max_s", "mean_s", "V") else t
             ax.plot(x, ser[key], lw=1, label=label)
+            labelled |= label is not None
         if title.startswith("max ‖Δε") or title.startswith("‖s") or title.startswith("V"):
             ax.set_yscale("log")
         ax.set_title(title, fontsize=9)
-        if any(label for _, label in keys):
+        if labelled:
             ax.legend(fontsize=7)
     if rollout.theta_hat:
         th = np.stack(rollout.theta_hat)

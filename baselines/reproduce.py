@@ -21,7 +21,7 @@ import numpy as np
 
 from baselines.analytic import AnalyticController
 from baselines.figures import snapshot_figure, timeseries_figure
-from baselines.rollout import run_episode
+from baselines.rollout import frame_stride, run_episode
 from swarm_region_env import ConfigError, list_scenarios, make
 
 TABLE_COLUMNS = [
@@ -43,23 +43,29 @@ def reproduce(scenario: str, out: Path, seed: int = 0, gif: bool = False, progre
     """Run one scenario's full episode with the analytic baseline; write figures and metrics."""
     out.mkdir(parents=True, exist_ok=True)
     env = make(scenario, render_mode="rgb_array" if gif else None, **overrides)
-    steps_per_frame = max(1, round(1.0 / (env.metadata["render_fps"] * env.config.control_dt))) * 3 if gif else 0
     rollout = run_episode(env, AnalyticController(), seed=seed, snapshot_times=env.config.snapshots,
-                          gif_every=steps_per_frame, progress=progress)
+                          gif_every=frame_stride(env) if gif else 0, progress=progress)
     summary = {"scenario": scenario, "seed": seed, "num_robots": env.config.num_robots,
                "control_dt": env.config.control_dt, "physics_dt": env.config.physics_dt, **rollout.summary}
     summary["robots_inside_walls_ever"] = int(np.max(env.episode_metrics.series("robots_inside_walls")))
     summary["finite"] = bool(np.all(np.isfinite(env.positions)))
     snapshot_figure(rollout, out / "snapshots.png", scenario)
     timeseries_figure(rollout, out / "timeseries.png", scenario)
-    if gif and rollout.frames:
-        iio.imwrite(out / "episode.gif", np.stack(rollout.frames), duration=1000 / 10, loop=0)
-    (out / "metrics.json").write_text(json.dumps(_jsonable(summary), indent=2))
+    if gif:
+        write_gif(rollout.frames, out / "episode.gif")
+    (out / "metrics.json").write_text(json.dumps(jsonable(summary), indent=2))
     env.close()
     return summary
 
 
-def _jsonable(d: dict[str, Any]) -> dict[str, Any]:
+def write_gif(frames: list[np.ndarray], path: Path, fps: float = 10.0) -> None:
+    """Frames (H, W, 3) uint8 to a looping GIF."""
+    if frames:
+        iio.imwrite(path, np.stack(frames), duration=1000 / fps, loop=0)
+
+
+def jsonable(d: dict[str, Any]) -> dict[str, Any]:
+    """Floats and ints as JSON numbers, nan as null."""
     out = {}
     for k, v in d.items():
         if isinstance(v, (np.floating, float)):
@@ -85,18 +91,6 @@ def format_table(rows: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
-def _parse_set(items: list[str]) -> dict[str, Any]:
-    import yaml
-
-    out = {}
-    for item in items:
-        if "=" not in item:
-            raise ConfigError(f"--set {item!r}: expected KEY=VALUE, e.g. --set num_robots=300")
-        key, value = item.split("=", 1)
-        out[key.strip()] = yaml.safe_load(value)
-    return out
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawTextHelpFormatter)
@@ -109,8 +103,10 @@ def main(argv: list[str] | None = None) -> int:
                         help="config override, repeatable (e.g. --set substeps=1 --set robot.radius=0.04)")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
+    from baselines.cli import UsageError, parse_set
+
     try:
-        overrides = _parse_set(args.set)
+        overrides = parse_set(args.set)
         names = list_scenarios() if args.scenario == "all" else [args.scenario]
         if args.scenario != "all" and args.scenario not in list_scenarios():
             raise ConfigError(f"--scenario: unknown scenario {args.scenario!r}; allowed: all, "
@@ -120,7 +116,7 @@ def main(argv: list[str] | None = None) -> int:
             out = args.out / name if args.scenario == "all" else args.out
             rows.append(reproduce(name, out, args.seed, args.gif, not args.quiet, **overrides))
             print(f"wrote {out}/snapshots.png, timeseries.png, metrics.json" + (", episode.gif" if args.gif else ""))
-    except (ConfigError, ValueError, FloatingPointError) as err:
+    except (ConfigError, UsageError, ValueError, FloatingPointError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     print(format_table(rows))

@@ -29,6 +29,11 @@ class Rollout:
         self.series.setdefault(key, []).append(float(value))
 
 
+def frame_stride(env: SwarmRegionEnv, seconds: float = 0.1) -> int:
+    """Env steps between two GIF frames so that each frame is ``seconds`` of simulated time."""
+    return max(1, round(seconds / env.config.control_dt))
+
+
 def run_episode(
     env: SwarmRegionEnv,
     policy: Policy,

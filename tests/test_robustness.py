@@ -1,0 +1,158 @@
+"""Fuzzed configs and actions, determinism across processes, pickling, resource hygiene, NaN guard."""
+
+import json
+import pickle
+import subprocess
+import sys
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from swarm_region_env import ConfigError, load_config, make
+from tests.conftest import SMALL
+
+VALUES = st.one_of(
+    st.none(), st.booleans(), st.integers(-5, 500), st.floats(allow_nan=True, allow_infinity=True),
+    st.text(max_size=8), st.lists(st.floats(-3, 3), max_size=3),
+    st.dictionaries(st.sampled_from(["shape", "radius", "kind", "knots", "mass", "a", "foo"]),
+                    st.one_of(st.floats(-2, 5), st.text(max_size=6), st.integers(-1, 3)), max_size=3),
+)
+KEYS = st.sampled_from(["num_robots", "duration", "physics_dt", "substeps", "u_max", "action_mode", "region",
+                        "robot", "obstacle", "motion", "start", "sensing", "reward", "events", "bogus",
+                        "robot.radius", "region.shape", "max_cycles", "spacing_radius", "inside_tolerance"])
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.dictionaries(KEYS, VALUES, max_size=4))
+def test_any_config_validates_or_is_rejected_clearly(overrides):
+    try:
+        cfg = load_config("door_circle", **overrides)
+    except ConfigError as err:
+        text = str(err)
+        assert text.startswith("invalid swarm config") or "scenario" in text or "mapping" in text
+        return
+    assert cfg.num_robots >= 1 and cfg.physics_dt > 0
+
+
+ACTIONS = st.one_of(
+    st.lists(st.lists(st.floats(allow_nan=True, allow_infinity=True, width=32), min_size=1, max_size=3),
+             min_size=1, max_size=14),
+    st.lists(st.floats(-2, 2), max_size=30),
+    st.text(max_size=4),
+)
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                   HealthCheck.function_scoped_fixture])
+@given(ACTIONS)
+def test_any_action_array_steps_or_is_rejected_with_state_unchanged(raw):
+    env = make(**SMALL)
+    env.reset_arrays(seed=0)
+    before = (env.positions, env.velocities, env.time)
+    try:
+        arr = np.array(raw, dtype=object) if isinstance(raw, str) else np.array(raw)
+    except ValueError:  # ragged lists: numpy itself refuses
+        return
+    try:
+        env.step_arrays(arr)
+    except ValueError as err:
+        assert "actions" in str(err)
+        np.testing.assert_array_equal(env.positions, before[0])
+        np.testing.assert_array_equal(env.velocities, before[1])
+        assert env.time == before[2]
+        return
+    assert arr.shape == (12, 2) and np.all(np.isfinite(arr))
+    assert env.time > before[2]
+
+
+_TRAJECTORY = """
+import hashlib, numpy as np
+from swarm_region_env import make
+from baselines.analytic import AnalyticController
+env = make(num_robots=30, region={"radius": 0.9}, robot={"mass": [0.8, 1.2]})
+obs = env.reset_arrays(seed=11)
+c = AnalyticController(); c.reset(env)
+h = hashlib.sha256()
+for _ in range(300):
+    obs = env.step_arrays(c.act(obs, env.agent_indices)).observations
+    h.update(env.positions.tobytes()); h.update(env.velocities.tobytes())
+print(h.hexdigest())
+"""
+
+
+def test_same_seed_bit_identical_in_two_processes():
+    digests = [subprocess.run([sys.executable, "-c", _TRAJECTORY], capture_output=True, text=True, check=True).stdout
+               for _ in range(2)]
+    assert digests[0] == digests[1] and len(digests[0].strip()) == 64
+
+
+def test_pickled_env_works():
+    env = make(**SMALL, substeps=3)
+    env.reset(seed=0)
+    clone = pickle.loads(pickle.dumps(env))
+    assert clone.config.substeps == 3
+    a = clone.reset_arrays(seed=4)
+    b = env.reset_arrays(seed=4)
+    np.testing.assert_array_equal(a, b)
+    clone.step_arrays(np.zeros((12, 2)))
+
+
+def test_reset_close_cycles_do_not_grow_memory():
+    env = make(num_robots=10, region={"radius": 0.6}, render_mode="rgb_array")
+
+    def cycle(k):
+        for i in range(k):
+            env.reset(seed=i)
+            env.step({a: np.zeros(2) for a in env.agents})
+            if i % 50 == 0:
+                env.render()
+            env.close()
+
+    cycle(100)  # warm caches (pygame, fonts, numpy)
+    tracemalloc.start()
+    base = tracemalloc.take_snapshot()
+    cycle(1000)
+    after = tracemalloc.take_snapshot()
+    tracemalloc.stop()
+    growth = sum(s.size_diff for s in after.compare_to(base, "filename"))
+    assert growth < 2_000_000, f"memory grew by {growth} bytes over 1000 reset/close cycles"
+    import pygame
+
+    assert not pygame.display.get_init() or pygame.display.get_surface() is None
+
+
+def test_non_finite_state_raises_naming_robot_and_step():
+    env = make(**SMALL)
+    env.reset_arrays(seed=0)
+    env.step_arrays(np.zeros((12, 2)))
+    body = env.world._bodies[5]
+    body.velocity = (float("nan"), 0.0)
+    with pytest.raises(FloatingPointError, match=r"robot_5 at step 2"):
+        env.step_arrays(np.zeros((12, 2)))
+
+
+def test_console_script_runs_and_reports_errors_in_one_line(tmp_path):
+    script = Path(sys.executable).parent / "swarm-region"  # the console script pip installed
+    assert script.is_file(), "install the project (pip install -e .) to get the swarm-region script"
+    exe = [str(script)]
+    out = subprocess.run([*exe, "scenarios"], capture_output=True, text=True, check=True).stdout
+    assert out.count("\n") == 4 and "door_circle" in out
+    res = subprocess.run([*exe, "run", "--scenario", "door_circle", "--policy", "analytic", "--seed", "0", "--out",
+                          str(tmp_path / "r"), "--set", "num_robots=20", "--set", "region.radius=0.9",
+                          "--set", "duration=0.2", "--quiet", "--gif"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    metrics = json.loads((tmp_path / "r" / "metrics.json").read_text())
+    assert {"final_fraction_inside", "collisions", "final_max_s"} <= set(metrics["final"])
+    assert len(metrics["per_step"]["time"]) == 100
+    assert (tmp_path / "r" / "episode.gif").stat().st_size > 0
+    for bad, fragment in [(["run", "--scenario", "nope"], "unknown scenario 'nope'"),
+                          (["run", "--set", "num_robots=-3"], "num_robots"),
+                          (["run", "--set", "oops"], "expected KEY=VALUE"),
+                          (["run", "--policy", "wizard"], "unknown policy 'wizard'")]:
+        res = subprocess.run([*exe, *bad, "--out", str(tmp_path / "x")], capture_output=True, text=True)
+        assert res.returncode == 2
+        assert fragment in res.stderr and res.stderr.count("\n") == 1 and "Traceback" not in res.stderr
