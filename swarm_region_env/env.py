@@ -36,6 +36,7 @@ class StepResult:
     terminated: np.ndarray  # (N,) bool: the robot left the swarm
     truncated: np.ndarray  # (N,) bool: the episode's time is up
     agents: list[str]
+    indices: np.ndarray  # (N,) k of robot_k for each row
     infos: dict[str, np.ndarray] = field(default_factory=dict)  # per-robot terms, each (N,)
 
 
@@ -215,6 +216,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self._joined = 0
         self._last_force = np.zeros((n, 2))
         self.episode_metrics = EpisodeMetrics()
+        self._returns = np.zeros(len(self.possible_agents))
         self._contacts_robot = np.zeros(n, dtype=np.int64)
         self._contacts_wall = np.zeros(n, dtype=np.int64)
         self._observe()
@@ -248,12 +250,14 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         rewards = reward(self._region_pen, self._spacing_pen, self._last_force,
                          self._contacts_robot + self._contacts_wall, cfg.reward, cfg.control_dt)
         rewards[acted:] = 0.0
+        self._returns[self._agent_index] += rewards
         n = len(self.agents)
         leaving = np.isin(self._agent_index, [e.robot for e in self._due("leave")])
         truncated = np.full(n, self._step_count >= self.max_cycles) & ~leaving
         self.episode_metrics.add(self._t, self.metrics(distribution=False), self._last_force, cfg.control_dt,
                                  contacts.new_robot_pairs, contacts.new_wall_hits)
-        result = StepResult(self._obs, rewards, leaving, truncated, list(self.agents), self._infos())
+        result = StepResult(self._obs, rewards, leaving, truncated, list(self.agents), self._agent_index.copy(),
+                            self._infos())
         if leaving.any():
             self._remove(leaving)
             # Those who stay see the swarm without the robots that left, from this step on.
@@ -314,6 +318,10 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
     def last_forces(self) -> np.ndarray:
         """(N, 2) forces applied over the last step, N (zeros after reset and for joiners)."""
         return self._last_force.copy()
+
+    def episode_returns(self) -> np.ndarray:
+        """Sum of rewards of each robot that took part in the episode so far, (P,) by agent index."""
+        return self._returns.copy()
 
     def current_penalties(self) -> tuple[np.ndarray, np.ndarray]:
         """Per-robot Σ_l k_l f_l⁺² and Σ_j k_ij g_ij⁺² (N,) at the current state."""

@@ -1,0 +1,21 @@
+# Residual PPO on door_circle: the learned action is added to the analytic controller's
+# (scaled by residual_scale), so learning starts from the reference behaviour.
+scenario: door_circle
+algo: ppo
+total_timesteps: 3000000        # agent-steps (100 robots × 30,000 env steps)
+seed: 0
+n_envs: 1
+env:
+  substeps: 5                   # 10 ms control period for the learner: 5 × fewer decisions per episode
+residual: true
+residual_scale: 0.05            # learned action ≤ 10 N on top of the controller's
+normalize: true
+checkpoint_every: 1000000
+policy_net: [64, 64]
+hyperparams:
+  n_steps: 128                  # × 100 robots = 12,800 samples per update
+  batch_size: 3200
+  n_epochs: 5
+  learning_rate: 0.0003
+  gamma: 0.99
+  ent_coef: 0.0

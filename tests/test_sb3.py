@@ -1,0 +1,160 @@
+"""The SB3 adapter's promises, PPO end to end, save/load, evaluation; the SuperSuit route."""
+
+import numpy as np
+import pytest
+
+pytest.importorskip("stable_baselines3")
+
+from stable_baselines3 import PPO
+from stable_baselines3.common.vec_env import VecNormalize
+
+from baselines.sb3_vec_env import SwarmVecEnv
+from swarm_region_env import make
+
+KW = {"num_robots": 6, "region": {"radius": 0.5}, "duration": 0.04}  # 20 env steps per episode
+
+
+def factory(**extra):
+    return lambda: make(**KW, **extra)
+
+
+def test_vec_env_follows_the_vec_env_contract():
+    venv = SwarmVecEnv([factory(), factory()])
+    assert venv.num_envs == 12
+    obs = venv.reset()
+    assert obs.shape == (12, *venv.observation_space.shape) and obs.dtype == np.float32
+    assert venv.observation_space.contains(obs[0])
+    obs, rew, done, infos = venv.step(np.stack([venv.action_space.sample() for _ in range(12)]))
+    assert rew.shape == (12,) and done.shape == (12,) and len(infos) == 12
+    assert all(venv.observation_space.contains(o) for o in obs)
+    assert len({id(i) for i in infos}) == 12  # a fresh dict per robot
+    assert {"region_violation", "spacing_violation", "contacts", "inside"} <= set(infos[3])
+    with pytest.raises(ValueError, match="one per robot slot"):
+        venv.step(np.zeros((5, 2)))
+    venv.close()
+
+
+def test_time_limit_is_truncation_with_terminal_observation():
+    venv = SwarmVecEnv([factory()])
+    venv.reset()
+    for step in range(20):
+        obs, _, done, infos = venv.step(np.zeros((6, 2)))
+        if step < 19:
+            assert not done.any()
+    assert done.all()
+    for info in infos:
+        assert info["TimeLimit.truncated"] is True
+        assert info["terminal_observation"].shape == venv.observation_space.shape
+        assert info["episode"]["l"] == 20
+        assert "swarm" in info
+    # the returned observation is the first of the next episode, not the terminal one
+    assert not np.allclose(obs, np.stack([i["terminal_observation"] for i in infos]))
+    venv.close()
+
+
+def test_robot_leaving_is_termination_then_a_zero_slot():
+    venv = SwarmVecEnv([factory(events=[{"time": 0.01, "kind": "leave", "robot": 2}])])
+    venv.reset()
+    steps = [venv.step(np.zeros((6, 2))) for _ in range(20)]
+    dones = np.array([d for _, _, d, _ in steps])
+    left = 4  # t = 0.01 s is the fifth step of 2 ms
+    assert dones[:, 2].sum() == 1 and dones[left, 2] and not dones[left, [0, 1, 3, 4, 5]].any()
+    info = steps[left][3][2]
+    assert info["TimeLimit.truncated"] is False and np.any(info["terminal_observation"] != 0)
+    for obs, rew, _, _ in steps[left:19]:  # a zero slot until the episode ends
+        assert np.all(obs[2] == 0) and rew[2] == 0
+    assert dones[19, [0, 1, 3, 4, 5]].all()  # the others are truncated at the end
+    venv.close()
+
+
+def test_seed_makes_resets_reproducible_and_distinct_per_env():
+    venv = SwarmVecEnv([factory(), factory()])
+    venv.seed(7)
+    a = venv.reset()
+    venv.seed(7)
+    b = venv.reset()
+    np.testing.assert_array_equal(a, b)
+    assert not np.allclose(a[:6], a[6:])  # env k is seeded with 7 + its offset
+    venv.close()
+
+
+def _ppo_params(subprocess=False, seed=3):
+    venv = VecNormalize(SwarmVecEnv([factory(), factory()], subprocess=subprocess))
+    model = PPO("MlpPolicy", venv, seed=seed, n_steps=16, batch_size=64, n_epochs=2, device="cpu",
+                policy_kwargs={"net_arch": [16, 16]})
+    model.learn(16 * 12 * 3)
+    params = np.concatenate([p.detach().numpy().ravel() for p in model.policy.parameters()])
+    venv.close()
+    return params
+
+
+def test_ppo_seed_runs_end_to_end_and_repeats_bit_for_bit():
+    a, b = _ppo_params(), _ppo_params()
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a, _ppo_params(seed=4))
+
+
+def test_subprocess_workers_match_in_process():
+    np.testing.assert_array_equal(_ppo_params(subprocess=True), _ppo_params(subprocess=False))
+
+
+def test_train_save_load_gives_identical_actions_and_evaluation_table(tmp_path):
+    from baselines.evaluate import evaluate
+    from baselines.learned import LearnedPolicy
+    from baselines.train import TrainConfig, train
+
+    cfg = TrainConfig(total_timesteps=600, env=KW, hyperparams={"n_steps": 16, "batch_size": 48},
+                      checkpoint_every=300, policy_net=[16])
+    path = train(cfg, tmp_path / "run", progress=False)
+    assert (tmp_path / "run" / "obs_rms.npz").is_file() and (tmp_path / "run" / "train_config.yaml").is_file()
+    assert any((tmp_path / "run" / "checkpoints").iterdir()) and any((tmp_path / "run" / "tb").iterdir())
+    env = make(**KW)
+    obs = env.reset_arrays(seed=0)
+    p1, p2 = LearnedPolicy.load(path), LearnedPolicy.load(path)
+    p1.reset(env)
+    p2.reset(env)
+    np.testing.assert_array_equal(p1.act(obs, env.agent_indices), p2.act(obs, env.agent_indices))
+    table = evaluate([str(path), "zero", "random"], "door_circle", 2, tmp_path / "eval", overrides=KW,
+                     progress=False)
+    rows = table.splitlines()[2:]
+    assert [r.split("|")[1].strip() for r in rows] == ["analytic", "run", "zero", "random"]
+    assert (tmp_path / "eval" / "metrics.json").is_file()
+
+
+def test_residual_mode_with_zero_learned_action_is_the_analytic_controller():
+    from baselines.analytic import AnalyticController
+
+    venv = SwarmVecEnv([factory()], residual=True)
+    env = make(**KW)
+    venv.seed(0)
+    obs_v = venv.reset()
+    obs = env.reset_arrays(seed=0)
+    ctrl = AnalyticController()
+    ctrl.reset(env)
+    for _ in range(5):
+        obs_v, *_ = venv.step(np.zeros((6, 2)))
+        obs = env.step_arrays(ctrl.act(obs, env.agent_indices)).observations
+    np.testing.assert_allclose(obs_v, obs.astype(np.float32))
+    venv.close()
+
+
+def test_supersuit_route_runs_with_its_caveats():
+    """SuperSuit's own conversion trains, but cannot be seeded and hides truncation (see README)."""
+    ss = pytest.importorskip("supersuit")
+    from swarm_region_env import swarm_region_v0
+
+    env = swarm_region_v0.parallel_env(**KW)
+    venv = ss.concat_vec_envs_v1(ss.pettingzoo_env_to_vec_env_v1(env), 2, num_cpus=0, base_class="stable_baselines3")
+    assert venv.num_envs == 12
+    model = PPO("MlpPolicy", venv, n_steps=16, batch_size=64, n_epochs=1, device="cpu")
+    model.learn(16 * 12)
+    venv.reset()
+    for _ in range(20):
+        _, _, dones, infos = venv.step(np.zeros((12, 2)))
+    assert dones.all()
+    # caveat 1: the time limit arrives as a plain done, without TimeLimit.truncated
+    assert all("TimeLimit.truncated" not in i for i in infos)
+    # caveat 2: PPO(seed=...) fails on its ConcatVecEnv
+    with pytest.raises(AttributeError, match="seed"):
+        PPO("MlpPolicy", venv, seed=0, n_steps=16, device="cpu")
+    venv.close()
