@@ -77,6 +77,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self.region = cfg.region.build()
         self.motion = RegionMotion(cfg.motion)
         self.walls = cfg.obstacle.boxes()
+        self._wall_far_side = max((w[1] for w in self.walls), default=np.inf)
         self.k_neighbors = cfg.sensing.k_neighbors
         self.observation_layout = observation_layout(self.k_neighbors)
         self._joins = [e for e in cfg.events if e.kind == "join"]
@@ -95,6 +96,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self.agents: list[str] = []
         self._rng = np.random.default_rng()
         self._renderer = None
+        self._fresh: tuple[np.ndarray, np.ndarray] | None = None
         self.world: World | None = None
 
     # ----- PettingZoo API -------------------------------------------------------------
@@ -242,7 +244,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self._step_count += 1
         self._t = self._step_count * cfg.control_dt
         self._contacts_robot, self._contacts_wall = contacts.robot, contacts.wall
-        self._check_finite()
+        self._read_checked()
         acted = len(self.agents)
         joined = self._apply_joins()
         self._last_force = np.vstack([forces, np.zeros((joined, 2))])
@@ -254,8 +256,10 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         n = len(self.agents)
         leaving = np.isin(self._agent_index, [e.robot for e in self._due("leave")])
         truncated = np.full(n, self._step_count >= self.max_cycles) & ~leaving
-        self.episode_metrics.add(self._t, self.metrics(distribution=False), self._last_force, cfg.control_dt,
+        self.episode_metrics.add(self._t, self._light_metrics(), self._last_force, cfg.control_dt,
                                  contacts.new_robot_pairs, contacts.new_wall_hits)
+        if truncated.any() or leaving.all():
+            self.episode_metrics.final = self.metrics()
         result = StepResult(self._obs, rewards, leaving, truncated, list(self.agents), self._agent_index.copy(),
                             self._infos())
         if leaving.any():
@@ -332,12 +336,25 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         cfg = self.config
         m = step_metrics(self._f, self._outside, self._nearest, self._y, self._spacing_pairs, cfg.spacing_radius,
                          cfg.inside_tolerance, self._contacts_robot, self._contacts_wall, distribution)
-        m["time"] = self._t
-        m["robots_inside_walls"] = int(np.count_nonzero(self.world.inside_walls(self._x)))
-        m["centroid_lag"] = float(self._region_state.xo[0] - self._x[:, 0].mean()) if len(self._x) else 0.0
+        m.update(self._light_metrics())
+        return m
+
+    def _light_metrics(self) -> dict[str, float]:
+        """The few metrics recorded every step for the episode summary (cheap)."""
+        n = max(len(self._x), 1)
+        x = self._x
+        m = {
+            "time": self._t,
+            "fraction_inside": np.count_nonzero(self._outside <= self.config.inside_tolerance) / n,
+            "fraction_strictly_inside": np.count_nonzero(self._f.max(axis=1, initial=-np.inf) <= 0.0) / n,
+            "max_outside_distance": float(self._outside.max(initial=0.0)),
+            "min_pair_distance": float(self._nearest.min(initial=np.inf)),
+            "min_pair_distance_over_rs": self._min_over_rs,
+            "robots_inside_walls": int(np.count_nonzero(self._wall_dist <= 0.0)) if self.walls else 0,
+            "centroid_lag": float(self._region_state.xo[0] - x[:, 0].mean()) if len(x) else 0.0,
+        }
         if self.walls:
-            x_wall = max(w[1] for w in self.walls)
-            m["robots_before_obstacle"] = int(np.count_nonzero(self._x[:, 0] < x_wall))
+            m["robots_before_obstacle"] = int(np.count_nonzero(x[:, 0] < self._wall_far_side))
         return m
 
     def frame(self):
@@ -375,8 +392,12 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self.agents = [self.possible_agents[i] for i in self._agent_index]
         self._row_of = {a: r for r, a in enumerate(self.agents)}
 
-    def _check_finite(self) -> None:
+    def _read_checked(self) -> None:
+        """Read the bodies once per step; raise if the state is no longer finite."""
         x, v = self.world.read()
+        self._fresh = (x, v)
+        if np.isfinite(x).all() and np.isfinite(v).all():
+            return
         bad = ~(np.all(np.isfinite(x), axis=1) & np.all(np.isfinite(v), axis=1))
         if np.any(bad):
             robot = self.agents[int(np.flatnonzero(bad)[0])]
@@ -388,7 +409,9 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
     def _observe(self) -> None:
         cfg = self.config
         self._region_state = st = self.motion(self._t)
-        x, v = self.world.read()
+        # the step's checked read, unless bodies joined or left since
+        fresh, self._fresh = self._fresh, None
+        x, v = fresh if fresh is not None else self.world.read()
         self._x, self._v = x, v
         C, _, _ = st.frame()
         rel = x - st.xo
@@ -404,9 +427,15 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         else:
             self._spacing_pairs = neighbors.pairs_within(y, cfg.spacing_radius)
         self._spacing_pen = spacing_penalty(y, self._spacing_pairs, cfg.spacing_radius, cfg.k_spacing)
+        if self._spacing_pairs.size:
+            d = y[self._spacing_pairs[:, 0]] - y[self._spacing_pairs[:, 1]]
+            self._min_over_rs = min(float(np.sqrt(np.einsum("pi,pi->p", d, d).min())) / cfg.spacing_radius, 1.0)
+        else:
+            self._min_over_rs = 1.0
         self._outside = outside_distances(self.region, C, y, self._f)
         self._nearest = dist[:, 0]
         wall_vec, wall_dist = self.world.wall_vectors(x, cfg.sensing.wall_range)
+        self._wall_dist = wall_dist
         self._obs = build_observations(rel, v, st.published(), idx, wall_vec, wall_dist)
 
     def _infos(self) -> dict[str, np.ndarray]:
@@ -433,6 +462,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             self._joined += 1
             joined += 1
         if joined:
+            self._fresh = None
             self._sync_agents()
             self._contacts_robot = np.append(self._contacts_robot, np.zeros(joined, dtype=np.int64))
             self._contacts_wall = np.append(self._contacts_wall, np.zeros(joined, dtype=np.int64))

@@ -90,6 +90,7 @@ class EpisodeMetrics:
     convergence_level: float = 0.95
     times: list[float] = field(default_factory=list)
     steps: list[dict[str, float]] = field(default_factory=list)
+    final: dict[str, float] | None = None  # full metrics of the last state, set at the episode's end
     collisions: int = 0
     wall_hits: int = 0
     effort_integral: float = 0.0
@@ -101,7 +102,7 @@ class EpisodeMetrics:
         row = dict(metrics)
         if extra:
             row.update(extra)
-        norms = np.linalg.norm(forces, axis=1) if forces.size else np.zeros(1)
+        norms = np.sqrt(np.einsum("ni,ni->n", forces, forces)) if forces.size else np.zeros(1)
         row["max_force"] = float(norms.max(initial=0.0))
         row["mean_force"] = float(norms.mean()) if norms.size else 0.0
         self.times.append(float(t))
@@ -127,7 +128,7 @@ class EpisodeMetrics:
         """Episode values: final step's metrics (``final_*``), extremes over time, totals."""
         if not self.steps:
             return {}
-        last = self.steps[-1]
+        last = {**self.steps[-1], **(self.final or {})}
         out: dict[str, Any] = {f"final_{k}": v for k, v in last.items()}
         out.update(
             {

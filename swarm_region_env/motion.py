@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -73,18 +74,20 @@ def rotation(theta: float) -> np.ndarray:
 def frame_matrices(theta: float, theta_dot: float, theta_ddot: float, s: np.ndarray, s_dot: np.ndarray,
                    s_ddot: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """C = R S with S = diag(1/s), and its first and second time derivatives."""
-    c, sn = np.cos(theta), np.sin(theta)
+    # Written out in scalars: C_kj = R_kj · σ_j with σ = 1/s, so each column scales by σ_j.
+    c, sn = math.cos(theta), math.sin(theta)
     R = np.array([[c, sn], [-sn, c]])
-    dR = np.array([[-sn, c], [-c, -sn]])  # dR/dθ
-    ddR = -R  # d²R/dθ²
+    dR = np.array([[-sn, c], [-c, -sn]])  # dR/dθ; d²R/dθ² = −R
     R_dot = theta_dot * dR
-    R_ddot = theta_ddot * dR + theta_dot**2 * ddR
-    S = np.diag(1.0 / s)
-    S_dot = np.diag(-s_dot / s**2)
-    S_ddot = np.diag(-s_ddot / s**2 + 2.0 * s_dot**2 / s**3)
-    C = R @ S
-    C_dot = R_dot @ S + R @ S_dot
-    C_ddot = R_ddot @ S + 2.0 * R_dot @ S_dot + R @ S_ddot
+    R_ddot = theta_ddot * dR - theta_dot**2 * R
+    s = np.asarray(s, dtype=float)
+    s_dot = np.asarray(s_dot, dtype=float)
+    sigma = 1.0 / s
+    sigma_dot = -s_dot / s**2
+    sigma_ddot = -np.asarray(s_ddot, dtype=float) / s**2 + 2.0 * s_dot**2 / s**3
+    C = R * sigma
+    C_dot = R_dot * sigma + R * sigma_dot
+    C_ddot = R_ddot * sigma + 2.0 * R_dot * sigma_dot + R * sigma_ddot
     return C, C_dot, C_ddot
 
 

@@ -75,6 +75,8 @@ class World:
         if spatial_hash:
             self.space.use_spatial_hash(4.0 * radius, max(1000, 4 * len(positions)))
         self.walls = [tuple(map(float, w)) for w in walls]
+        boxes = np.array(self.walls, dtype=float).reshape(-1, 4)
+        self._box_lo, self._box_hi = boxes[:, [0, 2]], boxes[:, [1, 3]]
         for x0, x1, y0, y1 in self.walls:
             verts = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
             shape = pymunk.Poly(self.space.static_body, verts)
@@ -220,14 +222,16 @@ class World:
         Walls farther than ``max_range`` (or none) read as a zero vector at distance ``max_range``.
         """
         n = positions.shape[0]
-        vec = np.zeros((n, 2))
-        dist = np.full(n, float(max_range))
-        for x0, x1, y0, y1 in self.walls:
-            nearest = np.stack([np.clip(positions[:, 0], x0, x1), np.clip(positions[:, 1], y0, y1)], axis=1)
-            d_vec = nearest - positions
-            d = np.linalg.norm(d_vec, axis=1)
-            closer = d < dist
-            vec[closer], dist[closer] = d_vec[closer], d[closer]
+        if not self.walls or n == 0:
+            return np.zeros((n, 2)), np.full(n, float(max_range))
+        # clamp every position into every box at once: (N, W, 2)
+        d_vec = np.clip(positions[:, None, :], self._box_lo, self._box_hi) - positions[:, None, :]
+        d2 = np.einsum("nwi,nwi->nw", d_vec, d_vec)
+        k = np.argmin(d2, axis=1)
+        rows = np.arange(n)
+        vec, dist = d_vec[rows, k], np.sqrt(d2[rows, k])
+        far = dist >= max_range
+        vec[far], dist[far] = 0.0, max_range
         return vec, dist
 
     def inside_walls(self, positions: np.ndarray) -> np.ndarray:
