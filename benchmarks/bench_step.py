@@ -97,9 +97,16 @@ def measure(n: int, repeats: int, min_time: float) -> dict[str, float]:
     return out
 
 
-def _peers(n: int, repeats: int, min_time: float) -> dict[str, float]:
-    """MPE2 simple_spread and VMAS navigation as a user would run them, where installed."""
+def _peers(n: int, repeats: int, min_time: float, max_n: int = 1000) -> dict[str, float]:
+    """MPE2 simple_spread and VMAS navigation as a user would run them, where installed.
+
+    Both cost O(N²) per step (seconds at N = 1,000), so they run up to ``max_n`` with one
+    timed step after a warm-up step.
+    """
     out: dict[str, float] = {}
+    if n > max_n:
+        return out
+    repeats, min_time = 1, 0.0
     try:
         from mpe2 import simple_spread_v3
 
@@ -114,7 +121,9 @@ def _peers(n: int, repeats: int, min_time: float) -> dict[str, float]:
         import torch
         import vmas
 
-        venv = vmas.make_env("navigation", num_envs=1, device="cpu", n_agents=n, continuous_actions=True)
+        room = max(1.0, 0.35 * np.sqrt(n))  # the default 1 m spawning box cannot hold many agents
+        venv = vmas.make_env("navigation", num_envs=1, device="cpu", n_agents=n, continuous_actions=True,
+                             world_spawning_x=room, world_spawning_y=room)
         venv.reset()
         acts = [torch.zeros(1, 2) for _ in range(n)]
         out["e_vmas_navigation"] = float(np.median([_timeit(lambda: venv.step(acts), min_time)

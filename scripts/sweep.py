@@ -40,7 +40,7 @@ def episode(args: tuple[str, int, float | None, dict]) -> dict:
                "inside_walls": int(env.episode_metrics.series("robots_inside_walls").max())}
     except FloatingPointError as err:
         row = {"scenario": scenario, "seed": seed, "nan": True, "error": str(err)}
-    if duration is None and scenario in BOUNDS and not row["nan"]:
+    if duration is None and not overrides and scenario in BOUNDS and not row["nan"]:
         s_max, de_max, min_rs, within, strictly, walls = BOUNDS[scenario]
         row["within_bounds"] = bool(
             row["final_max_s"] < s_max and row["final_max_delta_eps"] < de_max

@@ -158,3 +158,27 @@ def test_supersuit_route_runs_with_its_caveats():
     with pytest.raises(AttributeError, match="seed"):
         PPO("MlpPolicy", venv, seed=0, n_steps=16, device="cpu")
     venv.close()
+
+
+def test_console_train_and_evaluate(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = str(Path(sys.executable).parent / "swarm-region")
+    cfg = tmp_path / "train.yaml"
+    cfg.write_text("hyperparams: {n_steps: 16, batch_size: 48}\npolicy_net: [8]\ncheckpoint_every: 1000\n"
+                   "env: {num_robots: 6, region: {radius: 0.5}, duration: 0.04}\n")
+    res = subprocess.run([script, "train", "--scenario", "door_circle", "--timesteps", "200", "--seed", "0",
+                          "--out", str(tmp_path / "ppo"), "--config", str(cfg), "--quiet"], capture_output=True,
+                         text=True)
+    assert res.returncode == 0, res.stderr
+    model = tmp_path / "ppo" / "model.zip"
+    res = subprocess.run([script, "evaluate", "--model", str(model), "--scenario", "door_circle", "--episodes", "2",
+                          "--out", str(tmp_path / "eval"), "--set", "num_robots=6", "--set", "region.radius=0.5",
+                          "--set", "duration=0.04", "--policy", "zero", "--quiet"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert "| analytic |" in res.stdout and "| ppo |" in res.stdout and "| zero |" in res.stdout
+    res = subprocess.run([script, "evaluate", "--model", str(tmp_path / "missing.zip")], capture_output=True,
+                         text=True)
+    assert res.returncode == 2 and "not found" in res.stderr and "Traceback" not in res.stderr

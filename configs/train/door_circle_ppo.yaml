@@ -2,11 +2,10 @@
 # door_circle scenario. Every robot is a sample of one shared policy.
 scenario: door_circle
 algo: ppo
-total_timesteps: 3000000
+total_timesteps: 10000000       # agent-steps
 seed: 0
 n_envs: 1
-env:
-  substeps: 5                   # 10 ms control period
+env: {}                         # the default 2 ms control period
 curriculum:
   - fraction: 0.3
     overrides: {duration: 4.0, motion: {velocity: [0.0, 0.0]}}
@@ -15,7 +14,7 @@ curriculum:
   - fraction: 0.4
     overrides: {}
 normalize: true
-checkpoint_every: 1000000
+checkpoint_every: 2000000
 policy_net: [64, 64]
 hyperparams:
   n_steps: 128
