@@ -29,6 +29,17 @@ class Constraint:
     p: int = 2
     sign: float = 1.0
 
+    def value(self, y: np.ndarray) -> np.ndarray:
+        """f (N,) alone (the per-step path of the environment)."""
+        f = -1.0
+        for k, scale in enumerate((self.a, self.b)):
+            if np.isfinite(scale):
+                f = f + (y[:, k] / scale) ** self.p
+        if not np.isfinite(self.a) or not np.isfinite(self.b):
+            c = self.b if np.isfinite(self.b) else self.a
+            f = f * c**2
+        return self.sign * f
+
     def evaluate(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Return f (N,), ∇f (N, 2), ∇²f (N, 2, 2) at y (N, 2)."""
         n = y.shape[0]
@@ -80,7 +91,7 @@ class Region:
 
     def values(self, y: np.ndarray) -> np.ndarray:
         """Constraint values f (N, M) only."""
-        return np.stack([c.evaluate(y)[0] for c in self.constraints], axis=1)
+        return np.stack([c.value(y) for c in self.constraints], axis=1)
 
     def contains(self, y: np.ndarray) -> np.ndarray:
         """Boolean (N,): all constraints satisfied (strictly inside or on the boundary)."""

@@ -28,11 +28,11 @@ def spacing_terms(y: np.ndarray, pairs: np.ndarray, r: float) -> np.ndarray:
 def spacing_penalty(y: np.ndarray, pairs: np.ndarray, r: float, k_spacing: float) -> np.ndarray:
     """Σ_j k_ij max(0, g_ij)² per robot (N,), over the pairs within r in the region frame."""
     g = spacing_terms(y, pairs, r)
-    out = np.zeros(y.shape[0])
-    if g.size:
-        np.add.at(out, pairs[:, 0], k_spacing * g**2)
-        np.add.at(out, pairs[:, 1], k_spacing * g**2)
-    return out
+    n = y.shape[0]
+    if g.size == 0:
+        return np.zeros(n)
+    w = k_spacing * g**2
+    return np.bincount(pairs[:, 0], w, minlength=n) + np.bincount(pairs[:, 1], w, minlength=n)
 
 
 def reward(

@@ -101,3 +101,9 @@ def test_frame_derivatives_match_finite_differences():
     np.testing.assert_allclose(cdd, (C(t + h)[1] - C(t - h)[1]) / (2 * h), atol=1e-5)
     st = motion(t)
     np.testing.assert_allclose(c, rotation(st.theta) @ np.diag(1 / st.s))
+
+
+@pytest.mark.parametrize("name", SHAPES)
+def test_values_alone_equal_the_full_evaluation(name):
+    y = np.random.default_rng(2).uniform(-3, 3, (30, 2))
+    np.testing.assert_array_equal(SHAPES[name].values(y), SHAPES[name].evaluate(y)[0])

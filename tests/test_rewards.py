@@ -1,0 +1,29 @@
+"""The reward's terms against a brute-force evaluation of the paper's f and g."""
+
+import numpy as np
+
+from swarm_region_env import make
+from swarm_region_env.motion import to_region_frame
+
+
+def test_penalties_and_reward_match_brute_force():
+    env = make(num_robots=60, reward={"w_region": 2.0, "w_spacing": 3.0, "w_effort": 0.01, "w_collision": 5.0})
+    env.reset_arrays(seed=0)
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        res = env.step_arrays(rng.uniform(-0.3, 0.3, (60, 2)))
+    y = to_region_frame(env.region_state, env.positions)
+    f = env.region.values(y)
+    region = np.sum(np.maximum(f, 0) ** 2, axis=1)
+    d = y[:, None] - y[None]
+    g = np.maximum(0.3**2 - np.einsum("ijk,ijk->ij", d, d), 0)
+    np.fill_diagonal(g, 0)
+    spacing = np.sum(g**2, axis=1)
+    got_region, got_spacing = env.current_penalties()
+    np.testing.assert_allclose(got_region, region, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(got_spacing, spacing, rtol=1e-12, atol=1e-15)
+    u = env.last_forces
+    contacts = res.infos["contacts"]
+    expected = -env.config.control_dt * (2 * region + 3 * spacing + 0.01 * np.sum(u**2, axis=1) + 5 * contacts)
+    np.testing.assert_allclose(res.rewards, expected, rtol=1e-12)
+    assert spacing.sum() > 0 and region.sum() > 0
