@@ -140,10 +140,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
     _check_scenario(args.scenario)
     entries = []
-    if args.model:
-        if not Path(args.model).is_file():
-            raise UsageError(f"--model: file {args.model!r} not found")
-        entries.append(args.model)
+    for model in args.model or []:
+        if not Path(model).is_file():
+            raise UsageError(f"--model: file {model!r} not found")
+        entries.append(model)
     for name in args.policy or []:
         make_policy(name)  # validates the name
         entries.append(name)
@@ -213,7 +213,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("evaluate", help="compare a saved model and built-in policies on the same seeds")
     common(p, out="runs/eval")
-    p.add_argument("--model", default=None, help="a saved model .zip (from 'train')")
+    p.add_argument("--model", action="append", help="a saved model .zip (from 'train'), repeatable")
     p.add_argument("--policy", action="append", choices=POLICIES, help="also evaluate a built-in policy (repeatable)")
     p.add_argument("--episodes", type=int, default=5, help="episodes, seeds seed..seed+episodes-1 (default 5)")
     p.add_argument("--gif", action="store_true", help="GIF of the first episode of each entry")

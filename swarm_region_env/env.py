@@ -86,7 +86,6 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self.max_cycles = cfg.num_steps
         self._obs_space = gymnasium.spaces.Box(-np.inf, np.inf, (observation_size(self.k_neighbors),), np.float32)
         bound = 1.0 if cfg.action_mode == "normalized" else cfg.u_max
-        self._act_space = gymnasium.spaces.Box(-bound, bound, (2,), np.float32)
         self._obs_spaces = {a: self._obs_space for a in self.possible_agents}
         self._act_spaces = {a: gymnasium.spaces.Box(-bound, bound, (2,), np.float32) for a in self.possible_agents}
         n_state = 5 * len(self.possible_agents) + 2 + sum(n for _, n in PUBLISHED_FIELDS) + 4 + 4 + 1
@@ -418,7 +417,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self._y = y = rel @ C.T
         self._f = self.region.values(y)
         self._region_pen = region_penalty(self._f, cfg.k_region)
-        sensed = neighbors.pairs_within(x, cfg.sensing.radius)
+        sensed = neighbors.pairs_within(x, cfg.sensing.radius, strict=False)
         idx, dist = neighbors.nearest_from_pairs(x, sensed, self.k_neighbors)
         # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair.
         if cfg.spacing_radius * float(np.max(st.s)) < cfg.sensing.radius:

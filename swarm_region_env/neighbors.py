@@ -10,12 +10,12 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 
-def pairs_within(points: np.ndarray, radius: float) -> np.ndarray:
-    """Unordered index pairs (P, 2), i < j, with ‖p_i − p_j‖ < radius; points (N, 2)."""
+def pairs_within(points: np.ndarray, radius: float, strict: bool = True) -> np.ndarray:
+    """Unordered index pairs (P, 2), i < j, with ‖p_i − p_j‖ < radius (≤ if not ``strict``); points (N, 2)."""
     if points.shape[0] < 2:
         return np.empty((0, 2), dtype=np.intp)
     pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
-    if pairs.size:
+    if strict and pairs.size:
         # query_pairs includes distance == radius; the spacing rule g_ij > 0 is strict.
         d = np.linalg.norm(points[pairs[:, 0]] - points[pairs[:, 1]], axis=1)
         pairs = pairs[d < radius]
@@ -48,11 +48,13 @@ def nearest_from_pairs(points: np.ndarray, pairs: np.ndarray, k: int) -> tuple[n
     dst = np.concatenate([pairs[:, 1], pairs[:, 0]])
     offset = points[dst] - points[src]
     dist = np.hypot(offset[:, 0], offset[:, 1])
-    order = np.lexsort((dist, src))
-    s_src, s_dist = src[order], dist[order]
-    if np.any((s_src[1:] == s_src[:-1]) & (s_dist[1:] == s_dist[:-1])):
-        # Exact distance ties (lattice starts): break them by the offset, not by labels.
-        # Rare, and a four-key sort costs ten times the two-key one, so only then.
+    # One float key, robot then distance, sorts ten times faster than a two-key lexsort.
+    key = src + dist * (0.999 / (dist.max() + 1e-300))
+    order = np.argsort(key)
+    s_key = key[order]
+    if np.any(s_key[1:] == s_key[:-1]):
+        # Ties (lattice starts, or distances equal to the key's resolution): break them by
+        # the offset, not by labels. Rare, and the four-key sort is slow, so only then.
         order = np.lexsort((offset[:, 1], offset[:, 0], dist, src))
     src, dst, dist = src[order], dst[order], dist[order]
     first = np.searchsorted(src, src, side="left")

@@ -58,16 +58,17 @@ def build_observations(
     """Observations (N, D) float64 from the state; ``neighbor_index`` (N, K) with −1 for empty."""
     n, k = neighbor_index.shape
     layout = observation_layout(k)
-    obs = np.zeros((n, observation_size(k)))
+    obs = np.empty((n, observation_size(k)))
     obs[:, layout["rel_position"][0]] = rel_position
     obs[:, layout["velocity"][0]] = velocity
     obs[:, layout["region"][0]] = published
     valid = neighbor_index >= 0
-    j = np.where(valid, neighbor_index, 0)
-    rel_p = np.where(valid[..., None], rel_position[j] - rel_position[:, None, :], 0.0)
-    rel_v = np.where(valid[..., None], velocity[j] - velocity[:, None, :], 0.0)
-    obs[:, layout["neighbor_rel_position"][0]] = rel_p.reshape(n, -1)
-    obs[:, layout["neighbor_rel_velocity"][0]] = rel_v.reshape(n, -1)
+    j = np.where(valid, neighbor_index, np.arange(n)[:, None])  # empty slots point at the robot itself: 0
+    # write the neighbour blocks in place, through (N, K, 2) views of the flat rows
+    rel_p = obs[:, layout["neighbor_rel_position"][0]].reshape(n, k, 2)
+    rel_v = obs[:, layout["neighbor_rel_velocity"][0]].reshape(n, k, 2)
+    np.subtract(rel_position[j], rel_position[:, None, :], out=rel_p)
+    np.subtract(velocity[j], velocity[:, None, :], out=rel_v)
     obs[:, layout["neighbor_mask"][0]] = valid
     obs[:, layout["wall_vector"][0]] = wall_vector
     obs[:, layout["wall_distance"][0]] = wall_distance[:, None]

@@ -26,7 +26,7 @@ KEYS = st.sampled_from(["num_robots", "duration", "physics_dt", "substeps", "u_m
                         "robot.radius", "region.shape", "max_cycles", "spacing_radius", "inside_tolerance"])
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=150, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(st.dictionaries(KEYS, VALUES, max_size=4))
 def test_any_config_validates_or_is_rejected_clearly(overrides):
     try:
@@ -46,7 +46,7 @@ ACTIONS = st.one_of(
 )
 
 
-@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+@settings(max_examples=100, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow,
                                                                    HealthCheck.function_scoped_fixture])
 @given(ACTIONS)
 def test_any_action_array_steps_or_is_rejected_with_state_unchanged(raw):

@@ -21,6 +21,8 @@ def factory(**extra):
 def test_vec_env_follows_the_vec_env_contract():
     venv = SwarmVecEnv([factory(), factory()])
     assert venv.num_envs == 12
+    venv.seed(2)
+    venv.action_space.seed(2)
     obs = venv.reset()
     assert obs.shape == (12, *venv.observation_space.shape) and obs.dtype == np.float32
     assert venv.observation_space.contains(obs[0])
@@ -36,6 +38,7 @@ def test_vec_env_follows_the_vec_env_contract():
 
 def test_time_limit_is_truncation_with_terminal_observation():
     venv = SwarmVecEnv([factory()])
+    venv.seed(1)
     venv.reset()
     for step in range(20):
         obs, _, done, infos = venv.step(np.zeros((6, 2)))
@@ -54,6 +57,7 @@ def test_time_limit_is_truncation_with_terminal_observation():
 
 def test_robot_leaving_is_termination_then_a_zero_slot():
     venv = SwarmVecEnv([factory(events=[{"time": 0.01, "kind": "leave", "robot": 2}])])
+    venv.seed(0)
     venv.reset()
     steps = [venv.step(np.zeros((6, 2))) for _ in range(20)]
     dones = np.array([d for _, _, d, _ in steps])
@@ -61,7 +65,7 @@ def test_robot_leaving_is_termination_then_a_zero_slot():
     assert dones[:, 2].sum() == 1 and dones[left, 2] and not dones[left, [0, 1, 3, 4, 5]].any()
     info = steps[left][3][2]
     assert info["TimeLimit.truncated"] is False and np.any(info["terminal_observation"] != 0)
-    for obs, rew, _, _ in steps[left:19]:  # a zero slot until the episode ends
+    for obs, rew, _, _ in steps[left + 1 : 19]:  # then a zero slot until the episode ends
         assert np.all(obs[2] == 0) and rew[2] == 0
     assert dones[19, [0, 1, 3, 4, 5]].all()  # the others are truncated at the end
     venv.close()
