@@ -15,7 +15,7 @@ import numpy as np
 from baselines.policies import Policy
 from swarm_region_env.config import ControllerConfig, SwarmConfig
 from swarm_region_env.env import SwarmRegionEnv
-from swarm_region_env.motion import RegionState
+from swarm_region_env.motion import RegionState, inverse2
 from swarm_region_env.observations import split
 from swarm_region_env.regions import Region
 
@@ -54,7 +54,7 @@ def control_terms(
         empty = np.zeros((0, 2))
         return ControlTerms(empty, empty, empty, empty, empty)
     C, Cd, Cdd = st.frame()
-    B = np.linalg.inv(C)  # S⁻¹ Rᵀ
+    B = inverse2(C)  # S⁻¹ Rᵀ
     A = B @ Cd  # S⁻¹ Rᵀ (Ṙ S + R Ṡ)
     Bd = -B @ Cd @ B
     Ad = Bd @ Cd + B @ Cdd

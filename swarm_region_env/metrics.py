@@ -21,6 +21,8 @@ from typing import Any
 
 import numpy as np
 
+from swarm_region_env.motion import inverse2
+
 
 def outside_distances(region, C: np.ndarray, y: np.ndarray, f: np.ndarray) -> np.ndarray:
     """Distance (N,) of each robot to the region in the world frame; 0 inside.
@@ -32,7 +34,7 @@ def outside_distances(region, C: np.ndarray, y: np.ndarray, f: np.ndarray) -> np
     outside = np.any(f > 0.0, axis=1)
     if np.any(outside):
         q = region.nearest_boundary_points(y[outside])
-        out[outside] = np.linalg.norm((y[outside] - q) @ np.linalg.inv(C).T, axis=1)
+        out[outside] = np.linalg.norm((y[outside] - q) @ inverse2(C).T, axis=1)
     return out
 
 

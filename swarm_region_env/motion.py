@@ -65,6 +65,13 @@ class RegionState:
         return cached
 
 
+def inverse2(m: np.ndarray) -> np.ndarray:
+    """Inverse of a 2×2 matrix in closed form (np.linalg.inv costs ten times more at this size)."""
+    a, b, c, d = m[0, 0], m[0, 1], m[1, 0], m[1, 1]
+    det = a * d - b * c
+    return np.array([[d, -b], [-c, a]]) / det
+
+
 def rotation(theta: float) -> np.ndarray:
     """R(θ) = [[cos θ, sin θ], [−sin θ, cos θ]] (the paper's convention)."""
     c, s = np.cos(theta), np.sin(theta)
@@ -127,4 +134,4 @@ def to_region_frame(state: RegionState, x: np.ndarray) -> np.ndarray:
 def to_world(state: RegionState, y: np.ndarray) -> np.ndarray:
     """World positions x (N, 2) of region-frame points y (N, 2)."""
     C, _, _ = state.frame()
-    return y @ np.linalg.inv(C).T + state.xo
+    return y @ inverse2(C).T + state.xo

@@ -107,3 +107,10 @@ def test_frame_derivatives_match_finite_differences():
 def test_values_alone_equal_the_full_evaluation(name):
     y = np.random.default_rng(2).uniform(-3, 3, (30, 2))
     np.testing.assert_array_equal(SHAPES[name].values(y), SHAPES[name].evaluate(y)[0])
+
+
+def test_inverse2_matches_numpy():
+    from swarm_region_env.motion import inverse2
+
+    m = np.random.default_rng(3).normal(size=(2, 2))
+    np.testing.assert_allclose(inverse2(m), np.linalg.inv(m), rtol=1e-12)
