@@ -321,20 +321,23 @@ def _format_error(err: ValidationError) -> str:
     lines = []
     for e in err.errors():
         loc = ".".join(str(x) for x in e["loc"]) or "config"
-        msg = e["msg"]
         if e["type"] == "extra_forbidden":
             parent = _model_at(e["loc"][:-1])
-            allowed = ", ".join(parent.model_fields) if parent else ""
-            msg = f"unknown key; allowed keys here: {allowed}"
-        lines.append(f"{loc}: {msg} (got {e.get('input')!r})" if e["type"] != "extra_forbidden" else f"{loc}: {msg}")
+            allowed = ", ".join(parent.model_fields) if parent else "see SwarmConfig"
+            lines.append(f"{loc}: unknown key; allowed keys here: {allowed}")
+        else:
+            lines.append(f"{loc}: {e['msg']} (got {e.get('input')!r})")
     return "invalid swarm config:\n  " + "\n  ".join(lines)
 
 
 def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
+    """The config model at a location such as ("robot",) or ("events", 0); None if there is none."""
     model: type[BaseModel] | None = SwarmConfig
     for part in loc:
-        if model is None or not isinstance(part, str) or part not in model.model_fields:
-            return None if not isinstance(part, int) else model
+        if isinstance(part, int):  # an item of a list field: same model
+            continue
+        if model is None or part not in model.model_fields:
+            return None
         ann = model.model_fields[part].annotation
         model = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else _inner_model(ann)
     return model

@@ -131,3 +131,9 @@ def test_step_after_the_end_asks_for_reset():
     assert env.agents == []
     with pytest.raises(RuntimeError, match="reset"):
         env.step({})
+
+
+def test_unknown_key_inside_a_list_item_lists_that_items_keys():
+    expected = r"events\.0\.when: unknown key; allowed keys here: time, kind, robot, position"
+    with pytest.raises(ConfigError, match=expected):
+        load_config("door_circle", events=[{"time": 1.0, "kind": "leave", "robot": 0, "when": 2}])
