@@ -255,7 +255,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         n = len(self.agents)
         leaving = np.isin(self._agent_index, [e.robot for e in self._due("leave")])
         truncated = np.full(n, self._step_count >= self.max_cycles) & ~leaving
-        self.episode_metrics.add(self._t, self._light_metrics(), self._last_force, cfg.control_dt,
+        self.episode_metrics.add(self._t, self._metrics(full=False), self._last_force, cfg.control_dt,
                                  contacts.new_robot_pairs, contacts.new_wall_hits)
         if truncated.any() or leaving.all():
             self.episode_metrics.final = self.metrics()
@@ -332,26 +332,17 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
 
     def metrics(self, distribution: bool = True) -> dict[str, float]:
         """Swarm metrics of the current state (see :mod:`swarm_region_env.metrics`)."""
-        cfg = self.config
-        m = step_metrics(self._f, self._outside, self._nearest, self._y, self._spacing_pairs, cfg.spacing_radius,
-                         cfg.inside_tolerance, self._contacts_robot, self._contacts_wall, distribution)
-        m.update(self._light_metrics())
-        return m
+        return self._metrics(full=distribution)
 
-    def _light_metrics(self) -> dict[str, float]:
-        """The few metrics recorded every step for the episode summary (cheap)."""
-        n = max(len(self._x), 1)
+    def _metrics(self, full: bool) -> dict[str, float]:
+        """Swarm metrics; ``full=False`` is the cheap subset recorded every step for the episode."""
+        cfg = self.config
         x = self._x
-        m = {
-            "time": self._t,
-            "fraction_inside": np.count_nonzero(self._outside <= self.config.inside_tolerance) / n,
-            "fraction_strictly_inside": np.count_nonzero(self._f.max(axis=1, initial=-np.inf) <= 0.0) / n,
-            "max_outside_distance": float(self._outside.max(initial=0.0)),
-            "min_pair_distance": float(self._nearest.min(initial=np.inf)),
-            "min_pair_distance_over_rs": self._min_over_rs,
-            "robots_inside_walls": int(np.count_nonzero(self._wall_dist <= 0.0)) if self.walls else 0,
-            "centroid_lag": float(self._region_state.xo[0] - x[:, 0].mean()) if len(x) else 0.0,
-        }
+        m = step_metrics(self._f, self._outside, self._nearest, self._spacing_d2, cfg.spacing_radius,
+                         cfg.inside_tolerance, self._contacts_robot, self._contacts_wall, full)
+        m["time"] = self._t
+        m["robots_inside_walls"] = int(np.count_nonzero(self._wall_dist <= 0.0)) if self.walls else 0
+        m["centroid_lag"] = float(self._region_state.xo[0] - x[:, 0].mean()) if len(x) else 0.0
         if self.walls:
             m["robots_before_obstacle"] = int(np.count_nonzero(x[:, 0] < self._wall_far_side))
         return m
@@ -376,11 +367,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
     def _visible_violations(self, fraction: float = 0.9) -> np.ndarray:
         """Pairs closer than ``fraction`` · r in the region frame: at packing capacity nearly every
         neighbour pair has a tiny g_ij > 0, so drawing them all would hide the real violations."""
-        pairs = self._spacing_pairs
-        if pairs.size == 0:
-            return pairs.copy()
-        d = self._y[pairs[:, 0]] - self._y[pairs[:, 1]]
-        return pairs[np.einsum("pi,pi->p", d, d) < (fraction * self.config.spacing_radius) ** 2]
+        return self._spacing_pairs[self._spacing_d2 < (fraction * self.config.spacing_radius) ** 2]
 
     def _draw(self, spec: float | tuple[float, float], n: int) -> np.ndarray:
         if isinstance(spec, tuple):
@@ -420,17 +407,14 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         sensed = neighbors.pairs_within(x, cfg.sensing.radius, strict=False)
         idx, dist = neighbors.nearest_from_pairs(x, sensed, self.k_neighbors)
         # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair.
-        if cfg.spacing_radius * float(np.max(st.s)) < cfg.sensing.radius:
-            d = y[sensed[:, 0]] - y[sensed[:, 1]]
-            self._spacing_pairs = sensed[np.einsum("pi,pi->p", d, d) < cfg.spacing_radius**2]
-        else:
-            self._spacing_pairs = neighbors.pairs_within(y, cfg.spacing_radius)
-        self._spacing_pen = spacing_penalty(y, self._spacing_pairs, cfg.spacing_radius, cfg.k_spacing)
-        if self._spacing_pairs.size:
-            d = y[self._spacing_pairs[:, 0]] - y[self._spacing_pairs[:, 1]]
-            self._min_over_rs = min(float(np.sqrt(np.einsum("pi,pi->p", d, d).min())) / cfg.spacing_radius, 1.0)
-        else:
-            self._min_over_rs = 1.0
+        candidates = sensed if cfg.spacing_radius * float(np.max(st.s)) < cfg.sensing.radius else \
+            neighbors.pairs_within(y, cfg.spacing_radius)
+        d = y[candidates[:, 0]] - y[candidates[:, 1]]
+        d2 = np.einsum("pi,pi->p", d, d)
+        close = d2 < cfg.spacing_radius**2
+        self._spacing_pairs, self._spacing_d2 = candidates[close], d2[close]
+        self._spacing_pen = spacing_penalty(self._spacing_pairs, self._spacing_d2, len(y),
+                                                    cfg.spacing_radius, cfg.k_spacing)
         self._outside = outside_distances(self.region, C, y, self._f)
         self._nearest = dist[:, 0]
         wall_vec, wall_dist = self.world.wall_vectors(x, cfg.sensing.wall_range)

@@ -42,45 +42,41 @@ def step_metrics(
     f: np.ndarray,
     outside: np.ndarray,
     nearest_distance: np.ndarray,
-    y: np.ndarray,
-    pairs: np.ndarray,
+    spacing_d2: np.ndarray,
     r: float,
     tolerance: float,
     robot_contacts: np.ndarray,
     wall_contacts: np.ndarray,
-    distribution: bool = True,
+    full: bool = True,
 ) -> dict[str, float]:
     """Swarm-level metrics of one state.
 
     Args:
         f: (N, M) region constraint values. outside: (N,) outside distance, m.
         nearest_distance: (N,) distance to the nearest robot (inf if none sensed), m.
-        y: (N, 2) region-frame positions; pairs: (P, 2) pairs within r in that frame.
+        spacing_d2: (P,) ‖y_i − y_j‖² of the pairs within r in the region frame.
         robot_contacts, wall_contacts: (N,) contact counts.
-        distribution: include the percentiles of the outside distance (the costly part).
+        full: also the distribution of outside distances and the counts (what the per-step
+            episode record does not need; the percentiles are the costly part).
     """
     n = max(f.shape[0], 1)
-    if pairs.size:
-        d = y[pairs[:, 0]] - y[pairs[:, 1]]
-        min_y = float(np.sqrt(np.min(np.einsum("pi,pi->p", d, d))))
-    else:
-        min_y = float("inf")
-    out_only = outside[outside > 0]
+    min_y = float(np.sqrt(spacing_d2.min())) if spacing_d2.size else float("inf")
     metrics = {
-        "fraction_inside": float(np.count_nonzero(outside <= tolerance) / n),
-        "fraction_strictly_inside": float(np.count_nonzero(np.all(f <= 0.0, axis=1)) / n),
+        "fraction_inside": np.count_nonzero(outside <= tolerance) / n,
+        "fraction_strictly_inside": np.count_nonzero(f.max(axis=1, initial=-np.inf) <= 0.0) / n,
         "max_outside_distance": float(outside.max(initial=0.0)),
-        "mean_outside_distance": float(out_only.mean()) if out_only.size else 0.0,
         "min_pair_distance": float(nearest_distance.min(initial=np.inf)),
-        "min_pair_distance_over_rs": min(min_y / r, 1.0) if np.isfinite(min_y) else 1.0,
-        "spacing_violations": int(pairs.shape[0]),
-        "robots_in_contact": int(np.count_nonzero(robot_contacts)),
-        "robots_touching_wall": int(np.count_nonzero(wall_contacts)),
+        "min_pair_distance_over_rs": min(min_y / r, 1.0),
     }
-    if distribution:
+    if full:
+        out_only = outside[outside > 0]
         p50, p90, p99 = np.percentile(outside, [50, 90, 99]) if outside.size else (0.0, 0.0, 0.0)
         metrics.update(
-            outside_distance_p50=float(p50), outside_distance_p90=float(p90), outside_distance_p99=float(p99)
+            mean_outside_distance=float(out_only.mean()) if out_only.size else 0.0,
+            outside_distance_p50=float(p50), outside_distance_p90=float(p90), outside_distance_p99=float(p99),
+            spacing_violations=int(spacing_d2.size),
+            robots_in_contact=int(np.count_nonzero(robot_contacts)),
+            robots_touching_wall=int(np.count_nonzero(wall_contacts)),
         )
     return metrics
 

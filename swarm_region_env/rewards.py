@@ -17,21 +17,16 @@ def region_penalty(f: np.ndarray, k_region: float) -> np.ndarray:
     return k_region * np.einsum("nm,nm->n", fp, fp)
 
 
-def spacing_terms(y: np.ndarray, pairs: np.ndarray, r: float) -> np.ndarray:
-    """max(0, g_ij) (P,) for unordered pairs (P, 2) of region-frame positions y (N, 2)."""
+def spacing_penalty(pairs: np.ndarray, d2: np.ndarray, n: int, r: float, k_spacing: float) -> np.ndarray:
+    """Σ_j k_ij max(0, g_ij)² per robot (N,) with g_ij = r² − d2.
+
+    Args:
+        pairs: (P, 2) unordered pairs within r in the region frame; d2: (P,) their ‖y_i − y_j‖²;
+        n: number of robots.
+    """
     if pairs.size == 0:
-        return np.zeros(0)
-    d = y[pairs[:, 0]] - y[pairs[:, 1]]
-    return np.maximum(r * r - np.einsum("pi,pi->p", d, d), 0.0)
-
-
-def spacing_penalty(y: np.ndarray, pairs: np.ndarray, r: float, k_spacing: float) -> np.ndarray:
-    """Σ_j k_ij max(0, g_ij)² per robot (N,), over the pairs within r in the region frame."""
-    g = spacing_terms(y, pairs, r)
-    n = y.shape[0]
-    if g.size == 0:
         return np.zeros(n)
-    w = k_spacing * g**2
+    w = k_spacing * np.maximum(r * r - d2, 0.0) ** 2
     return np.bincount(pairs[:, 0], w, minlength=n) + np.bincount(pairs[:, 1], w, minlength=n)
 
 

@@ -36,11 +36,21 @@ def test_aec_api():
 
 
 def test_max_cycles():
-    max_cycles_test(swarm_region_v0)
+    max_cycles_test(swarm_region_v0)  # PettingZoo's: exactly max_cycles steps, parallel and AEC
+    env = swarm_region_v0.parallel_env(**SMALL, max_cycles=3)
+    env.reset(seed=0)
+    truncs = [env.step({a: np.zeros(2) for a in env.agents})[3] for _ in range(3)]
+    assert not any(truncs[1].values()) and all(truncs[2].values()) and env.agents == []
 
 
 def test_render_modes():
     render_test(lambda render_mode=None: swarm_region_v0.env(**SMALL, render_mode=render_mode))
+    env = swarm_region_v0.parallel_env(**SMALL, render_mode="human")  # a window on SDL's dummy driver
+    env.reset(seed=0)
+    assert env.render() is None
+    env.close()
+    with pytest.raises(ValueError, match="render_mode"):
+        swarm_region_v0.parallel_env(render_mode="video")
 
 
 def test_rgb_array_frame_shows_robots_and_walls():
