@@ -186,3 +186,19 @@ def test_console_train_and_evaluate(tmp_path):
     res = subprocess.run([script, "evaluate", "--model", str(tmp_path / "missing.zip")], capture_output=True,
                          text=True)
     assert res.returncode == 2 and "not found" in res.stderr and "Traceback" not in res.stderr
+
+
+@pytest.mark.parametrize("algo", ["sac", "td3"])
+def test_off_policy_algorithms_train_save_and_load(tmp_path, algo):
+    from baselines.learned import LearnedPolicy
+    from baselines.train import TrainConfig, train
+
+    cfg = TrainConfig(algo=algo, total_timesteps=240, env=KW, policy_net=[8], checkpoint_every=1000,
+                      hyperparams={"learning_starts": 60, "batch_size": 32, "buffer_size": 1000})
+    path = train(cfg, tmp_path / algo, progress=False)
+    env = make(**KW)
+    obs = env.reset_arrays(seed=0)
+    policy = LearnedPolicy.load(path)
+    policy.reset(env)
+    a = policy.act(obs, env.agent_indices)
+    assert a.shape == (6, 2) and np.all(np.abs(a) <= 1.0)
