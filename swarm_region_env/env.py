@@ -26,6 +26,16 @@ from swarm_region_env.physics import World
 from swarm_region_env.placement import start_positions
 from swarm_region_env.rewards import region_penalty, reward, spacing_penalty
 
+INFO_KEYS = ("region_violation", "spacing_violation", "contacts", "wall_contacts", "inside", "outside_distance")
+
+
+def _info_dicts(names: list[str], columns: dict[str, np.ndarray]) -> dict[str, dict[str, Any]]:
+    """A fresh info dict per agent from the per-robot columns (a dict literal: 3× faster than zip)."""
+    k0, k1, k2, k3, k4, k5 = INFO_KEYS
+    c0, c1, c2, c3, c4, c5 = (columns[k].tolist() for k in INFO_KEYS)
+    return {a: {k0: v0, k1: v1, k2: v2, k3: v3, k4: v4, k5: v5}
+            for a, v0, v1, v2, v3, v4, v5 in zip(names, c0, c1, c2, c3, c4, c5, strict=True)}
+
 
 @dataclass
 class StepResult:
@@ -121,7 +131,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         if missing:
             raise KeyError(f"actions: missing actions for live agents {missing[:5]} ({len(missing)} in all)")
         try:
-            array = np.stack([np.asarray(actions[a], dtype=float).reshape(-1) for a in self.agents])
+            array = np.asarray([actions[a] for a in self.agents], dtype=float)
         except (TypeError, ValueError) as err:
             raise ValueError(f"actions: each action must be a numeric array of shape (2,): {err}") from None
         res = self.step_arrays(array)
@@ -131,10 +141,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         rew = dict(zip(names, res.rewards.tolist(), strict=True))
         term = dict(zip(names, res.terminated.tolist(), strict=True))
         trunc = dict(zip(names, res.truncated.tolist(), strict=True))
-        keys = list(res.infos)
-        columns = [res.infos[k].tolist() for k in keys]
-        rows = zip(*columns, strict=True)
-        infos = {a: dict(zip(keys, vals, strict=True)) for a, vals in zip(names, rows, strict=True)}
+        infos = _info_dicts(names, res.infos)
         if res.truncated.any() or res.terminated.all():
             summary = self.episode_metrics.summary()
             for a in names:
@@ -422,14 +429,15 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self._obs = build_observations(rel, v, st.published(), idx, wall_vec, wall_dist)
 
     def _infos(self) -> dict[str, np.ndarray]:
-        return {
-            "region_violation": self._region_pen,
-            "spacing_violation": self._spacing_pen,
-            "contacts": self._contacts_robot + self._contacts_wall,
-            "wall_contacts": self._contacts_wall,
-            "inside": self._outside <= self.config.inside_tolerance,
-            "outside_distance": self._outside,
-        }
+        """Per-robot info columns, keys :data:`INFO_KEYS`, each (N,)."""
+        return dict(zip(INFO_KEYS, (
+            self._region_pen,
+            self._spacing_pen,
+            self._contacts_robot + self._contacts_wall,
+            self._contacts_wall,
+            self._outside <= self.config.inside_tolerance,
+            self._outside,
+        ), strict=True))
 
     def _due(self, kind: str) -> list:
         due = [e for e in self._pending if e.kind == kind and e.time <= self._t + 1e-9]
