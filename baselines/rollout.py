@@ -29,6 +29,11 @@ class Rollout:
         self.series.setdefault(key, []).append(float(value))
 
 
+# Per-step metrics of the environment's episode record copied into the rollout (figures, metrics.json).
+STEP_SERIES = ("fraction_inside", "fraction_strictly_inside", "min_pair_distance_over_rs", "max_outside_distance",
+               "max_force", "mean_force", "centroid_lag")
+
+
 def frame_stride(env: SwarmRegionEnv, seconds: float = 0.1) -> int:
     """Env steps between two GIF frames so that each frame is ``seconds`` of simulated time."""
     return max(1, round(seconds / env.config.control_dt))
@@ -76,15 +81,14 @@ def run_episode(
         res = env.step_arrays(actions)
         obs = res.observations[~res.terminated]
         step += 1
-        m = env.episode_metrics.steps[-1]
-        out.times.append(env.time)
-        for key in ("fraction_inside", "fraction_strictly_inside", "min_pair_distance_over_rs", "max_outside_distance",
-                    "max_force", "mean_force", "centroid_lag"):
-            out.add(key, m[key])
         record(step)
         bar.update(1)
     bar.close()
-    out.summary = env.episode_metrics.summary()
+    episode = env.episode_metrics
+    out.times = list(episode.times)
+    for key in STEP_SERIES:
+        out.series[key] = episode.series(key).tolist()
+    out.summary = episode.summary()
     if analytic and "max_s" in out.series:
         out.summary["final_max_s"] = out.series["max_s"][-1]
         out.summary["final_max_delta_eps"] = out.series["max_delta_eps"][-1]
