@@ -10,13 +10,12 @@ mean values under the metrics module's names), ``table.md`` and, with ``--gif``,
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from baselines.reproduce import jsonable, write_gif
+from baselines.reproduce import jsonable, markdown_table, write_gif
 from baselines.rollout import frame_stride, run_episode
 from swarm_region_env import make
 
@@ -82,11 +81,4 @@ def _mean(rows: list[dict[str, Any]]) -> dict[str, float]:
 
 def format_table(results: dict[str, Any]) -> str:
     """Markdown: one row per policy, means over the episodes."""
-    lines = ["| policy | " + " | ".join(c[1] for c in COLUMNS) + " |", "|" + "---|" * (len(COLUMNS) + 1)]
-    for entry, res in results.items():
-        cells = []
-        for key, _, fmt in COLUMNS:
-            v = res["mean"].get(key)
-            cells.append("–" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v))
-        lines.append(f"| {_slug(entry)} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
+    return markdown_table("policy", [(_slug(entry), res["mean"]) for entry, res in results.items()], COLUMNS)

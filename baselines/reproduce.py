@@ -78,17 +78,22 @@ def jsonable(d: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+def markdown_table(first: str, rows: list[tuple[str, dict[str, Any]]],
+                   columns: list[tuple[str, str, str]]) -> str:
+    """Markdown: a ``first`` column of row names, then (key, header, format) columns; nan/None as –."""
+    lines = [f"| {first} | " + " | ".join(c[1] for c in columns) + " |", "|" + "---|" * (len(columns) + 1)]
+    for name, values in rows:
+        cells = []
+        for key, _, fmt in columns:
+            v = values.get(key)
+            cells.append("–" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v))
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def format_table(rows: list[dict[str, Any]]) -> str:
     """Markdown table of the reproduction metrics, one row per scenario."""
-    header = "| scenario | " + " | ".join(c[1] for c in TABLE_COLUMNS) + " |"
-    lines = [header, "|" + "---|" * (len(TABLE_COLUMNS) + 1)]
-    for row in rows:
-        cells = []
-        for key, _, fmt in TABLE_COLUMNS:
-            v = row.get(key)
-            cells.append("–" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v))
-        lines.append(f"| {row['scenario']} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
+    return markdown_table("scenario", [(row["scenario"], row) for row in rows], TABLE_COLUMNS)
 
 
 def main(argv: list[str] | None = None) -> int:
