@@ -92,6 +92,15 @@ def control_terms(
     return ControlTerms(u, s, de, xr_dot, xr_ddot)
 
 
+def residual_action(controller: AnalyticController, obs: np.ndarray, agent_indices: np.ndarray,
+                    learned: np.ndarray, scale: float, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """Residual mode: the controller's action plus ``scale`` × the learned one, clipped to [low, high].
+
+    Used by the SB3 adapter while training and by saved models when acting, so both agree.
+    """
+    return np.clip(controller.act(obs, agent_indices) + scale * learned, low, high)
+
+
 class AnalyticController(Policy):
     """The adaptive controller as a policy over the array path; keeps θ̂ per robot.
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from baselines.analytic import AnalyticController
+from baselines.analytic import AnalyticController, residual_action
 from baselines.policies import Policy
 from swarm_region_env.env import SwarmRegionEnv
 
@@ -59,6 +59,6 @@ class LearnedPolicy(Policy):
         action, _ = self.model.predict(self.normalize(obs32), deterministic=True)
         action = np.clip(np.asarray(action, dtype=float), self._low, self._high)
         if self.residual is not None:
-            action = np.clip(self.residual.act(obs, agent_indices) + self.residual_scale * action, self._low,
-                             self._high)
+            action = residual_action(self.residual, obs, agent_indices, action, self.residual_scale, self._low,
+                                     self._high)
         return action

@@ -29,7 +29,7 @@ import numpy as np
 from stable_baselines3.common.vec_env import VecEnv
 from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper, VecEnvIndices
 
-from baselines.analytic import AnalyticController
+from baselines.analytic import AnalyticController, residual_action
 from swarm_region_env.env import SwarmRegionEnv
 
 EnvFn = Callable[[], SwarmRegionEnv]
@@ -65,7 +65,7 @@ class SwarmRunner:
         acting = env.agent_indices
         a = np.asarray(actions, dtype=float)[acting]
         if self.residual is not None:
-            a = np.clip(self.residual.act(self._obs, acting) + self.residual_scale * a, self.low, self.high)
+            a = residual_action(self.residual, self._obs, acting, a, self.residual_scale, self.low, self.high)
         res = env.step_arrays(a)
         obs = self._scatter(res.observations, res.indices)
         rewards = np.zeros(self.slots, dtype=np.float32)
