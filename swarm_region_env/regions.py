@@ -29,16 +29,22 @@ class Constraint:
     p: int = 2
     sign: float = 1.0
 
+    @property
+    def _factor(self) -> float:
+        """σ, times c² for a slab, written c²((y_k/c)² − 1) so that k_l keeps the paper's
+        meaning for the square (f = y1² − c²)."""
+        if np.isfinite(self.a) and np.isfinite(self.b):
+            return self.sign
+        c = self.b if np.isfinite(self.b) else self.a
+        return self.sign * c**2
+
     def value(self, y: np.ndarray) -> np.ndarray:
         """f (N,) alone (the per-step path of the environment)."""
         f = -1.0
         for k, scale in enumerate((self.a, self.b)):
             if np.isfinite(scale):
                 f = f + (y[:, k] / scale) ** self.p
-        if not np.isfinite(self.a) or not np.isfinite(self.b):
-            c = self.b if np.isfinite(self.b) else self.a
-            f = f * c**2
-        return self.sign * f
+        return self._factor * f
 
     def evaluate(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Return f (N,), ∇f (N, 2), ∇²f (N, 2, 2) at y (N, 2)."""
@@ -54,12 +60,8 @@ class Constraint:
             f = f + (yk / scale) ** p
             grad[:, k] = p * yk ** (p - 1) / scale**p
             hess[:, k, k] = p * (p - 1) * yk ** (p - 2) / scale**p
-        if not np.isfinite(self.a) or not np.isfinite(self.b):
-            # A slab y_k² − c²: written as c²((y_k/c)² − 1) so that k_l keeps the
-            # paper's meaning for the square (f = y1² − c²).
-            c = self.b if np.isfinite(self.b) else self.a
-            f, grad, hess = f * c**2, grad * c**2, hess * c**2
-        return self.sign * f, self.sign * grad, self.sign * hess
+        factor = self._factor
+        return factor * f, factor * grad, factor * hess
 
 
 @dataclass(frozen=True, eq=False)
