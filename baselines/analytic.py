@@ -12,9 +12,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from baselines.analytic_kernel import control_arrays
 from baselines.policies import Policy
 from swarm_region_env.config import ControllerConfig, SwarmConfig
 from swarm_region_env.env import SwarmRegionEnv
+from swarm_region_env.kernels import use_kernels
 from swarm_region_env.motion import RegionState, inverse2
 from swarm_region_env.observations import split
 from swarm_region_env.regions import Region
@@ -40,12 +42,14 @@ def control_terms(
     k_region: float,
     k_spacing: float,
     k_neighbors: int,
+    compiled: bool = False,
 ) -> ControlTerms:
     """Eq. 8–16 for all robots at once.
 
     Args:
         obs: (N, D) observations (float64 for full precision).
         theta_hat: (N, 2) current (M̂, β̂).
+        compiled: run the numba kernel (:mod:`baselines.analytic_kernel`, same values) instead.
     """
     o = split(obs, k_neighbors)
     dx, xd = o["rel_position"], o["velocity"]
@@ -58,6 +62,12 @@ def control_terms(
     A = B @ Cd  # S⁻¹ Rᵀ (Ṙ S + R Ṡ)
     Bd = -B @ Cd @ B
     Ad = Bd @ Cd + B @ Cdd
+    if compiled:
+        gain_vec = np.array([gains.alpha, gains.gamma, gains.K_s, gains.k_p, r, k_region, k_spacing], dtype=float)
+        out = control_arrays(obs, theta_hat, (C, Cd, A, B, Ad, Bd), st.xo_dot, st.xo_ddot, region.parameters,
+                             gain_vec, k_neighbors)
+        return ControlTerms(*out)
+
     dxd = xd - st.xo_dot
     y = dx @ C.T
     yd = dx @ Cd.T + dxd @ C.T
@@ -124,12 +134,13 @@ class AnalyticController(Policy):
         self.region = cfg.region.build()
         self.dt = cfg.control_dt
         self.theta_hat = np.tile(np.asarray(self.gains.theta_hat0, dtype=float), (num_agents, 1))
+        self.compiled = use_kernels(cfg.kernels)
         self.last = None
 
     def terms(self, obs: np.ndarray, agent_indices: np.ndarray) -> ControlTerms:
         cfg = self.cfg
         return control_terms(obs, self.theta_hat[agent_indices], self.region, self.gains, cfg.spacing_radius,
-                             cfg.k_region, cfg.k_spacing, cfg.sensing.k_neighbors)
+                             cfg.k_region, cfg.k_spacing, cfg.sensing.k_neighbors, self.compiled)
 
     def act(self, obs: np.ndarray, agent_indices: np.ndarray) -> np.ndarray:
         """Forces from eq. 16 in the env's action units; then θ̂ advances one control period by eq. 17."""

@@ -245,6 +245,9 @@ class SwarmConfig(_Strict):
     k_region: float = Field(1.0, ge=0, description="k_l, weight of each region constraint")
     k_spacing: float = Field(1.0, ge=0, description="k_ij, weight of each spacing pair")
     inside_tolerance: float = Field(0.02, ge=0, description="'inside' counts robots within this distance, m")
+    kernels: Literal["auto", "numba", "numpy"] = Field(
+        "auto", description="compiled numba kernels for the step's hot loops; auto: when numba is installed"
+    )
     robot: RobotConfig = RobotConfig()
     region: RegionConfig = RegionConfig()
     motion: MotionConfig = MotionConfig()

@@ -17,14 +17,14 @@ import numpy as np
 from gymnasium.utils import EzPickle
 from pettingzoo import ParallelEnv
 
-from swarm_region_env import neighbors
+from swarm_region_env import kernels, neighbors
 from swarm_region_env.config import SwarmConfig, load_config
 from swarm_region_env.metrics import EpisodeMetrics, outside_distances, step_metrics
 from swarm_region_env.motion import PUBLISHED_FIELDS, RegionMotion, RegionState, to_world
 from swarm_region_env.observations import build_observations, observation_layout, observation_size
 from swarm_region_env.physics import World
 from swarm_region_env.placement import start_positions
-from swarm_region_env.rewards import region_penalty, reward, spacing_penalty
+from swarm_region_env.rewards import region_terms, reward, spacing_terms
 
 INFO_KEYS = ("region_violation", "spacing_violation", "contacts", "wall_contacts", "inside", "outside_distance")
 
@@ -89,6 +89,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self.walls = cfg.obstacle.boxes()
         self._wall_far_side = max((w[1] for w in self.walls), default=np.inf)
         self.k_neighbors = cfg.sensing.k_neighbors
+        self._compiled = kernels.use_kernels(cfg.kernels)
         self.observation_layout = observation_layout(self.k_neighbors)
         self._joins = [e for e in cfg.events if e.kind == "join"]
         self.possible_agents = [f"robot_{i}" for i in range(cfg.num_robots + len(self._joins))]
@@ -260,7 +261,8 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         rewards[acted:] = 0.0
         self._returns[self._agent_index] += rewards
         n = len(self.agents)
-        leaving = np.isin(self._agent_index, [e.robot for e in self._due("leave")])
+        left = [e.robot for e in self._due("leave")] if self._pending else []
+        leaving = np.isin(self._agent_index, left) if left else np.zeros(n, dtype=bool)
         truncated = np.full(n, self._step_count >= self.max_cycles) & ~leaving
         self.episode_metrics.add(self._t, self._metrics(full=False), self._last_force, cfg.control_dt,
                                  contacts.new_robot_pairs, contacts.new_wall_hits)
@@ -409,24 +411,18 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         C, _, _ = st.frame()
         rel = x - st.xo
         self._y = y = rel @ C.T
-        self._f = self.region.values(y)
-        self._region_pen = region_penalty(self._f, cfg.k_region)
-        sensed = neighbors.pairs_within(x, cfg.sensing.radius, strict=False)
-        idx, dist = neighbors.nearest_from_pairs(x, sensed, self.k_neighbors)
+        self._f, self._region_pen = region_terms(self.region, y, cfg.k_region, self._compiled)
+        sensed, idx, dist = neighbors.sense(x, cfg.sensing.radius, self.k_neighbors, self._compiled)
         # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair.
         candidates = sensed if cfg.spacing_radius * float(np.max(st.s)) < cfg.sensing.radius else \
             neighbors.pairs_within(y, cfg.spacing_radius)
-        d = y[candidates[:, 0]] - y[candidates[:, 1]]
-        d2 = np.einsum("pi,pi->p", d, d)
-        close = d2 < cfg.spacing_radius**2
-        self._spacing_pairs, self._spacing_d2 = candidates[close], d2[close]
-        self._spacing_pen = spacing_penalty(self._spacing_pairs, self._spacing_d2, len(y),
-                                                    cfg.spacing_radius, cfg.k_spacing)
+        self._spacing_pairs, self._spacing_d2, self._spacing_pen = spacing_terms(
+            candidates, y, cfg.spacing_radius, cfg.k_spacing, self._compiled)
         self._outside = outside_distances(self.region, C, y, self._f)
         self._nearest = dist[:, 0]
-        wall_vec, wall_dist = self.world.wall_vectors(x, cfg.sensing.wall_range)
+        wall_vec, wall_dist = self.world.wall_vectors(x, cfg.sensing.wall_range, self._compiled)
         self._wall_dist = wall_dist
-        self._obs = build_observations(rel, v, st.published(), idx, wall_vec, wall_dist)
+        self._obs = build_observations(rel, v, st.published(), idx, wall_vec, wall_dist, self._compiled)
 
     def _infos(self) -> dict[str, np.ndarray]:
         """Per-robot info columns, keys :data:`INFO_KEYS`, each (N,)."""

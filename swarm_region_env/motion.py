@@ -81,20 +81,25 @@ def rotation(theta: float) -> np.ndarray:
 def frame_matrices(theta: float, theta_dot: float, theta_ddot: float, s: np.ndarray, s_dot: np.ndarray,
                    s_ddot: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """C = R S with S = diag(1/s), and its first and second time derivatives."""
-    # Written out in scalars: C_kj = R_kj · σ_j with σ = 1/s, so each column scales by σ_j.
+    # Written out in scalars (2×2 numpy arithmetic costs µs per operation): C_kj = R_kj σ_j
+    # with σ = 1/s, so column j scales by σ_j; dR/dθ = [[−sin, cos], [−cos, −sin]], d²R/dθ² = −R.
     c, sn = math.cos(theta), math.sin(theta)
-    R = np.array([[c, sn], [-sn, c]])
-    dR = np.array([[-sn, c], [-c, -sn]])  # dR/dθ; d²R/dθ² = −R
-    R_dot = theta_dot * dR
-    R_ddot = theta_ddot * dR - theta_dot**2 * R
-    s = np.asarray(s, dtype=float)
-    s_dot = np.asarray(s_dot, dtype=float)
-    sigma = 1.0 / s
-    sigma_dot = -s_dot / s**2
-    sigma_ddot = -np.asarray(s_ddot, dtype=float) / s**2 + 2.0 * s_dot**2 / s**3
-    C = R * sigma
-    C_dot = R_dot * sigma + R * sigma_dot
-    C_ddot = R_ddot * sigma + 2.0 * R_dot * sigma_dot + R * sigma_ddot
+    R = ((c, sn), (-sn, c))
+    dR = ((-sn, c), (-c, -sn))
+    wd, wdd = float(theta_dot), float(theta_ddot)
+    C, C_dot, C_ddot = np.empty((2, 2)), np.empty((2, 2)), np.empty((2, 2))
+    for j in range(2):
+        sj, sdj, sddj = float(s[j]), float(s_dot[j]), float(s_ddot[j])
+        sigma = 1.0 / sj
+        sigma_dot = -sdj / sj**2
+        sigma_ddot = -sddj / sj**2 + 2.0 * sdj**2 / sj**3
+        for k in range(2):
+            r, dr = R[k][j], dR[k][j]
+            r_dot = wd * dr
+            r_ddot = wdd * dr - wd**2 * r
+            C[k, j] = r * sigma
+            C_dot[k, j] = r_dot * sigma + r * sigma_dot
+            C_ddot[k, j] = r_ddot * sigma + 2.0 * r_dot * sigma_dot + r * sigma_ddot
     return C, C_dot, C_ddot
 
 

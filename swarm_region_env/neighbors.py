@@ -1,13 +1,30 @@
-"""Neighbour search with scipy's cKDTree: pairs within a radius, then the K nearest per robot.
+"""Neighbour search: pairs within a radius, then the K nearest per robot.
 
-``query_pairs`` at the sensing radius is several times cheaper than a k-nearest query
-(measured: issue 5), so the K nearest are picked from the pairs by one lexsort.
+numpy path: scipy's cKDTree ``query_pairs`` at the sensing radius (several times cheaper
+than a k-nearest query, measured: issue 5), then the K nearest picked from the pairs by one
+sort. Compiled path (:mod:`kernels`, numba): a cell grid doing both in one pass, same result.
 """
 
 from __future__ import annotations
 
 import numpy as np
 from scipy.spatial import cKDTree
+
+from swarm_region_env import kernels
+
+
+def sense(
+    points: np.ndarray, radius: float, k: int, compiled: bool = False
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Pairs (P, 2), i < j, within ``radius`` (≤) of points (N, 2), and the K nearest of each
+    (index (N, K), distance (N, K), see :func:`nearest_neighbors`); ``compiled`` runs the numba kernel."""
+    if compiled:
+        found = kernels.sense(points, radius, k)
+        if found is not None:
+            return found
+    pairs = pairs_within(points, radius, strict=False)
+    index, distance = nearest_from_pairs(points, pairs, k)
+    return pairs, index, distance
 
 
 def pairs_within(points: np.ndarray, radius: float, strict: bool = True) -> np.ndarray:
@@ -47,7 +64,8 @@ def nearest_from_pairs(points: np.ndarray, pairs: np.ndarray, k: int) -> tuple[n
     src = np.concatenate([pairs[:, 0], pairs[:, 1]])
     dst = np.concatenate([pairs[:, 1], pairs[:, 0]])
     offset = points[dst] - points[src]
-    dist = np.hypot(offset[:, 0], offset[:, 1])
+    # sqrt of the sum, not hypot: the compiled kernels compute it the same way, and faster
+    dist = np.sqrt(offset[:, 0] * offset[:, 0] + offset[:, 1] * offset[:, 1])
     # One float key, robot then distance, sorts ten times faster than a two-key lexsort.
     key = src + dist * (0.999 / (dist.max() + 1e-300))
     order = np.argsort(key)
@@ -55,7 +73,8 @@ def nearest_from_pairs(points: np.ndarray, pairs: np.ndarray, k: int) -> tuple[n
     if np.any(s_key[1:] == s_key[:-1]):
         # Ties (lattice starts, or distances equal to the key's resolution): break them by
         # the offset, not by labels. Rare, and the four-key sort is slow, so only then.
-        order = np.lexsort((offset[:, 1], offset[:, 0], dist, src))
+        # (robots at one spot, which bodies cannot be, fall back to the index)
+        order = np.lexsort((dst, offset[:, 1], offset[:, 0], dist, src))
     src, dst, dist = src[order], dst[order], dist[order]
     first = np.searchsorted(src, src, side="left")
     rank = np.arange(src.size) - first

@@ -18,6 +18,7 @@ from functools import cache
 
 import numpy as np
 
+from swarm_region_env import kernels
 from swarm_region_env.motion import PUBLISHED_FIELDS
 
 
@@ -54,9 +55,15 @@ def build_observations(
     neighbor_index: np.ndarray,
     wall_vector: np.ndarray,
     wall_distance: np.ndarray,
+    compiled: bool = False,
 ) -> np.ndarray:
-    """Observations (N, D) float64 from the state; ``neighbor_index`` (N, K) with −1 for empty."""
+    """Observations (N, D) float64 from the state; ``neighbor_index`` (N, K) with −1 for empty.
+
+    ``compiled`` assembles them in one numba pass (same values)."""
     n, k = neighbor_index.shape
+    if compiled:
+        return kernels.observations(rel_position, velocity, published, neighbor_index, wall_vector, wall_distance,
+                                    observation_size(k))
     layout = observation_layout(k)
     obs = np.empty((n, observation_size(k)))
     obs[:, layout["rel_position"][0]] = rel_position

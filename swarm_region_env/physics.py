@@ -18,6 +18,8 @@ import numpy as np
 import pymunk
 import pymunk.batch as pb
 
+from swarm_region_env import kernels
+
 ROBOT_TYPE = 1
 WALL_TYPE = 2
 
@@ -76,7 +78,7 @@ class World:
             self.space.use_spatial_hash(4.0 * radius, max(1000, 4 * len(positions)))
         self.walls = [tuple(map(float, w)) for w in walls]
         boxes = np.array(self.walls, dtype=float).reshape(-1, 4)
-        self._box_lo, self._box_hi = boxes[:, [0, 2]], boxes[:, [1, 3]]
+        self._box_lo, self._box_hi = np.ascontiguousarray(boxes[:, [0, 2]]), np.ascontiguousarray(boxes[:, [1, 3]])
         for x0, x1, y0, y1 in self.walls:
             verts = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
             shape = pymunk.Poly(self.space.static_body, verts)
@@ -127,6 +129,10 @@ class World:
         self._force = np.zeros((len(native_ids), 2))
         self._force_buf = pb.Buffer()
         self._force_buf.set_float_buf(self._force)
+        self._native_u = np.zeros_like(self._force)
+        self._native_beta = np.zeros((len(native_ids), 1))
+        self._native_beta[self._native_robot, 0] = self._damping[self._native_rows[self._native_robot]]
+        self._robot_native = self._native_rows[self._native_robot]
 
     @property
     def num_robots(self) -> int:
@@ -159,14 +165,12 @@ class World:
     def step(self, forces: np.ndarray, substeps: int) -> Contacts:
         """Hold ``forces`` (N, 2), N, for ``substeps`` physics steps; return the contacts seen."""
         n = self.num_robots
-        native_u = np.zeros_like(self._force)
-        native_u[self._native_robot] = forces[self._native_rows[self._native_robot]]
-        beta = np.zeros(len(self._force))
-        beta[self._native_robot] = self._damping[self._native_rows[self._native_robot]]
+        native_u, beta = self._native_u, self._native_beta
+        native_u[self._native_robot] = forces[self._robot_native]
         contacts = Contacts(np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64))
         for _ in range(substeps):
             v = self._velocities()
-            np.subtract(native_u, beta[:, None] * v[: len(beta)], out=self._force)
+            np.subtract(native_u, beta * v[: len(beta)], out=self._force)
             pb.set_space_bodies(self.space, pb.BodyFields.FORCE, self._force_buf)
             self.space.step(self.dt)
             self._collect_contacts(contacts)
@@ -216,14 +220,18 @@ class World:
         self._damping = np.append(self._damping, float(damping))
         self._reindex()
 
-    def wall_vectors(self, positions: np.ndarray, max_range: float) -> tuple[np.ndarray, np.ndarray]:
+    def wall_vectors(self, positions: np.ndarray, max_range: float, compiled: bool = False
+                     ) -> tuple[np.ndarray, np.ndarray]:
         """Vector (N, 2) from each position to its nearest wall point and its length (N,), m.
 
         Walls farther than ``max_range`` (or none) read as a zero vector at distance ``max_range``.
+        ``compiled`` runs the numba kernel (same values).
         """
         n = positions.shape[0]
         if not self.walls or n == 0:
             return np.zeros((n, 2)), np.full(n, float(max_range))
+        if compiled:
+            return kernels.wall_vectors(positions, self._box_lo, self._box_hi, max_range)
         # clamp every position into every box at once: (N, W, 2)
         d_vec = np.clip(positions[:, None, :], self._box_lo, self._box_hi) - positions[:, None, :]
         d2 = np.einsum("nwi,nwi->nw", d_vec, d_vec)

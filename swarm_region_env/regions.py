@@ -95,12 +95,30 @@ class Region:
         """Constraint values f (N, M) only."""
         return np.stack([c.value(y) for c in self.constraints], axis=1)
 
+    @cached_property
+    def parameters(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(a, b, p, factor), each (M,): the constraints as arrays, for the compiled kernels."""
+        cs = self.constraints
+        return (np.array([c.a for c in cs], dtype=float), np.array([c.b for c in cs], dtype=float),
+                np.array([c.p for c in cs], dtype=np.int64), np.array([c._factor for c in cs], dtype=float))
+
     def contains(self, y: np.ndarray) -> np.ndarray:
         """Boolean (N,): all constraints satisfied (strictly inside or on the boundary)."""
         return np.all(self.values(y) <= 0.0, axis=1)
 
     def nearest_boundary_points(self, y: np.ndarray) -> np.ndarray:
-        """Nearest point (N, 2) on any boundary polyline to each y (N, 2), in the y frame."""
+        """Nearest point (N, 2) on the boundary to each y (N, 2), inside or outside, in the y frame.
+
+        Exact for the circle and the square; the other shapes use their boundary polylines
+        (2048 vertices per curve). A kd-tree over vertices is slow for points far outside a
+        circle, where every vertex is nearly as close as the nearest."""
+        if self.shape == "circle":
+            return _nearest_on_circle(y, self.constraints[0].a)
+        if self.shape == "square":
+            return _nearest_on_square(y, self.constraints[0].a)
+        return self._nearest_on_polylines(y)
+
+    def _nearest_on_polylines(self, y: np.ndarray) -> np.ndarray:
         tree, starts, edges = self._boundary_index
         _, idx = tree.query(y)
         # The nearest vertex's two adjacent segments (incoming, outgoing) hold the nearest point.
@@ -121,6 +139,29 @@ class Region:
         starts = np.stack([incoming, vertex], axis=1)
         edges = np.stack([vertex - incoming, outgoing - vertex], axis=1)
         return cKDTree(vertex), starts, edges
+
+
+def _nearest_on_circle(y: np.ndarray, radius: float) -> np.ndarray:
+    norm = np.sqrt(y[:, 0] * y[:, 0] + y[:, 1] * y[:, 1])
+    q = np.empty_like(y)
+    q[:, 0], q[:, 1] = radius, 0.0  # the centre: every boundary point is nearest
+    off = norm > 0
+    q[off] = y[off] * (radius / norm[off])[:, None]
+    return q
+
+
+def _nearest_on_square(y: np.ndarray, half_side: float) -> np.ndarray:
+    # outside: clamp into the square; inside: push the coordinate with the smaller gap to its side
+    q = np.clip(y, -half_side, half_side)
+    inside = np.all(np.abs(y) < half_side, axis=1)
+    if np.any(inside):
+        yi = y[inside]
+        k = np.argmax(np.abs(yi), axis=1)
+        rows = np.arange(len(yi))
+        qi = yi.copy()
+        qi[rows, k] = np.where(yi[rows, k] >= 0, half_side, -half_side)
+        q[inside] = qi
+    return q
 
 
 def _ellipse_curve(a: float, b: float, p: int = 2, n: int = 2048) -> np.ndarray:

@@ -61,6 +61,20 @@ def test_nearest_boundary_point_is_nearest(name):
     assert np.all(d <= brute + 1e-12) and np.all(brute - d < 2e-3)
 
 
+def test_nearest_boundary_point_is_exact_for_circle_and_square():
+    y = np.random.default_rng(2).uniform(-4, 4, (400, 2))
+    d_circle = np.linalg.norm(y - SHAPES["circle"].nearest_boundary_points(y), axis=1)
+    np.testing.assert_allclose(d_circle, np.abs(np.linalg.norm(y, axis=1) - 1.5), atol=1e-12)
+    c = 1.4
+    q = SHAPES["square"].nearest_boundary_points(y)
+    assert np.allclose(np.max(np.abs(q), axis=1), c)  # on the boundary
+    inside = np.all(np.abs(y) < c, axis=1)
+    expected = np.where(inside, c - np.max(np.abs(y), axis=1),
+                        np.linalg.norm(np.maximum(np.abs(y) - c, 0.0), axis=1))
+    np.testing.assert_allclose(np.linalg.norm(y - q, axis=1), expected, atol=1e-12)
+    assert inside.any() and (~inside).any()
+
+
 @pytest.mark.parametrize("ramp", ["quintic", "linear"])
 def test_schedule_derivatives_match_finite_differences(ramp):
     sched = Schedule.from_knots([(4, 1.0), (8, 0.5), (10, 0.5), (14, 1.0)], ramp)

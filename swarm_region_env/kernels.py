@@ -1,0 +1,292 @@
+"""Compiled (numba) kernels for the step's hot loops: neighbour table, spacing terms, observations.
+
+At the paper's 100 robots a step is a few dozen small numpy calls, each a few µs of fixed
+cost; these kernels do the same work in one pass each. numba is an optional extra
+(``pip install "swarm-region-env[fast]"``); without it the environment runs the numpy
+versions in :mod:`neighbors`, :mod:`rewards` and :mod:`observations`, which the tests hold
+these kernels to (same neighbours and ties, values equal to rounding).
+
+Neighbour search here is a uniform cell grid of the sensing radius (counting sort, then the
+3×3 cells around each robot), which is what the paper's fixed sensing radius asks for; when
+the robots are spread so thinly that the grid would have far more cells than robots, the
+caller falls back to scipy's cKDTree.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+try:
+    import numba
+except ImportError:  # the numpy path is used instead
+    numba = None
+
+AVAILABLE = numba is not None
+KERNEL_CHOICES = ("auto", "numba", "numpy")
+
+
+def use_kernels(choice: str) -> bool:
+    """Resolve the config's ``kernels`` setting to whether the compiled kernels run."""
+    if choice not in KERNEL_CHOICES:
+        raise ValueError(f"kernels: {choice!r} is not one of {KERNEL_CHOICES}")
+    if choice == "numba" and not AVAILABLE:
+        raise ImportError('kernels="numba" needs numba: pip install "swarm-region-env[fast]" (or kernels="auto")')
+    return AVAILABLE and choice != "numpy"
+
+
+def _jit(fn):
+    return numba.njit(cache=True, nogil=True, boundscheck=False)(fn) if AVAILABLE else fn
+
+
+# A grid with more cells than this many per robot is too sparse to pay; cKDTree takes over.
+_MAX_CELLS_PER_ROBOT = 16
+
+
+@_jit
+def _grid(x, cell):
+    """Counting sort of the points (N, 2) into square cells of side ``cell``.
+
+    Returns nx, ny, start (nx·ny + 1) and items (N): the points of cell c = ix·ny + iy are
+    items[start[c]:start[c+1]], in increasing index. nx = −1 when the grid would be too sparse.
+    """
+    n = x.shape[0]
+    lo0, lo1, hi0, hi1 = x[0, 0], x[0, 1], x[0, 0], x[0, 1]
+    for i in range(1, n):
+        lo0, hi0 = min(lo0, x[i, 0]), max(hi0, x[i, 0])
+        lo1, hi1 = min(lo1, x[i, 1]), max(hi1, x[i, 1])
+    fx, fy = (hi0 - lo0) / cell + 1.0, (hi1 - lo1) / cell + 1.0
+    if fx * fy > _MAX_CELLS_PER_ROBOT * n + 64:
+        return -1, -1, np.empty(0, np.int64), np.empty(0, np.int64)
+    nx, ny = np.int64(fx), np.int64(fy)
+    cells = np.empty(n, np.int64)
+    start = np.zeros(nx * ny + 1, np.int64)
+    for i in range(n):
+        c = np.int64((x[i, 0] - lo0) / cell) * ny + np.int64((x[i, 1] - lo1) / cell)
+        cells[i] = c
+        start[c + 1] += 1
+    for c in range(nx * ny):
+        start[c + 1] += start[c]
+    fill = start[:-1].copy()
+    items = np.empty(n, np.int64)
+    for i in range(n):
+        items[fill[cells[i]]] = i
+        fill[cells[i]] += 1
+    return nx, ny, start, items
+
+
+@_jit
+def _sense(x, radius, index, distance, pairs):
+    """Pairs within ``radius`` (≤) and the K nearest of each robot, in one pass over the grid.
+
+    Fills index (N, K) / distance (N, K) (−1 / inf for empty slots; ties broken by the offset
+    vector, as :func:`neighbors.nearest_from_pairs`) and the first rows of pairs (cap, 2) with
+    (i, j), i < j. Returns the number of pairs (more than cap: call again with room for them),
+    or −1 if the grid is too sparse.
+    """
+    n, k = index.shape
+    cap = pairs.shape[0]
+    r2 = radius * radius
+    nx, ny, start, items = _grid(x, radius)
+    if nx < 0:
+        return -1
+    xs = np.empty((n, 2))
+    for q in range(n):
+        xs[q, 0], xs[q, 1] = x[items[q], 0], x[items[q], 1]
+    cand = np.empty(n, np.int64)
+    best_j = np.empty(k, np.int64)
+    best_d, best_x, best_y = np.empty(k), np.empty(k), np.empty(k)
+    npairs = 0
+    for ix in range(nx):
+        for iy in range(ny):
+            c0 = ix * ny + iy
+            for p in range(start[c0], start[c0 + 1]):
+                px, py = xs[p, 0], xs[p, 1]
+                m = 0
+                for a in range(max(ix - 1, 0), min(ix + 2, nx)):
+                    lo, hi = start[a * ny + max(iy - 1, 0)], start[a * ny + min(iy + 2, ny)]
+                    for q in range(lo, hi):
+                        ox, oy = xs[q, 0] - px, xs[q, 1] - py
+                        # branch-free: the within-radius test is a coin flip the CPU cannot predict
+                        cand[m] = q
+                        m += (ox * ox + oy * oy <= r2) & (q != p)
+                i = items[p]
+                filled = 0
+                for c in range(m):
+                    q = cand[c]
+                    j = items[q]
+                    if q > p:
+                        if npairs < cap:
+                            pairs[npairs, 0], pairs[npairs, 1] = min(i, j), max(i, j)
+                        npairs += 1
+                    ox, oy = x[j, 0] - x[i, 0], x[j, 1] - x[i, 1]
+                    d = math.sqrt(ox * ox + oy * oy)
+                    s = filled
+                    while s > 0 and (best_d[s - 1] > d or (best_d[s - 1] == d and (
+                            best_x[s - 1] > ox or (best_x[s - 1] == ox and best_y[s - 1] > oy)))):
+                        s -= 1
+                    if s >= k:
+                        continue
+                    for t in range(min(filled, k - 1), s, -1):
+                        best_j[t], best_d[t] = best_j[t - 1], best_d[t - 1]
+                        best_x[t], best_y[t] = best_x[t - 1], best_y[t - 1]
+                    best_j[s], best_d[s], best_x[s], best_y[s] = j, d, ox, oy
+                    filled = min(filled + 1, k)
+                for t in range(filled):
+                    index[i, t], distance[i, t] = best_j[t], best_d[t]
+                for t in range(filled, k):
+                    index[i, t], distance[i, t] = -1, np.inf
+    return npairs
+
+
+def sense(points: np.ndarray, radius: float, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Pairs (P, 2) with ‖p_i − p_j‖ ≤ radius, and index (N, K), distance (N, K) of the K nearest.
+
+    Same results as ``neighbors.pairs_within(strict=False)`` and ``neighbors.nearest_from_pairs``
+    (pairs in another order); ``None`` when the points are too spread out for the grid.
+    """
+    n = points.shape[0]
+    index = np.empty((n, k), np.int64)
+    distance = np.empty((n, k))
+    if n < 2:
+        index.fill(-1)
+        distance.fill(np.inf)
+        return np.empty((0, 2), np.int64), index, distance
+    x = np.ascontiguousarray(points, dtype=np.float64)
+    pairs = np.empty((8 * n, 2), np.int64)
+    count = _sense(x, float(radius), index, distance, pairs)
+    if count < 0:
+        return None
+    if count > pairs.shape[0]:
+        pairs = np.empty((count, 2), np.int64)
+        _sense(x, float(radius), index, distance, pairs)
+    return pairs[:count], index, distance
+
+
+@_jit
+def _spacing(pairs, y, r, k_spacing, close, d2_out, penalty):
+    """Keep the pairs with ‖y_i − y_j‖ < r; their d² and Σ_j k g⁺² per robot. Returns how many."""
+    r2 = r * r
+    n = y.shape[0]
+    first = np.zeros(n)
+    second = np.zeros(n)
+    m = 0
+    for p in range(pairs.shape[0]):
+        i, j = pairs[p, 0], pairs[p, 1]
+        d0, d1 = y[i, 0] - y[j, 0], y[i, 1] - y[j, 1]
+        d2 = d0 * d0 + d1 * d1
+        if d2 < r2:
+            close[m, 0], close[m, 1] = i, j
+            d2_out[m] = d2
+            g = max(r2 - d2, 0.0)
+            w = k_spacing * g * g
+            first[i] += w
+            second[j] += w
+            m += 1
+    for i in range(n):
+        penalty[i] = first[i] + second[i]
+    return m
+
+
+def spacing(pairs: np.ndarray, y: np.ndarray, r: float, k_spacing: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The spacing pairs among ``pairs`` (P, 2) in the region frame y (N, 2): pairs (Q, 2) with
+    ‖y_i − y_j‖ < r, their squared distances (Q,), and Σ_j k_ij g_ij⁺² per robot (N,).
+    As ``rewards.spacing_penalty`` over the filtered pairs."""
+    close = np.empty((pairs.shape[0], 2), np.int64)
+    d2 = np.empty(pairs.shape[0])
+    penalty = np.empty(y.shape[0])
+    m = _spacing(np.ascontiguousarray(pairs, dtype=np.int64), np.ascontiguousarray(y), float(r), float(k_spacing),
+                 close, d2, penalty)
+    return close[:m], d2[:m], penalty
+
+
+@_jit
+def _observations(rel, vel, published, index, wall_vec, wall_dist, obs):
+    n, k = index.shape
+    npub = published.shape[0]
+    o_pub, o_np = 4, 4 + npub
+    o_nv, o_mask = o_np + 2 * k, o_np + 4 * k
+    o_wall = o_mask + k
+    for i in range(n):
+        obs[i, 0], obs[i, 1] = rel[i, 0], rel[i, 1]
+        obs[i, 2], obs[i, 3] = vel[i, 0], vel[i, 1]
+        for c in range(npub):
+            obs[i, o_pub + c] = published[c]
+        for s in range(k):
+            j = index[i, s]
+            if j < 0:
+                j = i  # an empty slot reads as zeros, as in the numpy path
+            obs[i, o_np + 2 * s] = rel[j, 0] - rel[i, 0]
+            obs[i, o_np + 2 * s + 1] = rel[j, 1] - rel[i, 1]
+            obs[i, o_nv + 2 * s] = vel[j, 0] - vel[i, 0]
+            obs[i, o_nv + 2 * s + 1] = vel[j, 1] - vel[i, 1]
+            obs[i, o_mask + s] = 1.0 if index[i, s] >= 0 else 0.0
+        obs[i, o_wall], obs[i, o_wall + 1] = wall_vec[i, 0], wall_vec[i, 1]
+        obs[i, o_wall + 2] = wall_dist[i]
+
+
+def observations(rel_position: np.ndarray, velocity: np.ndarray, published: np.ndarray, neighbor_index: np.ndarray,
+                 wall_vector: np.ndarray, wall_distance: np.ndarray, size: int) -> np.ndarray:
+    """As :func:`observations.build_observations`: (N, ``size``) float64."""
+    n = neighbor_index.shape[0]
+    obs = np.empty((n, size))
+    _observations(np.ascontiguousarray(rel_position), np.ascontiguousarray(velocity),
+                  np.ascontiguousarray(published, dtype=np.float64), np.ascontiguousarray(neighbor_index),
+                  np.ascontiguousarray(wall_vector), np.ascontiguousarray(wall_distance), obs)
+    return obs
+
+
+@_jit
+def _region_terms(y, a, b, p, factor, k_region, f, penalty):
+    n, m = f.shape
+    for i in range(n):
+        total = 0.0
+        for c in range(m):
+            # f = factor · (−1 + (y1/a)^p + (y2/b)^p); an infinite scale drops its term (a slab)
+            v = -1.0
+            if math.isfinite(a[c]):
+                v = v + (y[i, 0] / a[c]) ** p[c]
+            if math.isfinite(b[c]):
+                v = v + (y[i, 1] / b[c]) ** p[c]
+            v = factor[c] * v
+            f[i, c] = v
+            fp = max(v, 0.0)
+            total += fp * fp
+        penalty[i] = k_region * total
+
+
+def region_terms(y: np.ndarray, params: tuple[np.ndarray, ...], k_region: float) -> tuple[np.ndarray, np.ndarray]:
+    """Constraint values f (N, M) and Σ_l k_l f_l⁺² (N,) at y (N, 2); ``params`` = (a, b, p, factor),
+    each (M,), from :meth:`regions.Region.parameters`. As ``Region.values`` and ``rewards.region_penalty``."""
+    n, m = y.shape[0], params[0].shape[0]
+    f = np.empty((n, m))
+    penalty = np.empty(n)
+    _region_terms(np.ascontiguousarray(y), *params, float(k_region), f, penalty)
+    return f, penalty
+
+
+@_jit
+def _wall_vectors(x, lo, hi, max_range, vec, dist):
+    for i in range(x.shape[0]):
+        best, bx, by = np.inf, 0.0, 0.0
+        for w in range(lo.shape[0]):
+            # the nearest point of a box is the position clamped into it
+            dx = min(max(x[i, 0], lo[w, 0]), hi[w, 0]) - x[i, 0]
+            dy = min(max(x[i, 1], lo[w, 1]), hi[w, 1]) - x[i, 1]
+            d2 = dx * dx + dy * dy
+            if d2 < best:
+                best, bx, by = d2, dx, dy
+        d = math.sqrt(best)
+        if d >= max_range:
+            vec[i, 0], vec[i, 1], dist[i] = 0.0, 0.0, max_range
+        else:
+            vec[i, 0], vec[i, 1], dist[i] = bx, by, d
+
+
+def wall_vectors(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float) -> tuple[np.ndarray, np.ndarray]:
+    """As :meth:`physics.World.wall_vectors` for boxes with corners lo (W, 2), hi (W, 2), W ≥ 1."""
+    n = x.shape[0]
+    vec, dist = np.empty((n, 2)), np.empty(n)
+    _wall_vectors(np.ascontiguousarray(x), lo, hi, float(max_range), vec, dist)
+    return vec, dist

@@ -1,0 +1,156 @@
+"""The compiled (numba) kernels against the numpy path and brute force: same neighbours and ties,
+same values to rounding, same trajectories; and the numpy path itself against brute force."""
+
+import numpy as np
+import pytest
+
+from baselines.analytic import AnalyticController, control_terms
+from swarm_region_env import ConfigError, kernels, make, neighbors, observations, rewards
+from swarm_region_env.physics import World
+from tests.test_regions import SHAPES
+
+pytest.importorskip("numba")
+
+RADIUS, K = 0.45, 12
+
+
+def brute_neighbors(x: np.ndarray, radius: float, k: int):
+    """The K nearest within radius (≤), ordered by (distance, offset x, offset y); pairs i < j."""
+    n = len(x)
+    index, distance = np.full((n, k), -1), np.full((n, k), np.inf)
+    pairs = set()
+    for i in range(n):
+        cand = []
+        for j in range(n):
+            o = x[j] - x[i]
+            d = np.sqrt(o[0] * o[0] + o[1] * o[1])
+            if j != i and o[0] * o[0] + o[1] * o[1] <= radius * radius:
+                cand.append((d, o[0], o[1], j))
+                pairs.add((min(i, j), max(i, j)))
+        for s, (d, _, _, j) in enumerate(sorted(cand)[:k]):
+            index[i, s], distance[i, s] = j, d
+    return pairs, index, distance
+
+
+def clouds():
+    rng = np.random.default_rng(7)
+    lattice = np.stack(np.meshgrid(np.arange(9) * 0.15, np.arange(7) * 0.15), -1).reshape(-1, 2)
+    yield "uniform_300", rng.uniform(0, 5.0, (300, 2))
+    yield "dense_200", rng.uniform(0, 1.0, (200, 2))  # more than K within the radius
+    yield "lattice_ties", lattice  # many equal distances: ties broken by the offset
+    yield "coincident", np.array([[0.0, 0.0], [0.0, 0.0], [0.1, 0.0], [0.1, 0.0], [1.0, 1.0]])
+    yield "single", np.array([[0.3, 0.4]])
+    yield "far_apart", np.array([[0.0, 0.0], [0.2, 0.0], [1e6, 0.0], [1e6, 0.3]])  # too sparse for the grid
+
+
+@pytest.mark.parametrize("name,x", list(clouds()), ids=[c[0] for c in clouds()])
+@pytest.mark.parametrize("compiled", [False, True], ids=["numpy", "numba"])
+def test_sense_equals_brute_force(name, x, compiled):
+    pairs, index, distance = neighbors.sense(x, RADIUS, K, compiled)
+    b_pairs, b_index, b_distance = brute_neighbors(x, RADIUS, K)
+    assert set(map(tuple, pairs.tolist())) == b_pairs and len(pairs) == len(b_pairs)
+    np.testing.assert_array_equal(index, b_index)
+    np.testing.assert_array_equal(distance, b_distance)
+
+
+def test_grid_gives_way_to_the_tree_when_sparse():
+    x = np.array([[0.0, 0.0], [1e6, 1e6]])
+    assert kernels.sense(x, RADIUS, K) is None
+    assert kernels.sense(np.random.default_rng(0).uniform(0, 3, (50, 2)), RADIUS, K) is not None
+
+
+def test_sense_relabelling_permutes_the_table():
+    x = np.random.default_rng(3).uniform(0, 3, (150, 2))
+    perm = np.random.default_rng(4).permutation(150)
+    _, index, distance = kernels.sense(x, RADIUS, K)
+    _, p_index, p_distance = kernels.sense(x[perm], RADIUS, K)
+    inverse = np.argsort(perm)
+    mapped = np.where(p_index >= 0, perm[np.maximum(p_index, 0)], -1)
+    np.testing.assert_array_equal(mapped[inverse], index)
+    np.testing.assert_array_equal(p_distance[inverse], distance)
+
+
+def test_spacing_terms_agree():
+    rng = np.random.default_rng(5)
+    x = rng.uniform(0, 2.0, (120, 2))
+    y = x @ np.array([[0.9, 0.3], [-0.3, 0.9]]).T
+    pairs, _, _ = neighbors.sense(x, RADIUS, K)
+    a_pairs, a_d2, a_pen = rewards.spacing_terms(pairs, y, 0.3, 1.7, compiled=False)
+    b_pairs, b_d2, b_pen = rewards.spacing_terms(pairs, y, 0.3, 1.7, compiled=True)
+    np.testing.assert_array_equal(a_pairs, b_pairs)
+    np.testing.assert_array_equal(a_d2, b_d2)
+    np.testing.assert_allclose(b_pen, a_pen, rtol=1e-13, atol=0)
+    assert a_pen.max() > 0
+
+
+@pytest.mark.parametrize("shape", SHAPES)
+def test_region_terms_agree(shape):
+    y = np.random.default_rng(6).uniform(-3, 3, (200, 2))
+    f, pen = rewards.region_terms(SHAPES[shape], y, 2.0, compiled=False)
+    fk, penk = rewards.region_terms(SHAPES[shape], y, 2.0, compiled=True)
+    np.testing.assert_allclose(fk, f, rtol=1e-14, atol=1e-14)
+    np.testing.assert_allclose(penk, pen, rtol=1e-13, atol=0)
+    assert (f > 0).any() and (f < 0).any()
+
+
+def test_wall_vectors_and_observations_agree():
+    rng = np.random.default_rng(8)
+    walls = [(5.0, 5.5, -3.0, -0.4), (5.0, 5.5, 0.4, 3.0)]
+    x = rng.uniform(-1, 8, (200, 2))
+    world = World(x, np.ones(200), np.full(200, 0.5), 0.01, walls, 1e-3)
+    vec, dist = world.wall_vectors(x, 2.0, compiled=False)
+    vec_k, dist_k = world.wall_vectors(x, 2.0, compiled=True)
+    np.testing.assert_array_equal(vec_k, vec)
+    np.testing.assert_array_equal(dist_k, dist)
+    assert (dist < 2.0).any() and (dist == 2.0).any()
+    v = rng.normal(size=(200, 2))
+    _, index, _ = neighbors.sense(x, 1.0, 5)
+    assert (index < 0).any() and (index >= 0).any()
+    published = rng.normal(size=13)
+    a = observations.build_observations(x, v, published, index, vec, dist, compiled=False)
+    b = observations.build_observations(x, v, published, index, vec, dist, compiled=True)
+    np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("scenario", ["door_circle", "door_square", "tunnel_ellipse", "tunnel_ring"])
+def test_controller_kernel_matches_reference(scenario):
+    env = make(scenario, num_robots=40, kernels="numpy")
+    obs = env.reset_arrays(seed=2)
+    ctl = AnalyticController()
+    ctl.reset(env)
+    for _ in range(150):
+        obs = env.step_arrays(ctl.act(obs, env.agent_indices)).observations
+    cfg = env.config
+    args = (obs, ctl.theta_hat[env.agent_indices], env.region, ctl.gains, cfg.spacing_radius, cfg.k_region,
+            cfg.k_spacing, cfg.sensing.k_neighbors)
+    ref, fast = control_terms(*args, compiled=False), control_terms(*args, compiled=True)
+    for name in ("u", "s", "delta_eps", "xr_dot", "xr_ddot"):
+        a, b = getattr(ref, name), getattr(fast, name)
+        np.testing.assert_allclose(b, a, rtol=0, atol=1e-12 * max(1.0, np.abs(a).max()), err_msg=name)
+
+
+def _trajectory(kernels_choice: str, steps: int = 300) -> np.ndarray:
+    env = make("door_circle", num_robots=30, region={"radius": 0.8}, kernels=kernels_choice)
+    obs = env.reset_arrays(seed=4)
+    ctl = AnalyticController()
+    ctl.reset(env)
+    assert ctl.compiled == (kernels_choice == "numba")
+    for _ in range(steps):
+        res = env.step_arrays(ctl.act(obs, env.agent_indices))
+        obs = res.observations
+    return np.concatenate([env.positions.ravel(), obs.ravel(), res.rewards])
+
+
+def test_whole_episodes_agree_between_numpy_and_numba():
+    a, b = _trajectory("numpy"), _trajectory("numba")
+    np.testing.assert_allclose(b, a, rtol=0, atol=1e-9)
+    assert not np.array_equal(a[:60], _trajectory("numpy", steps=10)[:60])  # the robots moved
+
+
+def test_kernels_setting_is_checked(monkeypatch):
+    with pytest.raises(ConfigError, match="kernels"):
+        make("door_circle", kernels="fortran")
+    monkeypatch.setattr(kernels, "AVAILABLE", False)
+    with pytest.raises(ImportError, match=r"swarm-region-env\[fast\]"):
+        make("door_circle", kernels="numba")
+    assert not make("door_circle", kernels="auto")._compiled
