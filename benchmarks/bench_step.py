@@ -4,8 +4,9 @@
 
 (a) bare pymunk: the same bodies and walls stepped at the same dt (the floor);
 (a+) bare pymunk plus cKDTree.query_pairs at the sensing radius (what a step cannot avoid);
-(b) the env's array path, one physics substep per step; (c) the PettingZoo parallel API;
-(d) the analytic controller's compute per step; (e) MPE2 simple_spread and VMAS navigation
+(b) the env's array path, one physics substep per step, with the numba kernels and (where
+numba is installed) again with the numpy path; (c) the PettingZoo parallel API; (d) the
+analytic controller's compute per step, likewise both ways; (e) MPE2 simple_spread and VMAS navigation
 with the same N, where installed. Reports the median over repeats of steps/s and agent-steps/s
 and the ratio to (a), as a table (stdout, table.md), JSON and a log-log plot.
 """
@@ -66,6 +67,11 @@ def measure(n: int, repeats: int, min_time: float) -> dict[str, float]:
     ctrl = AnalyticController()
     ctrl.reset(env)
     zeros = np.zeros((n, 2))
+    # the same with the numpy path (no numba kernels), to show what the kernels buy
+    env_np = scaled(n, kernels="numpy")
+    obs_np = env_np.reset_arrays(seed=0)
+    ctrl_np = AnalyticController()
+    ctrl_np.reset(env_np)
     par = scaled(n)
     par.reset(seed=0)
     zero_actions = {a: np.zeros(2, dtype=np.float32) for a in par.agents}
@@ -78,6 +84,10 @@ def measure(n: int, repeats: int, min_time: float) -> dict[str, float]:
         reset_if_done(env)
         env.step_arrays(zeros)
 
+    def env_step_numpy():
+        reset_if_done(env_np)
+        env_np.step_arrays(zeros)
+
     def par_step():
         if not par.agents:
             par.reset(seed=0)
@@ -87,9 +97,13 @@ def measure(n: int, repeats: int, min_time: float) -> dict[str, float]:
         "a_bare_pymunk": lambda: space.step(dt),
         "a_plus_query_pairs": lambda: (space.step(dt), cKDTree(x).query_pairs(radius, output_type="ndarray")),
         "b_env_array": env_step,
+        "b_env_array_numpy_path": env_step_numpy,
         "c_pettingzoo_parallel": par_step,
         "d_analytic_controller": lambda: ctrl.act(obs, env.agent_indices),
+        "d_analytic_controller_numpy_path": lambda: ctrl_np.act(obs_np, env_np.agent_indices),
     }
+    if not env._compiled:  # numba not installed: both rows would time the numpy path
+        del cases["b_env_array_numpy_path"], cases["d_analytic_controller_numpy_path"]
     out = {}
     for name, fn in cases.items():
         out[name] = float(np.median([_timeit(fn, min_time) for _ in range(repeats)]))
@@ -193,7 +207,9 @@ def main(argv: list[str] | None = None) -> int:
         results[n] = measure(n, args.repeats, args.min_time)
         print(f"N = {n}: " + ", ".join(f"{k} {v * 1e6:,.0f} µs" for k, v in results[n].items()), flush=True)
     args.out.mkdir(parents=True, exist_ok=True)
-    report = {"seconds_per_step": {str(n): r for n, r in results.items()}}
+    from swarm_region_env import kernels
+
+    report = {"seconds_per_step": {str(n): r for n, r in results.items()}, "numba": kernels.AVAILABLE}
     if not args.no_memory:
         report["memory"] = memory_over_resets()
     (args.out / "bench.json").write_text(json.dumps(report, indent=1))

@@ -418,7 +418,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             neighbors.pairs_within(y, cfg.spacing_radius)
         self._spacing_pairs, self._spacing_d2, self._spacing_pen = spacing_terms(
             candidates, y, cfg.spacing_radius, cfg.k_spacing, self._compiled)
-        self._outside = outside_distances(self.region, C, y, self._f)
+        self._outside = outside_distances(self.region, C, y, self._f, self._compiled)
         self._nearest = dist[:, 0]
         wall_vec, wall_dist = self.world.wall_vectors(x, cfg.sensing.wall_range, self._compiled)
         self._wall_dist = wall_dist

@@ -290,3 +290,32 @@ def wall_vectors(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
     vec, dist = np.empty((n, 2)), np.empty(n)
     _wall_vectors(np.ascontiguousarray(x), lo, hi, float(max_range), vec, dist)
     return vec, dist
+
+
+@_jit
+def _outside_distances(y, f, B, kind, size, out):
+    for i in range(y.shape[0]):
+        worst = f[i, 0]
+        for c in range(1, f.shape[1]):
+            worst = max(worst, f[i, c])
+        if worst <= 0.0:
+            out[i] = 0.0
+            continue
+        y0, y1 = y[i, 0], y[i, 1]
+        if kind == 0:  # circle of radius ``size``: the nearest point is along the ray from the centre
+            norm = math.sqrt(y0 * y0 + y1 * y1)
+            q0, q1 = y0 * (size / norm), y1 * (size / norm)
+        else:  # square of half side ``size``, from outside: clamp into it
+            q0, q1 = min(max(y0, -size), size), min(max(y1, -size), size)
+        g0, g1 = y0 - q0, y1 - q1
+        w0, w1 = B[0, 0] * g0 + B[0, 1] * g1, B[1, 0] * g0 + B[1, 1] * g1
+        out[i] = math.sqrt(w0 * w0 + w1 * w1)
+
+
+def outside_distances(y: np.ndarray, f: np.ndarray, C_inv: np.ndarray, shape: str, size: float) -> np.ndarray:
+    """As :func:`metrics.outside_distances` for a circle (``size`` its radius) or a square
+    (``size`` its half side), whose nearest boundary points have a closed form."""
+    out = np.empty(y.shape[0])
+    _outside_distances(np.ascontiguousarray(y), np.ascontiguousarray(f), np.ascontiguousarray(C_inv),
+                       0 if shape == "circle" else 1, float(size), out)
+    return out

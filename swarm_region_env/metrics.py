@@ -21,15 +21,19 @@ from typing import Any
 
 import numpy as np
 
+from swarm_region_env import kernels
 from swarm_region_env.motion import inverse2
 
 
-def outside_distances(region, C: np.ndarray, y: np.ndarray, f: np.ndarray) -> np.ndarray:
+def outside_distances(region, C: np.ndarray, y: np.ndarray, f: np.ndarray, compiled: bool = False) -> np.ndarray:
     """Distance (N,) of each robot to the region in the world frame; 0 inside.
 
     The nearest boundary point is found in the region frame, then mapped back with C⁻¹,
-    which is exact for equal scalings s1 = s2 (all the paper's scenarios).
+    which is exact for equal scalings s1 = s2 (all the paper's scenarios). ``compiled`` runs
+    the numba kernel for the circle and the square (same values).
     """
+    if compiled and region.shape in ("circle", "square"):
+        return kernels.outside_distances(y, f, inverse2(C), region.shape, region.constraints[0].a)
     out = np.zeros(y.shape[0])
     outside = np.any(f > 0.0, axis=1)
     if np.any(outside):

@@ -154,3 +154,17 @@ def test_kernels_setting_is_checked(monkeypatch):
     with pytest.raises(ImportError, match=r"swarm-region-env\[fast\]"):
         make("door_circle", kernels="numba")
     assert not make("door_circle", kernels="auto")._compiled
+
+
+@pytest.mark.parametrize("shape", ["circle", "square"])
+def test_outside_distances_agree(shape):
+    from swarm_region_env.metrics import outside_distances
+
+    region = SHAPES[shape]
+    y = np.random.default_rng(9).uniform(-3, 3, (300, 2))
+    f = region.values(y)
+    C = np.array([[0.8, 0.4], [-0.4, 0.8]])
+    ref = outside_distances(region, C, y, f, compiled=False)
+    fast = outside_distances(region, C, y, f, compiled=True)
+    np.testing.assert_allclose(fast, ref, rtol=1e-13, atol=1e-15)
+    assert (ref == 0).any() and (ref > 0.1).any()
