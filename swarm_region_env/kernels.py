@@ -49,15 +49,20 @@ def _grid(x, cell):
     """Counting sort of the points (N, 2) into square cells of side ``cell``.
 
     Returns nx, ny, start (nx·ny + 1) and items (N): the points of cell c = ix·ny + iy are
-    items[start[c]:start[c+1]], in increasing index. nx = −1 when the grid would be too sparse.
+    items[start[c]:start[c+1]], in increasing index. nx = −1 when the grid would be too sparse
+    or a coordinate is not finite.
     """
     n = x.shape[0]
     lo0, lo1, hi0, hi1 = x[0, 0], x[0, 1], x[0, 0], x[0, 1]
-    for i in range(1, n):
+    finite = True
+    for i in range(n):
+        finite &= math.isfinite(x[i, 0]) and math.isfinite(x[i, 1])
         lo0, hi0 = min(lo0, x[i, 0]), max(hi0, x[i, 0])
         lo1, hi1 = min(lo1, x[i, 1]), max(hi1, x[i, 1])
     fx, fy = (hi0 - lo0) / cell + 1.0, (hi1 - lo1) / cell + 1.0
-    if fx * fy > _MAX_CELLS_PER_ROBOT * n + 64:
+    # a position that is not finite would index outside the grid; too sparse a grid does not pay:
+    # either way the tree takes over
+    if not (finite and math.isfinite(fx) and math.isfinite(fy)) or fx * fy > _MAX_CELLS_PER_ROBOT * n + 64:
         return -1, -1, np.empty(0, np.int64), np.empty(0, np.int64)
     nx, ny = np.int64(fx), np.int64(fy)
     cells = np.empty(n, np.int64)

@@ -57,6 +57,7 @@ def test_grid_gives_way_to_the_tree_when_sparse():
     x = np.array([[0.0, 0.0], [1e6, 1e6]])
     assert kernels.sense(x, RADIUS, K) is None
     assert kernels.sense(np.random.default_rng(0).uniform(0, 3, (50, 2)), RADIUS, K) is not None
+    assert kernels.sense(np.array([[0.0, 0.0], [np.nan, 0.1], [0.2, 0.0]]), RADIUS, K) is None
 
 
 def test_sense_relabelling_permutes_the_table():
