@@ -1,7 +1,7 @@
 """Long-run sweep: the four scenarios × many seeds × full duration with the analytic baseline,
 plus one 1,000-robot episode. Not part of the quick tests (a two-seed, short slice is).
 
-    python scripts/sweep.py --seeds 20 --out runs/sweep           # about 40 min on 2 cores
+    python scripts/sweep.py --seeds 20 --out runs/sweep           # about 2.5 min on 2 cores (numba)
     python scripts/sweep.py --seeds 2 --duration 2 --no-large     # the CI slice
 
 Checks per episode: no NaN, no robot centre inside a wall, and the bounds of
