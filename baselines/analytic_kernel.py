@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from swarm_region_env.kernels import _jit
+from swarm_region_env.kernels import jit
 from swarm_region_env.observations import observation_layout
 
 
-@_jit
+@jit
 def _axis_terms(v, scale, p):
     """(v/scale)^p and its first two derivatives in v; zeros for an infinite scale (a slab)."""
     if not np.isfinite(scale):
@@ -23,7 +23,7 @@ def _axis_terms(v, scale, p):
     return (v / scale) ** p, p * v ** (p - 1) / sp, p * (p - 1) * v ** (p - 2) / sp
 
 
-@_jit
+@jit
 def _control(obs, theta_hat, C, Cd, A, B, Ad, Bd, xo_dot, xo_ddot, a, b, p, factor, gains, k, o_np, out):
     alpha, gamma, K_s, k_p = gains[0], gains[1], gains[2], gains[3]
     r, k_region, k_spacing = gains[4], gains[5], gains[6]

@@ -1,10 +1,12 @@
-"""Compiled (numba) kernels for the step's hot loops: neighbour table, spacing terms, observations.
+"""Compiled (numba) kernels for the step's hot loops: neighbour table, spacing and region terms,
+wall vectors, outside distances, observation assembly.
 
 At the paper's 100 robots a step is a few dozen small numpy calls, each a few µs of fixed
 cost; these kernels do the same work in one pass each. numba is an optional extra
 (``pip install "swarm-region-env[fast]"``); without it the environment runs the numpy
-versions in :mod:`neighbors`, :mod:`rewards` and :mod:`observations`, which the tests hold
-these kernels to (same neighbours and ties, values equal to rounding).
+versions in :mod:`neighbors`, :mod:`rewards`, :mod:`physics`, :mod:`metrics` and
+:mod:`observations`, which the tests hold these kernels to (same neighbours and ties, values
+equal to rounding).
 
 Neighbour search here is a uniform cell grid of the sensing radius (counting sort, then the
 3×3 cells around each robot), which is what the paper's fixed sensing radius asks for; when
@@ -36,7 +38,8 @@ def use_kernels(choice: str) -> bool:
     return AVAILABLE and choice != "numpy"
 
 
-def _jit(fn):
+def jit(fn):
+    """``numba.njit`` with this project's settings (cached on disk); the function itself without numba."""
     return numba.njit(cache=True, nogil=True, boundscheck=False)(fn) if AVAILABLE else fn
 
 
@@ -44,7 +47,7 @@ def _jit(fn):
 _MAX_CELLS_PER_ROBOT = 16
 
 
-@_jit
+@jit
 def _grid(x, cell):
     """Counting sort of the points (N, 2) into square cells of side ``cell``.
 
@@ -81,7 +84,7 @@ def _grid(x, cell):
     return nx, ny, start, items
 
 
-@_jit
+@jit
 def _sense(x, radius, index, distance, pairs):
     """Pairs within ``radius`` (≤) and the K nearest of each robot, in one pass over the grid.
 
@@ -169,7 +172,7 @@ def sense(points: np.ndarray, radius: float, k: int) -> tuple[np.ndarray, np.nda
     return pairs[:count], index, distance
 
 
-@_jit
+@jit
 def _spacing(pairs, y, r, k_spacing, close, d2_out, penalty):
     """Keep the pairs with ‖y_i − y_j‖ < r; their d² and Σ_j k g⁺² per robot. Returns how many."""
     r2 = r * r
@@ -206,7 +209,7 @@ def spacing(pairs: np.ndarray, y: np.ndarray, r: float, k_spacing: float) -> tup
     return close[:m], d2[:m], penalty
 
 
-@_jit
+@jit
 def _observations(rel, vel, published, index, wall_vec, wall_dist, obs):
     n, k = index.shape
     npub = published.shape[0]
@@ -242,7 +245,7 @@ def observations(rel_position: np.ndarray, velocity: np.ndarray, published: np.n
     return obs
 
 
-@_jit
+@jit
 def _region_terms(y, a, b, p, factor, k_region, f, penalty):
     n, m = f.shape
     for i in range(n):
@@ -271,7 +274,7 @@ def region_terms(y: np.ndarray, params: tuple[np.ndarray, ...], k_region: float)
     return f, penalty
 
 
-@_jit
+@jit
 def _wall_vectors(x, lo, hi, max_range, vec, dist):
     for i in range(x.shape[0]):
         best, bx, by = np.inf, 0.0, 0.0
@@ -297,7 +300,7 @@ def wall_vectors(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
     return vec, dist
 
 
-@_jit
+@jit
 def _outside_distances(y, f, B, kind, size, out):
     for i in range(y.shape[0]):
         worst = f[i, 0]
