@@ -32,8 +32,8 @@ def outside_distances(region, C: np.ndarray, y: np.ndarray, f: np.ndarray, compi
     which is exact for equal scalings s1 = s2 (all the paper's scenarios). ``compiled`` runs
     the numba kernel for the circle and the square (same values).
     """
-    if compiled and region.shape in ("circle", "square"):
-        return kernels.outside_distances(y, f, inverse2(C), region.shape, region.constraints[0].a)
+    if compiled and region.closed_form is not None:
+        return kernels.outside_distances(y, f, inverse2(C), *region.closed_form)
     out = np.zeros(y.shape[0])
     outside = np.any(f > 0.0, axis=1)
     if np.any(outside):

@@ -112,11 +112,19 @@ class Region:
         Exact for the circle and the square; the other shapes use their boundary polylines
         (2048 vertices per curve). A kd-tree over vertices is slow for points far outside a
         circle, where every vertex is nearly as close as the nearest."""
-        if self.shape == "circle":
-            return _nearest_on_circle(y, self.constraints[0].a)
-        if self.shape == "square":
-            return _nearest_on_square(y, self.constraints[0].a)
-        return self._nearest_on_polylines(y)
+        closed = self.closed_form
+        if closed is None:
+            return self._nearest_on_polylines(y)
+        shape, size = closed
+        return _nearest_on_circle(y, size) if shape == "circle" else _nearest_on_square(y, size)
+
+    @property
+    def closed_form(self) -> tuple[str, float] | None:
+        """("circle", radius) or ("square", half side): the shapes whose nearest boundary point
+        has a closed form; None for the others."""
+        if self.shape in ("circle", "square"):
+            return self.shape, self.constraints[0].a
+        return None
 
     def _nearest_on_polylines(self, y: np.ndarray) -> np.ndarray:
         tree, starts, edges = self._boundary_index
