@@ -17,28 +17,15 @@ import argparse
 import json
 import sys
 from pathlib import Path
-from typing import Any
-
-import yaml
 
 from swarm_region_env import list_scenarios, load_config
+from swarm_region_env.config import parse_set
 
 POLICIES = ("analytic", "zero", "random")
 
 
 class UsageError(Exception):
     """A bad command line; printed as one line."""
-
-
-def parse_set(items: list[str]) -> dict[str, Any]:
-    """``["num_robots=300", "robot.radius=0.04"]`` → overrides (values parsed as YAML)."""
-    out: dict[str, Any] = {}
-    for item in items:
-        key, sep, value = item.partition("=")
-        if not sep or not key.strip():
-            raise UsageError(f"--set {item!r}: expected KEY=VALUE, e.g. --set num_robots=300")
-        out[key.strip()] = yaml.safe_load(value)
-    return out
 
 
 def _check_scenario(name: str, allow_all: bool = False) -> list[str]:
@@ -85,7 +72,8 @@ def make_policy(name: str, env=None):
 
 def cmd_run(args: argparse.Namespace) -> int:
     from baselines.figures import snapshot_figure, timeseries_figure
-    from baselines.reproduce import format_table, jsonable, write_gif
+    from baselines.reproduce import format_table
+    from baselines.results import jsonable, write_gif
     from baselines.rollout import frame_stride, run_episode
     from swarm_region_env import make
 
@@ -117,11 +105,8 @@ def cmd_run(args: argparse.Namespace) -> int:
 def cmd_reproduce(args: argparse.Namespace) -> int:
     from baselines import reproduce
 
-    argv = ["--scenario", args.scenario, "--out", str(args.out), "--seed", str(args.seed)]
-    argv += ["--gif"] * args.gif + ["--quiet"] * args.quiet
-    for item in args.set:
-        argv += ["--set", item]
-    return reproduce.main(argv)
+    print(reproduce.run(args.scenario, args.out, args.seeds, args.gif, not args.quiet, parse_set(args.set)))
+    return 0
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -197,6 +182,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("reproduce", help="the paper's figures and metrics table (one scenario or all)")
     common(p, "all", "runs/paper")
+    p.add_argument("--seeds", type=int, default=20, help="episodes with seeds 0..SEEDS−1 (default 20)")
     p.add_argument("--gif", action="store_true", help="also write episode.gif per scenario")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     overrides(p)

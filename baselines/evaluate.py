@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from baselines.reproduce import jsonable, markdown_table, write_gif
+from baselines.results import jsonable, markdown_table, write_gif
 from baselines.rollout import frame_stride, run_episode
 from swarm_region_env import make
 

@@ -10,90 +10,114 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.collections import EllipseCollection, LineCollection
-from matplotlib.patches import Rectangle
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch, Rectangle
 
 from baselines.rollout import Rollout
 
-PAPER_AXES = (-5.0, 15.0, -5.0, 5.0)
+WALL, REGION, INSIDE, OUTSIDE, CLOSE = "0.45", "tab:blue", "tab:green", "tab:red", "orange"
 
 
-def draw_frame(ax, frame, axes=PAPER_AXES, title: str | None = None) -> None:
-    """Walls, region boundary, robots (green inside, red outside) and spacing violations on ``ax``."""
+def draw_frame(ax, frame, view: tuple[float, float, float, float], title: str | None = None) -> None:
+    """Walls, region boundary, robots (green inside, red outside) and close pairs on ``ax``; view in m."""
     for x0, x1, y0, y1 in frame.walls:
-        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, color="0.45", lw=0))
+        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, color=WALL, lw=0))
     for curve in frame.boundaries:
         closed = np.vstack([curve, curve[:1]])
-        ax.plot(closed[:, 0], closed[:, 1], color="tab:blue", lw=1.0)
+        ax.plot(closed[:, 0], closed[:, 1], color=REGION, lw=1.0)
     if len(frame.violation_pairs):
         segs = frame.positions[frame.violation_pairs]
-        ax.add_collection(LineCollection(segs, colors="orange", linewidths=0.4, alpha=0.7))
-    colors = np.where(frame.inside, "tab:green", "tab:red")
+        ax.add_collection(LineCollection(segs, colors=CLOSE, linewidths=0.4, alpha=0.7))
+    colors = np.where(frame.inside, INSIDE, OUTSIDE)
     d = 2 * frame.radius
     ax.add_collection(EllipseCollection(d, d, 0, units="xy", offsets=frame.positions, offset_transform=ax.transData,
                                         facecolors=colors, edgecolors="none"))
-    ax.set_xlim(axes[0], axes[1])
-    ax.set_ylim(axes[2], axes[3])
+    ax.set_xlim(view[0], view[1])
+    ax.set_ylim(view[2], view[3])
     ax.set_aspect("equal")
     ax.set_title(title if title is not None else f"t = {frame.time:g} s", fontsize=9)
+    ax.set_xlabel("x1 (m)", fontsize=8)
+    ax.set_ylabel("x2 (m)", fontsize=8)
     ax.tick_params(labelsize=7)
 
 
+def _legend_handles() -> list:
+    return [Line2D([], [], color=REGION, lw=1.0, label="region boundary"),
+            Line2D([], [], ls="", marker="o", color=INSIDE, label="robot within tolerance"),
+            Line2D([], [], ls="", marker="o", color=OUTSIDE, label="robot outside"),
+            Line2D([], [], color=CLOSE, lw=1.0, label="pair closer than 0.9 r·s"),
+            Patch(color=WALL, label="wall")]
+
+
 def snapshot_figure(rollout: Rollout, path: Path, scenario: str) -> Path:
-    """The paper's six snapshot panels (x1 ∈ [−5, 15], x2 ∈ [−5, 5] m)."""
+    """The paper's snapshot panels at the scenario's snapshot times, over the episode's whole view."""
     times = sorted(rollout.snapshots)
+    view = rollout.view
     cols = 2
-    rows = int(np.ceil(len(times) / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(10, 2.6 * rows), squeeze=False)
+    rows = max(1, int(np.ceil(len(times) / cols)))
+    aspect = (view[3] - view[2]) / (view[1] - view[0])
+    fig, axes = plt.subplots(rows, cols, figsize=(11, 5.5 * aspect * rows + 0.9), squeeze=False)
     for ax, t in zip(axes.ravel(), times, strict=False):
-        draw_frame(ax, rollout.snapshots[t], title=f"t = {t:g} s")
+        draw_frame(ax, rollout.snapshots[t], view, title=f"t = {t:g} s")
     for ax in axes.ravel()[len(times):]:
         ax.axis("off")
-    fig.suptitle(f"{scenario}: analytic baseline", fontsize=11)
-    fig.tight_layout()
+    fig.suptitle(f"{scenario}: {rollout.policy}", fontsize=11)
+    fig.legend(handles=_legend_handles(), loc="lower center", ncol=5, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
 
 
+# (title, [(series key, label)], log scale, x axis: "env" step times or "control" times)
+PANELS = [
+    ("fraction inside", [("fraction_inside", "within tolerance"), ("fraction_strictly_inside", "strictly")], False,
+     "env"),
+    ("min distance / (r·s)", [("min_pair_distance_over_rs", None)], False, "env"),
+    ("max ‖Δε_i‖", [("max_delta_eps", "max"), ("mean_delta_eps", "mean")], True, "control"),
+    ("‖s_i‖ (m/s)", [("max_s", "max"), ("mean_s", "mean")], True, "control"),
+    ("V (eq. 19)", [("V", None)], True, "control"),
+    ("‖u_i‖ (N)", [("max_force", "max"), ("mean_force", "mean")], False, "env"),
+]
+
+
 def timeseries_figure(rollout: Rollout, path: Path, scenario: str) -> Path:
-    """Fraction inside, min distance / (r·s), max ‖Δε‖, max ‖s‖, V(t), ‖u‖ and θ̂ of a few robots."""
+    """The panels that have data: fraction inside, min distance / (r·s), ‖u‖ for every policy; for the
+    analytic controller also max ‖Δε‖, ‖s‖, V(t) and θ̂ of a few robots."""
     t = np.asarray(rollout.times)
-    ser = {k: np.asarray(v) for k, v in rollout.series.items()}
-    panels = [
-        ("fraction inside", [("fraction_inside", "within tolerance"), ("fraction_strictly_inside", "strictly")]),
-        ("min distance / (r·s)", [("min_pair_distance_over_rs", None)]),
-        ("max ‖Δε_i‖", [("max_delta_eps", "max"), ("mean_delta_eps", "mean")]),
-        ("‖s_i‖ (m/s)", [("max_s", "max"), ("mean_s", "mean")]),
-        ("V (eq. 19)", [("V", None)]),
-        ("‖u_i‖ (N)", [("max_force", "max"), ("mean_force", "mean")]),
-    ]
-    fig, axes = plt.subplots(4, 2, figsize=(10, 10))
-    axes = axes.ravel()
     tc = np.asarray(rollout.series.get("control_time", []))
-    for ax, (title, keys) in zip(axes, panels, strict=False):
+    ser = {k: np.asarray(v) for k, v in rollout.series.items()}
+    panels = [p for p in PANELS if any(key in ser and ser[key].size for key, _ in p[1])]
+    theta = np.stack(rollout.theta_hat) if rollout.theta_hat else None
+    count = len(panels) + (2 if theta is not None else 0)
+    rows = int(np.ceil(count / 2))
+    fig, axes = plt.subplots(rows, 2, figsize=(10, 2.5 * rows), squeeze=False)
+    axes = axes.ravel()
+    for ax, (title, keys, log, clock) in zip(axes, panels, strict=False):
+        x = tc if clock == "control" else t
         labelled = False
         for key, label in keys:
-            if key not in ser:
-                continue
-            x = tc if key in ("max_delta_eps", "mean_delta_eps", "max_s", "mean_s", "V") else t
-            ax.plot(x, ser[key], lw=1, label=label)
-            labelled |= label is not None
-        if title.startswith("max ‖Δε") or title.startswith("‖s") or title.startswith("V"):
+            if key in ser:
+                ax.plot(x, ser[key], lw=1, label=label)
+                labelled |= label is not None
+        if log:
             ax.set_yscale("log")
         ax.set_title(title, fontsize=9)
         if labelled:
             ax.legend(fontsize=7)
-    if rollout.theta_hat:
-        th = np.stack(rollout.theta_hat)
-        for i in range(th.shape[1]):
-            axes[6].plot(tc, th[:, i, 0], lw=1)
-            axes[7].plot(tc, th[:, i, 1], lw=1)
-    axes[6].set_title("M̂_i of a few robots (true 1 kg)", fontsize=9)
-    axes[7].set_title("β̂_i of a few robots (true 0.5 N·s/m)", fontsize=9)
-    for ax in axes:
+    if theta is not None:
+        ax_m, ax_b = axes[len(panels)], axes[len(panels) + 1]
+        for i in range(theta.shape[1]):
+            ax_m.plot(tc, theta[:, i, 0], lw=1)
+            ax_b.plot(tc, theta[:, i, 1], lw=1)
+        ax_m.set_title("M̂_i of a few robots (true 1 kg)", fontsize=9)
+        ax_b.set_title("β̂_i of a few robots (true 0.5 N·s/m)", fontsize=9)
+    for ax in axes[count:]:
+        ax.axis("off")
+    for ax in axes[:count]:
         ax.set_xlabel("t (s)", fontsize=8)
         ax.tick_params(labelsize=7)
-    fig.suptitle(f"{scenario}: analytic baseline", fontsize=11)
+    fig.suptitle(f"{scenario}: {rollout.policy}", fontsize=11)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)

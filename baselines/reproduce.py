@@ -1,132 +1,147 @@
-"""Reproduce the paper's four simulations with the analytic baseline.
+"""Reproduce the paper's four simulations with the analytic baseline, over many seeds.
 
     python -m baselines.reproduce --scenario door_circle --out runs/door_circle
-    python -m baselines.reproduce --scenario all --out runs/paper --gif
+    python -m baselines.reproduce --scenario all --out runs/paper --seeds 20 --gif
 
-Writes per scenario: ``snapshots.png`` (the paper's panels), ``timeseries.png``,
-``metrics.json`` and, with ``--gif``, ``episode.gif``; prints the metrics table.
+Seed 0 gives the figures: ``snapshots.png`` (the paper's panels), ``timeseries.png`` and, with
+``--gif``, ``episode.gif``. Every metric is reported for seed 0 and as median [min–max] over seeds
+0..seeds−1: a late rearrangement of robots at packing capacity moves one seed's final instant a
+lot, so the windowed metrics (the worst of the last 2 s) stand beside the final ones.
+Writes ``metrics.json`` (schema of :mod:`baselines.results`) and ``table.md``.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
-import math
 import sys
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
-import imageio.v3 as iio
 import numpy as np
 
 from baselines.analytic import AnalyticController
 from baselines.figures import snapshot_figure, timeseries_figure
+from baselines.results import fmt, jsonable, statistics, write_gif, write_metrics
 from baselines.rollout import frame_stride, run_episode
-from swarm_region_env import ConfigError, list_scenarios, make
+from swarm_region_env import make
+from swarm_region_env.config import ConfigError, parse_set, scenario_names
 
 TABLE_COLUMNS = [
-    ("final_max_s", "max‖s‖", "{:.4f}"),
-    ("final_max_delta_eps", "max‖Δε‖", "{:.4f}"),
+    ("final_max_s", "max‖s‖ at end", "{:.4f}"),
+    ("window_max_s", "max‖s‖ last 2 s", "{:.4f}"),
+    ("final_max_delta_eps", "max‖Δε‖ at end", "{:.4f}"),
+    ("window_max_delta_eps", "max‖Δε‖ last 2 s", "{:.4f}"),
     ("final_fraction_strictly_inside", "strictly inside", "{:.0%}"),
     ("final_fraction_inside", "within 2 cm", "{:.0%}"),
-    ("final_min_pair_distance_over_rs", "min dist/(r·s)", "{:.2f}"),
+    ("final_min_pair_distance_over_rs", "min dist/(r·s) at end", "{:.2f}"),
+    ("min_pair_distance_over_rs", "min dist/(r·s) ever", "{:.2f}"),
     ("peak_force", "peak ‖u‖ (N)", "{:.0f}"),
-    ("collisions", "collisions", "{:d}"),
-    ("wall_contacts", "wall contacts", "{:d}"),
+    ("collisions", "collisions", "{:.0f}"),
+    ("wall_contacts", "wall contacts", "{:.0f}"),
     ("last_clear_time", "last clears (s)", "{:.2f}"),
     ("time_to_convergence", "converged (s)", "{:.2f}"),
 ]
+KEYS = [k for k, _, _ in TABLE_COLUMNS]
 
 
-def reproduce(scenario: str, out: Path, seed: int = 0, gif: bool = False, progress: bool = True,
-              **overrides: Any) -> dict[str, Any]:
-    """Run one scenario's full episode with the analytic baseline; write figures and metrics."""
-    out.mkdir(parents=True, exist_ok=True)
+def episode(scenario: str, seed: int, overrides: dict[str, Any], out: Path | None = None, gif: bool = False,
+            progress: bool = False) -> tuple[dict[str, Any], dict[str, Any] | None]:
+    """One episode of the analytic baseline: its summary row and, with ``out``, its per-step series
+    (figures, and the GIF with ``gif``, are written there)."""
     env = make(scenario, render_mode="rgb_array" if gif else None, **overrides)
-    rollout = run_episode(env, AnalyticController(), seed=seed, snapshot_times=env.config.snapshots,
-                          gif_every=frame_stride(env) if gif else 0, progress=progress)
-    summary = {"scenario": scenario, "seed": seed, "num_robots": env.config.num_robots,
-               "control_dt": env.config.control_dt, "physics_dt": env.config.physics_dt, **rollout.summary}
-    summary["robots_inside_walls_ever"] = int(np.max(env.episode_metrics.series("robots_inside_walls")))
-    summary["finite"] = bool(np.all(np.isfinite(env.positions)))
-    snapshot_figure(rollout, out / "snapshots.png", scenario)
-    timeseries_figure(rollout, out / "timeseries.png", scenario)
-    if gif:
-        write_gif(rollout.frames, out / "episode.gif")
-    (out / "metrics.json").write_text(json.dumps(jsonable(summary), indent=2))
+    roll = run_episode(env, AnalyticController(), seed=seed, snapshot_times=env.config.snapshots if out else (),
+                       gif_every=frame_stride(env) if gif else 0, progress=progress)
+    row = {"scenario": scenario, "policy": "analytic", "seed": seed, "num_robots": env.config.num_robots,
+           "control_dt": env.config.control_dt, "physics_dt": env.config.physics_dt, **roll.summary,
+           "robots_inside_walls_ever": int(np.max(env.episode_metrics.series("robots_inside_walls"))),
+           "finite": bool(np.all(np.isfinite(env.positions)))}
+    per_step = None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        snapshot_figure(roll, out / "snapshots.png", scenario)
+        timeseries_figure(roll, out / "timeseries.png", scenario)
+        if gif:
+            write_gif(roll.frames, out / "episode.gif")
+        per_step = {"time": roll.times, **roll.series}
     env.close()
-    return summary
+    return jsonable(row), per_step
 
 
-def write_gif(frames: list[np.ndarray], path: Path, fps: float = 10.0) -> None:
-    """Frames (H, W, 3) uint8 to a looping GIF."""
-    if frames:
-        iio.imwrite(path, np.stack(frames), duration=1000 / fps, loop=0)
+def _quiet_episode(job: tuple[str, int, dict[str, Any]]) -> dict[str, Any]:
+    return episode(*job)[0]
 
 
-def jsonable(d: dict[str, Any]) -> dict[str, Any]:
-    """Floats and ints as JSON numbers, nan as null."""
-    out = {}
-    for k, v in d.items():
-        if isinstance(v, (np.floating, float)):
-            v = float(v)
-            out[k] = None if math.isnan(v) else v
-        elif isinstance(v, np.integer):
-            out[k] = int(v)
-        else:
-            out[k] = v
-    return out
-
-
-def markdown_table(first: str, rows: list[tuple[str, dict[str, Any]]],
-                   columns: list[tuple[str, str, str]]) -> str:
-    """Markdown: a ``first`` column of row names, then (key, header, format) columns; nan/None as –."""
-    lines = [f"| {first} | " + " | ".join(c[1] for c in columns) + " |", "|" + "---|" * (len(columns) + 1)]
-    for name, values in rows:
-        cells = []
-        for key, _, fmt in columns:
-            v = values.get(key)
-            cells.append("–" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v))
-        lines.append(f"| {name} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
+def reproduce(scenario: str, out: Path, seeds: int = 20, gif: bool = False, progress: bool = True,
+              workers: int = 2, **overrides: Any) -> list[dict[str, Any]]:
+    """One scenario over seeds 0..seeds−1: figures of seed 0 in ``out``, ``metrics.json``; the rows."""
+    first, per_step = episode(scenario, 0, overrides, out, gif, progress)
+    rows = [first]
+    if seeds > 1:
+        jobs = [(scenario, s, overrides) for s in range(1, seeds)]
+        with ProcessPoolExecutor(max(1, workers)) as pool:
+            rows += list(pool.map(_quiet_episode, jobs))
+    write_metrics(out / "metrics.json", "reproduce", rows, KEYS, overrides, per_step)
+    return rows
 
 
 def format_table(rows: list[dict[str, Any]]) -> str:
-    """Markdown table of the reproduction metrics, one row per scenario."""
-    return markdown_table("scenario", [(row["scenario"], row) for row in rows], TABLE_COLUMNS)
+    """Markdown: per scenario the seed-0 row and, over several seeds, the median [min–max] row."""
+    head = "| scenario | seeds | " + " | ".join(h for _, h, _ in TABLE_COLUMNS) + " |"
+    lines = [head, "|" + "---|" * (len(TABLE_COLUMNS) + 2)]
+    for name in dict.fromkeys(r["scenario"] for r in rows):
+        group = [r for r in rows if r["scenario"] == name]
+        seed0 = next((r for r in group if r["seed"] == 0), group[0])
+        lines.append(f"| {name} | seed {seed0['seed']} | " + " | ".join(fmt(seed0.get(k), f) for k, _, f in
+                                                                       TABLE_COLUMNS) + " |")
+        if len(group) > 1:
+            cells = []
+            for key, _, spec in TABLE_COLUMNS:
+                st = statistics(r.get(key) for r in group)
+                cells.append("–" if st["median"] is None else
+                             f"{fmt(st['median'], spec)} [{fmt(st['min'], spec)}–{fmt(st['max'], spec)}]")
+            lines.append(f"| {name} | {len(group)}: median [min–max] | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawTextHelpFormatter)
+def run(scenario: str, out: Path, seeds: int = 20, gif: bool = False, progress: bool = True,
+        overrides: dict[str, Any] | None = None) -> str:
+    """Reproduce one scenario or ``"all"`` (a sub-folder each); print and write ``table.md``; the table."""
+    names = scenario_names(scenario, allow_all=True)
+    rows = []
+    for name in names:
+        folder = out / name if scenario == "all" else out
+        rows += reproduce(name, folder, seeds, gif, progress, **(overrides or {}))
+        print(f"wrote {folder}/snapshots.png, timeseries.png, metrics.json" + (", episode.gif" if gif else ""))
+    table = format_table(rows)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "table.md").write_text(table + "\n")
+    return table
+
+
+def build_parser(parser: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
+    parser = parser or argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", default="door_circle", help="a scenario name, or 'all' (default door_circle)")
-    parser.add_argument("--out", type=Path, default=Path("runs/reproduce"), help="output folder (one sub-folder per "
-                        "scenario with 'all')")
-    parser.add_argument("--seed", type=int, default=0, help="start-placement seed (default 0)")
-    parser.add_argument("--gif", action="store_true", help="also write episode.gif")
+    parser.add_argument("--out", type=Path, default=Path("runs/reproduce"),
+                        help="output folder (one sub-folder per scenario with 'all'; default runs/reproduce)")
+    parser.add_argument("--seeds", type=int, default=20, help="episodes with seeds 0..SEEDS−1 (default 20; "
+                        "seed 0 draws the figures)")
+    parser.add_argument("--gif", action="store_true", help="also write episode.gif of seed 0")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="config override, repeatable (e.g. --set substeps=1 --set robot.radius=0.04)")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
-    args = parser.parse_args(argv)
-    from baselines.cli import UsageError, parse_set
+    return parser
 
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     try:
-        overrides = parse_set(args.set)
-        names = list_scenarios() if args.scenario == "all" else [args.scenario]
-        if args.scenario != "all" and args.scenario not in list_scenarios():
-            raise ConfigError(f"--scenario: unknown scenario {args.scenario!r}; allowed: all, "
-                              + ", ".join(list_scenarios()))
-        rows = []
-        for name in names:
-            out = args.out / name if args.scenario == "all" else args.out
-            rows.append(reproduce(name, out, args.seed, args.gif, not args.quiet, **overrides))
-            print(f"wrote {out}/snapshots.png, timeseries.png, metrics.json" + (", episode.gif" if args.gif else ""))
-    except (ConfigError, UsageError, ValueError, FloatingPointError) as err:
+        if args.seeds < 1:
+            raise ConfigError(f"--seeds: expected a positive number of episodes, got {args.seeds}")
+        print(run(args.scenario, args.out, args.seeds, args.gif, not args.quiet, parse_set(args.set)))
+    except (ConfigError, ValueError, FloatingPointError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    print(format_table(rows))
-    if args.scenario == "all":
-        (args.out / "table.md").write_text(format_table(rows) + "\n")
     return 0
 
 

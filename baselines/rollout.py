@@ -24,6 +24,8 @@ class Rollout:
     frames: list[np.ndarray] = field(default_factory=list)
     theta_hat: list[np.ndarray] = field(default_factory=list)
     summary: dict[str, Any] = field(default_factory=dict)
+    policy: str = ""
+    view: tuple[float, float, float, float] = (-5.0, 15.0, -5.0, 5.0)  # what the figures show, m
 
     def add(self, key: str, value: float) -> None:
         self.series.setdefault(key, []).append(float(value))
@@ -32,6 +34,10 @@ class Rollout:
 # Per-step metrics of the environment's episode record copied into the rollout (figures, metrics.json).
 STEP_SERIES = ("fraction_inside", "fraction_strictly_inside", "min_pair_distance_over_rs", "max_outside_distance",
                "max_force", "mean_force", "centroid_lag")
+
+
+# Seconds at the end of an episode over which the windowed metrics take their maximum.
+WINDOW = 2.0
 
 
 def frame_stride(env: SwarmRegionEnv, seconds: float = 0.1) -> int:
@@ -58,7 +64,7 @@ def run_episode(
     """
     obs = env.reset_arrays(seed=seed)
     policy.reset(env, seed=seed)
-    out = Rollout()
+    out = Rollout(policy=policy.name, view=env.view)
     pending = sorted(snapshot_times)
     dt = env.config.control_dt
     analytic = isinstance(policy, AnalyticController)
@@ -92,6 +98,11 @@ def run_episode(
     if analytic and "max_s" in out.series:
         out.summary["final_max_s"] = out.series["max_s"][-1]
         out.summary["final_max_delta_eps"] = out.series["max_delta_eps"][-1]
+        # a late rearrangement shows as what it is: the worst of the last WINDOW seconds
+        tc = np.asarray(out.series["control_time"])
+        late = tc >= tc[-1] - WINDOW + 0.5 * dt
+        out.summary["window_max_s"] = float(np.max(np.asarray(out.series["max_s"])[late]))
+        out.summary["window_max_delta_eps"] = float(np.max(np.asarray(out.series["max_delta_eps"])[late]))
     out.summary["last_clear_time"] = _last_clear_time(env, out)
     return out
 

@@ -12,13 +12,15 @@ from __future__ import annotations
 
 import copy
 import itertools
+import math
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from swarm_region_env import regions
+from swarm_region_env import packing, regions
 from swarm_region_env.schedules import RAMPS, Schedule
 
 REGION_SHAPES = ("circle", "ellipse", "square", "ring", "superellipse")
@@ -46,11 +48,19 @@ class RobotConfig(_Strict):
         0.5, description="β_i in N·s/m, or [lo, hi] drawn per robot by the seed (chosen)"
     )
 
-    @field_validator("mass", "damping")
+    @field_validator("mass")
     @classmethod
-    def _positive_or_range(cls, v: float | tuple[float, float]) -> float | tuple[float, float]:
+    def _mass_positive_or_range(cls, v: float | tuple[float, float]) -> float | tuple[float, float]:
         values = v if isinstance(v, tuple) else (v,)
-        if any(x < 0 for x in values) or (isinstance(v, tuple) and v[0] > v[1]):
+        if any(not x > 0 for x in values) or (isinstance(v, tuple) and v[0] > v[1]):
+            raise ValueError("must be > 0, or a range [lo, hi] with 0 < lo ≤ hi")
+        return v
+
+    @field_validator("damping")
+    @classmethod
+    def _damping_nonnegative_or_range(cls, v: float | tuple[float, float]) -> float | tuple[float, float]:
+        values = v if isinstance(v, tuple) else (v,)
+        if any(not x >= 0 for x in values) or (isinstance(v, tuple) and v[0] > v[1]):
             raise ValueError("must be ≥ 0, or a range [lo, hi] with 0 ≤ lo ≤ hi")
         return v
 
@@ -166,10 +176,13 @@ class StartConfig(_Strict):
     region at t = 0 with ``margin`` (m, region frame) from the boundary, randomly
     rotated and offset by the seed, jittered by ``jitter`` × spacing. ``grid``: the
     paper-literal 10×10 grid of pitch ``grid_spacing`` at ``grid_center``; far outside
-    thin regions it makes the controller stiff (see the README).
+    thin regions it makes the controller stiff (see the README). ``velocity``: ``rest`` (the
+    paper's robots), or ``flow``, each robot moving as the region point it starts on.
     """
 
     kind: Literal["hex", "grid"] = "hex"
+    velocity: Literal["rest", "flow"] = Field(
+        "rest", description="robots start at rest, or moving with the region (its velocity field at each robot)")
     jitter: float = Field(0.1, ge=0, le=0.3)
     margin: float = Field(0.0, ge=0)
     grid_spacing: float = Field(0.35, gt=0)
@@ -209,6 +222,9 @@ class PhysicsConfig(_Strict):
 
     iterations: int = Field(10, ge=1)
     collision_slop: float = Field(1e-4, ge=0)
+    overlap_correction: float = Field(
+        0.3, gt=0, lt=1, description="fraction of a contact's overlap pymunk removes per physics step (chosen; "
+        "pymunk's default removes 10 % per step at 60 Hz, 0.6 % at 1 ms)")
     spatial_hash: bool = Field(False, description="pymunk spatial hash instead of the BB tree (large N)")
 
 
@@ -237,14 +253,23 @@ class SwarmConfig(_Strict):
     num_robots: int = Field(100, ge=1)
     duration: float = Field(16.0, gt=0, description="episode length, s; all agents truncate then")
     max_cycles: int | None = Field(None, ge=1, description="if set, truncate after this many env steps instead")
-    physics_dt: float = Field(0.001, gt=0, le=0.05, description="pymunk step, s")
-    substeps: int = Field(2, ge=1, description="physics steps per env.step; the action is held across them")
+    physics_dt: float = Field(0.002, gt=0, le=0.05, description="physics step, s (chosen: the longest step "
+                              "whose ΔV matches eq. 20 within 1 %; see the README's control-period table)")
+    substeps: int = Field(1, ge=1, description="physics steps per env.step; the action is held across them")
     u_max: float = Field(200.0, gt=0, description="force limit on ‖u_i‖, N (chosen)")
     action_mode: Literal["normalized", "newtons"] = "normalized"
     spacing_radius: float = Field(0.3, gt=0, description="r in g_ij = r² − ‖y_i − y_j‖², m")
     k_region: float = Field(1.0, ge=0, description="k_l, weight of each region constraint")
     k_spacing: float = Field(1.0, ge=0, description="k_ij, weight of each spacing pair")
     inside_tolerance: float = Field(0.02, ge=0, description="'inside' counts robots within this distance, m")
+    capacity_spacing: float = Field(
+        0.9, gt=0, le=1, description="the capacity counts robots kept at least this × r·s apart (chosen: the "
+        "spacing is soft, and the paper's full regions settle at 0.88–0.98 r·s)")
+    scale_geometry: bool = Field(
+        False, description="scale region, walls and openings, start and path by √(num_robots / reference_robots), "
+        "the paper's density for any N; applied when the config is loaded")
+    reference_robots: int = Field(100, ge=1, description="the number of robots the scenario's geometry is for")
+    geometry_scale: float = Field(1.0, gt=0, description="the factor scale_geometry applied (1: none); set by it")
     kernels: Literal["auto", "numba", "numpy"] = Field(
         "auto", description="compiled numba kernels for the step's hot loops; auto: when numba is installed"
     )
@@ -272,12 +297,69 @@ class SwarmConfig(_Strict):
             return self.max_cycles
         return max(1, round(self.duration / self.control_dt))
 
+    @property
+    def smallest_scale(self) -> float:
+        """min over time and both axes of s1(t), s2(t) (ramps are monotone, so the least knot value)."""
+        return min(v for sched in (self.motion.s1, self.motion.s2) for _, v in sched.knots)
+
+    @property
+    def capacity(self) -> int:
+        """How many robots the region holds at its smallest scale with every pair at least
+        ``capacity_spacing`` · r·s apart, and never closer than the bodies' diameter."""
+        spacing = max(self.capacity_spacing * self.spacing_radius,
+                      2.0 * self.robot.radius * 1.02 / self.smallest_scale)
+        return _region_capacity(self.region, spacing)
+
     @model_validator(mode="after")
     def _check_events(self) -> SwarmConfig:
         for i, ev in enumerate(self.events):
             if ev.kind == "leave" and ev.robot >= self.num_robots + sum(e.kind == "join" for e in self.events):
                 raise ValueError(f"events[{i}].robot = {ev.robot} does not exist (num_robots = {self.num_robots})")
         return self
+
+    @model_validator(mode="after")
+    def _check_capacity(self) -> SwarmConfig:
+        if self.scale_geometry:  # checked on the scaled geometry, once load_config has applied it
+            return self
+        total = self.num_robots + sum(e.kind == "join" for e in self.events)
+        cap = self.capacity
+        if total > cap:
+            joining = f" (num_robots = {self.num_robots} and {total - self.num_robots} joining)" if \
+                total > self.num_robots else ""
+            raise ValueError(
+                f"num_robots: {total} robots{joining} exceed the capacity of the {self.region.shape} region: "
+                f"it holds {cap} robots {self.capacity_spacing:g}·r·s apart at its smallest scale "
+                f"s = {self.smallest_scale:g}. "
+                f"Use num_robots ≤ {cap}, a bigger region, or scale_geometry: true (region, walls, start and "
+                f"path scaled for {total} robots at the paper's density)")
+        return self
+
+    def with_scaled_geometry(self) -> SwarmConfig:
+        """The config with ``scale_geometry`` applied: lengths of the region, the walls and their
+        openings, the start, the path and joining positions times c = √(num_robots / reference_robots).
+        Times, the spacing r, the robots and their sensing stay as they are, so the region reaches the
+        walls at the same times, c times faster, holding the same density of robots."""
+        if not self.scale_geometry:
+            return self
+        c = math.sqrt(self.num_robots / self.reference_robots)
+        data = self.model_dump()
+        for key in ("radius", "a", "b", "c", "d", "half_side"):
+            data["region"][key] *= c
+        for key in ("x_min", "x_max", "opening", "extent"):
+            data["obstacle"][key] *= c
+        for key in ("start", "velocity"):
+            data["motion"][key] = [c * v for v in data["motion"][key]]
+        data["start"]["grid_center"] = [c * v for v in data["start"]["grid_center"]]
+        for ev in data["events"]:
+            if ev["position"] is not None:
+                ev["position"] = [c * v for v in ev["position"]]
+        data.update(scale_geometry=False, geometry_scale=self.geometry_scale * c)
+        return SwarmConfig.model_validate(data)
+
+
+@lru_cache(maxsize=512)
+def _region_capacity(region: RegionConfig, spacing: float) -> int:
+    return packing.capacity(region.build(), spacing)
 
 
 CONFIG_KEYS = tuple(SwarmConfig.model_fields)
@@ -295,6 +377,41 @@ def configs_dir() -> Path:
 def list_scenarios() -> list[str]:
     """Names of the scenarios shipped in ``configs/``."""
     return sorted(p.stem for p in configs_dir().glob("*.yaml"))
+
+
+def scenario_names(name: str, allow_all: bool = False) -> list[str]:
+    """``[name]`` if it is a shipped scenario (or every one for ``"all"`` where allowed).
+
+    Raises:
+        ConfigError: naming the scenarios there are.
+    """
+    names = list_scenarios()
+    if allow_all and name == "all":
+        return names
+    if name not in names:
+        allowed = (["all"] if allow_all else []) + names
+        raise ConfigError(f"scenario: unknown scenario {name!r}; allowed: {', '.join(allowed)}")
+    return [name]
+
+
+def parse_set(items: list[str]) -> dict[str, Any]:
+    """Command-line overrides ``["num_robots=300", "robot.radius=0.04"]`` → ``{key: value}``, values
+    parsed as YAML (dotted keys reach nested ones, as in :func:`load_config`).
+
+    Raises:
+        ConfigError: an item without ``=``, or a value that is not valid YAML.
+    """
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"--set {item!r}: expected KEY=VALUE, e.g. --set num_robots=300")
+        try:
+            out[key.strip()] = yaml.safe_load(value)
+        except yaml.YAMLError as err:
+            first = str(err).splitlines()[0]
+            raise ConfigError(f"--set {item!r}: the value is not valid YAML ({first})") from None
+    return out
 
 
 def _deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
@@ -328,6 +445,9 @@ def _format_error(err: ValidationError) -> str:
             parent = _model_at(e["loc"][:-1])
             allowed = ", ".join(parent.model_fields) if parent else "see SwarmConfig"
             lines.append(f"{loc}: unknown key; allowed keys here: {allowed}")
+        elif e["type"] == "value_error":  # our own checks: the message says it all
+            msg = e["msg"].removeprefix("Value error, ")
+            lines.append(msg if not e["loc"] else f"{loc}: {msg} (got {e.get('input')!r})")
         else:
             lines.append(f"{loc}: {e['msg']} (got {e.get('input')!r})")
     return "invalid swarm config:\n  " + "\n  ".join(lines)
@@ -370,10 +490,7 @@ def load_config(
     """
     data: dict[str, Any] = {}
     if scenario is not None:
-        names = list_scenarios()
-        if scenario not in names:
-            raise ConfigError(f"scenario: unknown scenario {scenario!r}; allowed: {', '.join(names)}")
-        data = _read_yaml(configs_dir() / f"{scenario}.yaml")
+        data = _read_yaml(configs_dir() / f"{scenario_names(scenario)[0]}.yaml")
     if isinstance(config, SwarmConfig):
         data = _deep_merge(data, config.model_dump(exclude_unset=True))
     elif isinstance(config, (str, Path)):
@@ -387,7 +504,7 @@ def load_config(
         raise ConfigError(f"config: expected a YAML path, a dict or a SwarmConfig, got {type(config).__name__}")
     data = _deep_merge(data, overrides)
     try:
-        return SwarmConfig.model_validate(data)
+        return SwarmConfig.model_validate(data).with_scaled_geometry()
     except ValidationError as err:
         raise ConfigError(_format_error(err)) from None
 
@@ -402,4 +519,6 @@ __all__ = [
     "configs_dir",
     "list_scenarios",
     "load_config",
+    "parse_set",
+    "scenario_names",
 ]

@@ -20,7 +20,7 @@ from pettingzoo import ParallelEnv
 from swarm_region_env import kernels, neighbors
 from swarm_region_env.config import SwarmConfig, load_config
 from swarm_region_env.metrics import EpisodeMetrics, outside_distances, step_metrics
-from swarm_region_env.motion import PUBLISHED_FIELDS, RegionMotion, RegionState, to_world
+from swarm_region_env.motion import PUBLISHED_FIELDS, RegionMotion, RegionState, flow_velocity, to_world
 from swarm_region_env.observations import build_observations, observation_layout, observation_size
 from swarm_region_env.physics import World
 from swarm_region_env.placement import start_positions
@@ -106,6 +106,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self.agents: list[str] = []
         self._rng = np.random.default_rng()
         self._renderer = None
+        self._view: tuple[float, float, float, float] | None = None
         self._fresh: tuple[np.ndarray, np.ndarray] | None = None
         self.world: World | None = None
 
@@ -158,7 +159,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         if self._renderer is None:
             from swarm_region_env.render import Renderer
 
-            self._renderer = Renderer(self.render_mode, fps=self.metadata["render_fps"])
+            self._renderer = Renderer(self.render_mode, view=self.view, fps=self.metadata["render_fps"])
         return self._renderer.draw(self.frame())
 
     def close(self) -> None:
@@ -206,7 +207,8 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         s0 = self._region_state.s
         x0 = start_positions(
             self.region, cfg.start, n, lambda y: to_world(self._region_state, y), self._rng,
-            min_spacing=2.0 * cfg.robot.radius / float(np.min(s0)) * 1.02,
+            spacing=cfg.spacing_radius, min_spacing=2.0 * cfg.robot.radius / float(np.min(s0)) * 1.02,
+            target=cfg.capacity_spacing * cfg.spacing_radius,
         )
         if options and options.get("positions") is not None:
             x0 = np.asarray(options["positions"], dtype=float)
@@ -218,7 +220,10 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self.world = World(
             x0, masses, damping, cfg.robot.radius, self.walls, cfg.physics_dt,
             cfg.physics.iterations, cfg.physics.collision_slop, cfg.physics.spatial_hash,
+            cfg.physics.overlap_correction,
         )
+        if cfg.start.velocity == "flow":
+            self.world.set_velocities(flow_velocity(self._region_state, x0))
         self._agent_index = np.arange(n)
         self._sync_agents()
         self._pending = sorted(cfg.events, key=lambda e: e.time)
@@ -300,6 +305,20 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         return u
 
     # ----- published quantities -------------------------------------------------------
+
+    @property
+    def view(self) -> tuple[float, float, float, float]:
+        """(x_min, x_max, y_min, y_max), m: a box holding the region over the whole episode and the walls
+        (what the renderer and the figures show)."""
+        if self._view is None:
+            from swarm_region_env.render import view_box
+
+            cfg = self.config
+            times = np.union1d(np.linspace(0.0, cfg.duration, 81), [k[0] for sched in (
+                cfg.motion.theta, cfg.motion.s1, cfg.motion.s2) for k in sched.knots if 0 <= k[0] <= cfg.duration])
+            curves = [to_world(self.motion(t), c[::16]) for t in times for c in self.region.boundaries]
+            self._view = view_box(curves, self.walls)
+        return self._view
 
     @property
     def time(self) -> float:

@@ -12,6 +12,7 @@ Names (keys of the dicts returned):
     min_pair_distance_over_rs  smallest ‖y_i − y_j‖ / r (physical distance over r·s)
     spacing_violations    pairs with g_ij > 0
     robots_in_contact, robots_touching_wall  robots in contact now
+    collisions_began, wall_hits_began  (per step) robot–robot and robot–wall contacts that began in it
 """
 
 from __future__ import annotations
@@ -107,6 +108,8 @@ class EpisodeMetrics:
         norms = np.sqrt(np.einsum("ni,ni->n", forces, forces)) if forces.size else np.zeros(1)
         row["max_force"] = float(norms.max(initial=0.0))
         row["mean_force"] = float(norms.mean()) if norms.size else 0.0
+        row["collisions_began"] = new_collisions
+        row["wall_hits_began"] = new_wall_hits
         self.times.append(float(t))
         self.steps.append(row)
         self.collisions += new_collisions

@@ -140,3 +140,10 @@ def to_world(state: RegionState, y: np.ndarray) -> np.ndarray:
     """World positions x (N, 2) of region-frame points y (N, 2)."""
     C, _, _ = state.frame()
     return y @ inverse2(C).T + state.xo
+
+
+def flow_velocity(state: RegionState, x: np.ndarray) -> np.ndarray:
+    """Velocity (N, 2), m/s, of the world points x (N, 2) that stay at their region-frame y:
+    y = C (x − x_o) constant gives ẋ = ẋ_o − C⁻¹ Ċ (x − x_o)."""
+    C, C_dot, _ = state.frame()
+    return state.xo_dot - (x - state.xo) @ (inverse2(C) @ C_dot).T

@@ -1,11 +1,16 @@
-"""The pymunk world: robots as circle bodies, walls as static boxes, model damping as a force.
+"""The pymunk world: robots as circle bodies, walls as static boxes, integrated by semi-implicit Euler.
 
-Each robot obeys ``M_i ẍ_i + β_i ẋ_i = u_i`` in free space: the damping ``−β_i ẋ_i`` is
-recomputed from the velocity before every physics step and added to the held control
-force, so pymunk's own (global, velocity-scaling) damping stays off. Each pymunk step
-moves bodies with their current velocity, then applies the forces: ``x ← x + dt v``,
-then ``v ← v + dt F/M`` (symplectic Euler, first order). All body I/O goes through
-``pymunk.batch`` in one call per field set; rows are robots in the order they were given.
+Each robot obeys ``M_i ẍ_i + β_i ẋ_i = u_i`` in free space. pymunk's own step moves a body
+with the velocity it has *before* the step and only then adds ``F/M·dt`` to the velocity, which
+is explicit Euler for a force set before the step: an undamped oscillator gains energy by
+``1 + ω²dt²`` per step, and the paper's stiff region forces make the square chatter. So the
+velocity is updated here, before each physics step, from the held control force and the
+model damping, ``v ← v + dt (u − β v) / M``, and written back through ``pymunk.batch``; the
+bodies' pymunk force stays zero and pymunk's global damping off. pymunk then moves the bodies
+with the new velocity, ``x ← x + dt v`` (semi-implicit, or symplectic, Euler: first order,
+bounded energy error), and resolves robot–robot and robot–wall contacts, which stay hard.
+All body I/O goes through ``pymunk.batch`` in one call per field set; rows are robots in the
+order they were given.
 Bodies are inserted in a label-free order (sorted by start position) so that relabelling
 the robots cannot change the solver's order, and so the trajectories.
 """
@@ -54,6 +59,7 @@ class World:
         masses: (N,) kg. damping: (N,) N·s/m. radius: body radius, m.
         walls: rectangles (x_min, x_max, y_min, y_max), m.
         dt: physics step, s. iterations, collision_slop, spatial_hash: pymunk settings.
+        overlap_correction: fraction of a contact's overlap removed per physics step.
     """
 
     def __init__(
@@ -67,13 +73,20 @@ class World:
         iterations: int = 10,
         collision_slop: float = 1e-4,
         spatial_hash: bool = False,
+        overlap_correction: float = 0.3,
     ) -> None:
         self.dt = float(dt)
         self.radius = float(radius)
         self.space = pymunk.Space()
         self.space.iterations = iterations
         self.space.collision_slop = collision_slop
+        # pymunk's collision_bias is the overlap left after one second: remove this fraction per step.
+        # A robot pressed on a wall by u then rests u·dt²/(M·c) + slop deep (0.8 mm at 200 N, 1 ms).
+        self.space.collision_bias = (1.0 - overlap_correction) ** (1.0 / self.dt)
         self.space.damping = 1.0
+        # pymunk creates the static body on first access; do it now so that the native body
+        # records (which then include it) have one length for the life of the world
+        self._static_id = self.space.static_body.id
         if spatial_hash:
             self.space.use_spatial_hash(4.0 * radius, max(1000, 4 * len(positions)))
         self.walls = [tuple(map(float, w)) for w in walls]
@@ -118,7 +131,6 @@ class World:
         pb.get_space_bodies(self.space, _IDS, buf)
         native_ids = np.frombuffer(buf.int_buf(), dtype=np.int64).copy()
         row_of_id = {b.id: i for i, b in enumerate(self._bodies)}
-        self._static_id = self.space.static_body.id
         # native position k holds robot row native_rows[k]; static records (walls) map to -1.
         self._native_rows = np.array([row_of_id.get(int(i), -1) for i in native_ids], dtype=int)
         self._native_robot = self._native_rows >= 0
@@ -126,13 +138,19 @@ class World:
         self._row_native[self._native_rows[self._native_robot]] = np.flatnonzero(self._native_robot)
         self._sorted_ids = np.array(sorted(row_of_id), dtype=np.int64)
         self._sorted_rows = np.array([row_of_id[i] for i in self._sorted_ids], dtype=int)
-        self._force = np.zeros((len(native_ids), 2))
-        self._force_buf = pb.Buffer()
-        self._force_buf.set_float_buf(self._force)
-        self._native_u = np.zeros_like(self._force)
+        # The velocity written back each physics step: a buffer over this array (pymunk reads it in place).
+        self._velocity = np.zeros((len(native_ids), 2))
+        self._velocity_buf = pb.Buffer()
+        self._velocity_buf.set_float_buf(self._velocity)
+        self._native_u = np.zeros_like(self._velocity)
+        self._accel = np.zeros_like(self._velocity)
+        robot_rows = self._native_rows[self._native_robot]
         self._native_beta = np.zeros((len(native_ids), 1))
-        self._native_beta[self._native_robot, 0] = self._damping[self._native_rows[self._native_robot]]
-        self._robot_native = self._native_rows[self._native_robot]
+        self._native_beta[self._native_robot, 0] = self._damping[robot_rows]
+        # dt / M per native record; 0 for the static body, which never moves
+        self._native_dt_m = np.zeros((len(native_ids), 1))
+        self._native_dt_m[self._native_robot, 0] = self.dt / self._masses[robot_rows]
+        self._robot_native = robot_rows
 
     @property
     def num_robots(self) -> int:
@@ -156,6 +174,12 @@ class World:
         data = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 4)[self._row_native]
         return data[:, 0:2].copy(), data[:, 2:4].copy()
 
+    def set_velocities(self, velocities: np.ndarray) -> None:
+        """Set every robot's velocity (N, 2), m/s, rows in row order (one batched write)."""
+        self._velocity[:] = 0.0
+        self._velocity[self._native_robot] = velocities[self._robot_native]
+        pb.set_space_bodies(self.space, pb.BodyFields.VELOCITY, self._velocity_buf)
+
     def _velocities(self) -> np.ndarray:
         buf = self._read_buf
         buf.clear()
@@ -168,10 +192,15 @@ class World:
         native_u, beta = self._native_u, self._native_beta
         native_u[self._native_robot] = forces[self._robot_native]
         contacts = Contacts(np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64))
+        accel, vel, dt_m = self._accel, self._velocity, self._native_dt_m
         for _ in range(substeps):
             v = self._velocities()
-            np.subtract(native_u, beta * v[: len(beta)], out=self._force)
-            pb.set_space_bodies(self.space, pb.BodyFields.FORCE, self._force_buf)
+            # v ← v + dt (u − β v) / M, then pymunk moves x with it and resolves contacts
+            np.multiply(beta, v, out=accel)
+            np.subtract(native_u, accel, out=accel)
+            np.multiply(accel, dt_m, out=accel)
+            np.add(v, accel, out=vel)
+            pb.set_space_bodies(self.space, pb.BodyFields.VELOCITY, self._velocity_buf)
             self.space.step(self.dt)
             self._collect_contacts(contacts)
         return contacts

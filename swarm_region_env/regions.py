@@ -72,16 +72,20 @@ class Region:
         shape: the name used in configs (circle, ellipse, square, ring, superellipse).
         constraints: the f_l, l = 1..M.
         boundaries: closed polylines in the y frame, each (P, 2), drawn and used for
-            the distance of an outside robot to the region.
+            the distance of an outside robot to the region; the first is the outer edge,
+            any others are holes.
     """
 
     shape: str
     constraints: tuple[Constraint, ...]
     boundaries: tuple[np.ndarray, ...] = field(repr=False)
 
-    @property
-    def num_constraints(self) -> int:
-        return len(self.constraints)
+    @cached_property
+    def area(self) -> float:
+        """Area in the y frame, m²: the first boundary encloses the region, the others are holes."""
+        def enclosed(c: np.ndarray) -> float:
+            return 0.5 * abs(float(np.dot(c[:, 0], np.roll(c[:, 1], -1)) - np.dot(c[:, 1], np.roll(c[:, 0], -1))))
+        return enclosed(self.boundaries[0]) - sum(enclosed(c) for c in self.boundaries[1:])
 
     def evaluate(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Return f (N, M), ∇f (N, M, 2), ∇²f (N, M, 2, 2) at y (N, 2)."""

@@ -30,6 +30,16 @@ class Frame:
     time: float
 
 
+def view_box(boundaries: list[np.ndarray], walls: list[tuple[float, float, float, float]], margin: float = 0.5
+             ) -> tuple[float, float, float, float]:
+    """(x_min, x_max, y_min, y_max), m: the box around world-frame curves (P, 2) and wall rectangles."""
+    pts = [np.concatenate(boundaries)] if boundaries else []
+    pts += [np.array([[x0, y0], [x1, y1]]) for x0, x1, y0, y1 in walls]
+    allp = np.concatenate(pts) if pts else np.zeros((1, 2))
+    lo, hi = allp.min(axis=0) - margin, allp.max(axis=0) + margin
+    return float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1])
+
+
 class Renderer:
     """Maps the view box (m) to pixels and draws :class:`Frame` objects.
 

@@ -19,15 +19,20 @@ RampKind = Literal["quintic", "linear"]
 RAMPS: tuple[str, ...] = ("quintic", "linear")
 
 
-def _ramp(tau: np.ndarray, kind: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Ramp shape p(τ) on τ ∈ [0, 1] with p' and p'' (derivatives in τ)."""
+def _ramp(tau, kind: str):
+    """Ramp shape p(τ) on τ ∈ [0, 1] with p' and p'' (derivatives in τ), for floats or arrays.
+
+    Powers go through ``float_power``, which rounds as Python's ``**`` does (numpy's ``power``
+    does not), so the per-time and the batched schedules agree bit for bit."""
     if kind == "quintic":
-        p = tau**3 * (10.0 - 15.0 * tau + 6.0 * tau**2)
-        dp = 30.0 * tau**2 * (1.0 - tau) ** 2
+        pw = np.float_power if isinstance(tau, np.ndarray) else pow
+        p = pw(tau, 3) * (10.0 - 15.0 * tau + 6.0 * pw(tau, 2))
+        dp = 30.0 * pw(tau, 2) * pw(1.0 - tau, 2)
         ddp = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau)
         return p, dp, ddp
     if kind == "linear":
-        return tau, np.ones_like(tau), np.zeros_like(tau)
+        return tau, (np.ones_like(tau) if isinstance(tau, np.ndarray) else 1.0), \
+            (np.zeros_like(tau) if isinstance(tau, np.ndarray) else 0.0)
     raise ValueError(f"ramp must be one of {RAMPS}, got {kind!r}")
 
 
@@ -53,10 +58,6 @@ class Schedule:
         _ramp(np.zeros(1), self.ramp)
 
     @classmethod
-    def constant(cls, value: float) -> Schedule:
-        return cls((0.0,), (float(value),))
-
-    @classmethod
     def from_knots(cls, knots: list[tuple[float, float]], ramp: RampKind = "quintic") -> Schedule:
         times, values = zip(*knots, strict=True) if knots else ((), ())
         return cls(tuple(map(float, times)), tuple(map(float, values)), ramp)
@@ -72,34 +73,26 @@ class Schedule:
         width = times[k + 1] - times[k]
         jump = values[k + 1] - values[k]
         tau = (t - times[k]) / width
-        if self.ramp == "quintic":
-            p = tau**3 * (10.0 - 15.0 * tau + 6.0 * tau**2)
-            dp = 30.0 * tau**2 * (1.0 - tau) ** 2
-            ddp = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau)
-        else:
-            p, dp, ddp = tau, 1.0, 0.0
+        p, dp, ddp = _ramp(tau, self.ramp)
         return values[k] + jump * p, jump * dp / width, jump * ddp / width**2
 
-    def __call__(self, t: float | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Return (v, dv/dt, d²v/dt²) at time(s) t (s); shapes follow ``t``."""
+    def at_times(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(v, dv/dt, d²v/dt²) at times t (K,), s, each (K,): :meth:`at` for many times at once,
+        equal to it bit for bit."""
         t = np.asarray(t, dtype=float)
-        times = np.asarray(self.times)
-        values = np.asarray(self.values)
-        v = np.full(t.shape, values[-1])
-        dv = np.zeros(t.shape)
-        ddv = np.zeros(t.shape)
-        v = np.where(t < times[0], values[0], v)
+        times, values = np.asarray(self.times), np.asarray(self.values)
+        v, dv, ddv = np.full(t.shape, values[0]), np.zeros(t.shape), np.zeros(t.shape)
         if len(times) == 1:
             return v, dv, ddv
-        seg = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
-        # Segments are [t_k, t_{k+1}); a linear ramp's slope therefore holds at its start.
-        inside = (t >= times[0]) & (t < times[-1])
-        t0, t1 = times[seg], times[seg + 1]
-        width = t1 - t0
-        tau = np.clip((t - t0) / width, 0.0, 1.0)
-        p, dp, ddp = _ramp(tau, self.ramp)
-        jump = values[seg + 1] - values[seg]
-        v = np.where(inside, values[seg] + jump * p, v)
-        dv = np.where(inside, jump * dp / width, dv)
-        ddv = np.where(inside, jump * ddp / width**2, ddv)
+        v[t >= times[-1]] = values[-1]
+        ramping = (t >= times[0]) & (t < times[-1])
+        if np.any(ramping):
+            tr = t[ramping]
+            k = np.searchsorted(times, tr, side="right") - 1
+            width = times[k + 1] - times[k]
+            jump = values[k + 1] - values[k]
+            p, dp, ddp = _ramp((tr - times[k]) / width, self.ramp)
+            v[ramping] = values[k] + jump * p
+            dv[ramping] = jump * dp / width
+            ddv[ramping] = jump * ddp / np.float_power(width, 2)
         return v, dv, ddv

@@ -58,10 +58,36 @@ def test_overrides_at_construction():
     assert env.config.num_robots == 30 and env.config.substeps == 3 and len(env.possible_agents) == 30
 
 
-def test_too_many_robots_for_the_region_is_a_clear_error():
-    env = make(num_robots=400, region={"radius": 0.5})
-    with pytest.raises(ValueError, match="do not fit"):
-        env.reset(seed=0)
+def test_more_robots_than_the_capacity_is_a_config_error_naming_the_ways_out():
+    with pytest.raises(ConfigError) as err:
+        make(num_robots=300)
+    text = str(err.value)
+    assert "num_robots: 300 robots exceed the capacity of the circle region: it holds 115 robots" in text
+    assert "num_robots ≤ 115" in text and "a bigger region" in text and "scale_geometry: true" in text
+    with pytest.raises(ConfigError, match="2 joining"):  # joining robots count too
+        make(num_robots=115, events=[{"time": 1.0, "kind": "join", "position": [0.0, 0.0]}] * 2)
+    assert make(num_robots=115).config.capacity == 115
+    # bodies bind before the spacing does: at s = 0.5 a 0.1 m radius needs 0.4 m in the region frame
+    assert load_config("door_circle", robot={"radius": 0.1}, num_robots=10).capacity < 115
+
+
+def test_scale_geometry_keeps_the_papers_density_for_any_number_of_robots():
+    ref = load_config("door_circle")
+    cfg = load_config("door_circle", num_robots=1000, scale_geometry=True)
+    c = np.sqrt(10.0)
+    assert cfg.geometry_scale == pytest.approx(c) and not cfg.scale_geometry
+    assert cfg.region.radius == pytest.approx(c * ref.region.radius)
+    assert (cfg.obstacle.x_min, cfg.obstacle.x_max, cfg.obstacle.opening, cfg.obstacle.extent) == pytest.approx(
+        tuple(c * v for v in (ref.obstacle.x_min, ref.obstacle.x_max, ref.obstacle.opening, ref.obstacle.extent)))
+    assert cfg.motion.velocity == pytest.approx((c, 0.0))
+    # times, the spacing and the robots stay; the capacity grows with the area
+    assert cfg.duration == ref.duration and cfg.spacing_radius == ref.spacing_radius
+    assert cfg.robot == ref.robot and cfg.capacity >= 1000
+    # a dumped scaled config loads to itself (the scaling is applied once)
+    again = load_config(None, config=cfg.model_dump())
+    assert again == cfg
+    small = load_config("tunnel_ring", num_robots=10, scale_geometry=True)
+    assert small.region.a == pytest.approx(1.2 * np.sqrt(0.1)) and small.capacity >= 10
 
 
 def test_masses_drawn_from_a_range_by_the_seed():

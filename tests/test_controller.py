@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from baselines.analytic import AnalyticController, control_terms
+from baselines.theorem import lyapunov_series
 from swarm_region_env import make
-from swarm_region_env.metrics import lyapunov, lyapunov_rate
 from swarm_region_env.motion import to_region_frame
 
 FREE = {"obstacle": {"kind": "none"}, "substeps": 1}
@@ -37,42 +37,18 @@ def test_observation_alone_gives_the_controller_the_true_state():
     np.testing.assert_allclose(terms.delta_eps, g_.alpha * d_xi + g_.gamma * d_rho, atol=1e-12)
 
 
-def _lyapunov_series(dt, t0=0.2, t1=2.5):
-    """V and eq. 20's dV/dt over [t0, t1] in free space, region shrinking 1 → 0.6 on a quintic ramp."""
-    ramp = {"knots": [[0.5, 1.0], [2.5, 0.6]]}
-    env = make(num_robots=40, obstacle={"kind": "none"}, substeps=1, physics_dt=dt, motion={"s1": ramp, "s2": ramp})
-    obs = env.reset_arrays(seed=1)
-    ctrl = AnalyticController()
-    ctrl.reset(env)
-    g = ctrl.gains
-    V, rate = [], []
-    while env.time < t1 - 1e-9:
-        a = ctrl.act(obs, env.agent_indices)
-        if env.time >= t0 - 1e-9:
-            region, spacing = env.current_penalties()
-            terms = ctrl.last
-            V.append(lyapunov(terms.s, ctrl.last_theta_hat, env.world.masses, env.world.damping, region, spacing,
-                              g.alpha, g.gamma, g.k_p, np.asarray(g.L)))
-            rate.append(lyapunov_rate(terms.s, terms.delta_eps, env.world.damping, g.K_s, g.k_p))
-            assert np.linalg.norm(terms.u, axis=1).max() < env.config.u_max
-        res = env.step_arrays(a)
-        assert res.infos["contacts"].sum() == 0
-        obs = res.observations
-    return np.array(V), np.array(rate)
-
-
 def test_lyapunov_rate_matches_eq20_and_v_decreases_in_free_space():
-    errors = []
-    for dt in (1e-3, 5e-4):
-        V, rate = _lyapunov_series(dt)
-        # V never increases, step by step
-        assert np.all(np.diff(V) <= 0)
-        predicted = np.sum(0.5 * (rate[1:] + rate[:-1])) * dt
-        errors.append(abs((V[-1] - V[0]) / predicted - 1.0))
-    # Measured ΔV matches ∫ eq. 20 to a few percent, and the gap is the first-order
-    # integration error of the physics step: it halves with the step.
-    assert errors[1] < 0.03
-    assert 1.6 < errors[0] / errors[1] < 2.6
+    """Measured ΔV equals ∫ eq. 20 to the integration error of semi-implicit Euler: within 0.5 % at a
+    1 ms step (0.3 % measured), halving with the step, and within 1 % at the default control period.
+    pymunk's own explicit order gave 4.2 % at 1 ms and 6.6 % at the old default."""
+    fine, coarse = lyapunov_series(5e-4), lyapunov_series(1e-3)
+    for series in (fine, coarse):
+        assert series.monotone and series.contacts == 0 and series.peak_force < 200.0
+    assert abs(coarse.gap) < 0.005
+    assert 1.6 < coarse.gap / fine.gap < 2.4  # first order
+    cfg = make().config
+    default = lyapunov_series(cfg.physics_dt, cfg.substeps)
+    assert default.monotone and abs(default.gap) < 0.01
 
 
 def _trajectory(positions, order, steps=300):
@@ -181,3 +157,46 @@ def test_control_terms_empty_swarm():
     t = control_terms(np.zeros((0, env.observation_space("robot_0").shape[0])), np.zeros((0, 2)), env.region,
                       c.gains, 0.3, 1.0, 1.0, env.k_neighbors)
     assert t.u.shape == (0, 2)
+
+
+HELD_HALF = {"motion": {"s1": {"knots": [[0.0, 0.5]]}, "s2": {"knots": [[0.0, 0.5]]}}, "obstacle": {"kind": "none"},
+             "duration": 10.0}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scenario", ["door_circle", "door_square"])
+def test_region_held_at_half_scale_settles_without_collision(scenario):
+    """The region held at s = 0.5 for 10 s: pymunk's explicit order left the square at max‖s‖ = 0.097
+    with 7 collisions and the force saturated at 200 N; semi-implicit Euler settles it. Robots that
+    start moving with the region never touch; from rest (the default), packed 3.5 cm apart while the
+    region already moves at 1 m/s, a few touch during the first 0.25 s of acceleration only."""
+    from baselines.rollout import run_episode
+
+    for velocity in ("flow", "rest"):
+        env = make(scenario, **HELD_HALF, start={"velocity": velocity})
+        roll = run_episode(env, AnalyticController(), seed=0)
+        m = roll.summary
+        assert m["final_max_s"] < 0.01 and m["final_fraction_inside"] == 1.0
+        assert m["peak_force"] < env.config.u_max
+        if velocity == "flow":
+            assert m["collisions"] == 0
+        else:
+            began = env.episode_metrics.series("collisions_began")
+            late = np.asarray(env.episode_metrics.times) > 0.25
+            assert m["collisions"] <= 5 and not began[late].any()
+
+
+def test_flow_start_moves_with_the_region():
+    from swarm_region_env.motion import flow_velocity
+
+    env = make(num_robots=20, scale_geometry=True, start={"velocity": "flow"}, motion={
+        "theta": {"knots": [[0.0, 0.3]]}, "s1": {"knots": [[-1.0, 0.8], [1.0, 1.2]]}})
+    env.reset_arrays(seed=0)
+    st = env.region_state
+    assert st.s_dot[0] > 0
+    np.testing.assert_allclose(env.velocities, flow_velocity(st, env.positions), rtol=1e-12)
+    # a point moving with the flow keeps its region-frame position, to first order in dt
+    dt = 1e-6
+    y0 = to_region_frame(st, env.positions)
+    y1 = to_region_frame(env.motion(dt), env.positions + dt * env.velocities)
+    np.testing.assert_allclose(y1, y0, atol=1e-10)

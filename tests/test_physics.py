@@ -16,18 +16,33 @@ def closed_form(t, M, beta, u, v0=0.0):
     return x, v
 
 
-@pytest.mark.parametrize("M,beta", [(1.0, 0.5), (2.5, 0.2), (0.7, 3.0)])
-def test_free_robot_follows_damped_point_mass(M, beta):
-    dt, steps = 1e-3, 2000
+def test_one_step_is_semi_implicit_euler():
+    """x₁ = x₀ + dt·v₁ with v₁ = v₀ + dt·F/M: the position moves with the *new* velocity.
+    pymunk's own order (explicit for a force set before the step) gives x₁ = 0.001 m here."""
+    world = World(np.zeros((1, 2)), np.array([1.0]), np.array([0.0]), 0.05, [], 1e-3)
+    world._bodies[0].velocity = (1.0, 0.0)
+    world.step(np.array([[1000.0, 0.0]]), 1)
+    x, v = world.read()
+    np.testing.assert_allclose(v[0], [2.0, 0.0], rtol=1e-12)
+    np.testing.assert_allclose(x[0], [0.002, 0.0], rtol=1e-12)
+
+
+def _damped_error(M, beta, dt, t_end=2.0):
     u = np.array([[1.5, -0.4]])
     world = World(np.zeros((1, 2)), np.array([M]), np.array([beta]), 0.05, [], dt)
-    for _ in range(steps // 10):
-        world.step(u, 10)
+    world.step(u, round(t_end / dt))
     x, v = world.read()
-    xe, ve = closed_form(steps * dt, M, beta, u[0])
-    # Semi-implicit Euler is first order: the error is O(dt) relative to the motion.
-    np.testing.assert_allclose(v[0], ve, rtol=2 * dt / min(1.0, M / beta), atol=1e-9)
-    np.testing.assert_allclose(x[0], xe, rtol=2 * dt / min(1.0, M / beta) + 1e-3, atol=1e-6)
+    xe, ve = closed_form(t_end, M, beta, u[0])
+    return np.abs(x[0] - xe).max() / np.abs(xe).max(), np.abs(v[0] - ve).max() / np.abs(ve).max()
+
+
+@pytest.mark.parametrize("M,beta", [(1.0, 0.5), (2.5, 0.2), (0.7, 3.0)])
+def test_free_robot_follows_damped_point_mass_to_first_order(M, beta):
+    coarse, fine = _damped_error(M, beta, 2e-3), _damped_error(M, beta, 1e-3)
+    # small, and halving with the step: the global error of a first-order method, O(dt)
+    assert max(fine) < 2e-3 * max(1.0, beta / M)
+    for c, f in zip(coarse, fine, strict=True):
+        assert 1.8 < c / f < 2.2
 
 
 def test_free_robot_matches_semi_implicit_euler_exactly():
@@ -37,12 +52,30 @@ def test_free_robot_matches_semi_implicit_euler_exactly():
     x, v = np.zeros(2), np.zeros(2)
     for _ in range(500):
         world.step(u[None], 1)
-        # Chipmunk moves bodies with the velocity they have, then applies the forces.
-        x = x + dt * v
         v = v + dt * (u - beta * v) / M
+        x = x + dt * v
     xw, vw = world.read()
     np.testing.assert_allclose(vw[0], v, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(xw[0], x, rtol=1e-12, atol=1e-15)
+
+
+def test_undamped_oscillator_energy_stays_bounded():
+    """u = −k x set before each step, ω = 100 rad/s, 1 ms, 10⁴ steps (16 periods). Explicit Euler
+    multiplies the energy by (1 + ω²dt²) per step, ×2·10⁴³ here; semi-implicit Euler keeps it
+    within ωdt/2 of the start (it conserves a nearby quadratic form)."""
+    k, dt = 1e4, 1e-3
+    world = World(np.array([[1.0, 0.0]]), np.array([1.0]), np.array([0.0]), 0.05, [], dt)
+    energy = []
+    for _ in range(10_000):
+        x, v = world.read()
+        energy.append(0.5 * v[0] @ v[0] + 0.5 * k * x[0] @ x[0])
+        world.step(-k * x, 1)
+    energy = np.array(energy) / energy[0]
+    omega_dt = np.sqrt(k) * dt
+    assert energy.max() < 1 + omega_dt and energy.min() > 1 - omega_dt
+    # and no drift: the last period's mean equals the first's
+    period = round(2 * np.pi / omega_dt)
+    assert abs(energy[-period:].mean() - energy[:period].mean()) < 1e-3
 
 
 def test_damping_is_the_model_not_pymunk_global_damping():
@@ -64,28 +97,37 @@ def test_rows_survive_removal_and_addition():
     assert v[3, 0] > 0 and np.all(v[:3] == 0)
 
 
+@pytest.mark.parametrize("dt", [1e-3, 2e-3])
 @pytest.mark.parametrize(
     "start,direction", [((7.5, 2.0), (1.0, 0.0)), ((7.5, 2.0), (1.0, 0.3)), ((8.5, 0.0), (0.0, 1.0))]
 )
-def test_robot_pushed_into_wall_at_u_max_never_enters_it(start, direction):
-    env = make(num_robots=1, region={"radius": 0.5}, motion={"velocity": [0.0, 0.0]},
+def test_robot_pushed_into_wall_at_u_max_never_enters_it(start, direction, dt):
+    env = make(num_robots=1, region={"radius": 0.5}, motion={"velocity": [0.0, 0.0]}, physics_dt=dt, substeps=1,
                start={"kind": "grid", "grid_center": list(start)}, u_max=200.0, obstacle={"kind": "door"})
     env.reset_arrays(seed=0)
     a = np.array([direction]) / np.linalg.norm(direction)
-    touched, closest = 0, np.inf
-    for _ in range(1000):
+    touched, closest, fastest = 0, np.inf, 0.0
+    for _ in range(round(1.0 / dt)):
         res = env.step_arrays(a)
         x = env.positions
         assert not env.world.inside_walls(x).any()
         touched += int(res.infos["wall_contacts"][0] > 0)
         closest = min(closest, env.world.wall_vectors(x, 5.0)[1][0])
-    assert touched > 100
-    # The centre stays a radius from the wall up to the solver's penetration: a few mm
-    # when it hits at tens of m/s (u_max / β is 400 m/s), under 1 mm while pressed on.
-    radius = env.config.robot.radius
-    assert closest > radius - 1e-2
+        fastest = max(fastest, np.linalg.norm(env.velocities))
+    assert touched > 0.1 / dt
+    # Semi-implicit Euler moves a body by v·dt before pymunk sees the contact: an impact sinks
+    # in by at most the last step's travel, and a body pressed on by u rests u·dt²/(M·c) + slop
+    # deep, c the overlap corrected per step (0.8 mm at 1 ms, 2.8 mm at 2 ms, for 200 N).
+    cfg = env.config
+    radius = cfg.robot.radius
+    slop = cfg.physics.collision_slop
+    assert closest > radius - fastest * dt - slop
     if direction != (1.0, 0.3):  # the sliding robot has left the wall's end by now
-        assert env.world.wall_vectors(x, 5.0)[1][0] > radius - 1e-3
+        pressed = cfg.u_max * dt**2 / (1.0 * cfg.physics.overlap_correction) + slop
+        depth = radius - env.world.wall_vectors(x, 5.0)[1][0]
+        assert depth < 1.05 * pressed
+        if dt == 1e-3:
+            assert depth < 1e-3
 
 
 def test_robot_contacts_counted():

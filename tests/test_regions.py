@@ -80,10 +80,24 @@ def test_schedule_derivatives_match_finite_differences(ramp):
     sched = Schedule.from_knots([(4, 1.0), (8, 0.5), (10, 0.5), (14, 1.0)], ramp)
     t = np.linspace(0.01, 15.99, 777)
     t = t[np.min(np.abs(t[:, None] - np.array([4, 8, 10, 14])[None]), axis=1) > 1e-3]
-    _v, dv, ddv = sched(t)
     h = 1e-5
-    np.testing.assert_allclose(dv, (sched(t + h)[0] - sched(t - h)[0]) / (2 * h), atol=1e-6)
-    np.testing.assert_allclose(ddv, (sched(t + h)[1] - sched(t - h)[1]) / (2 * h), atol=1e-4)
+    at = np.array([sched.at(x) for x in t])
+    plus, minus = np.array([sched.at(x + h) for x in t]), np.array([sched.at(x - h) for x in t])
+    np.testing.assert_allclose(at[:, 1], (plus[:, 0] - minus[:, 0]) / (2 * h), atol=1e-6)
+    np.testing.assert_allclose(at[:, 2], (plus[:, 1] - minus[:, 1]) / (2 * h), atol=1e-4)
+
+
+@pytest.mark.parametrize("ramp", ["quintic", "linear"])
+def test_schedule_at_holds_outside_the_knots_and_batches_bit_for_bit(ramp):
+    sched = Schedule.from_knots([(4, 1.0), (8, 0.5), (10, 0.5), (14, 1.0)], ramp)
+    assert sched.at(-1.0) == (1.0, 0.0, 0.0) and sched.at(3.999) == (1.0, 0.0, 0.0)
+    assert sched.at(9.0) == (0.5, 0.0, 0.0) and sched.at(14.0) == (1.0, 0.0, 0.0) and sched.at(99) == (1.0, 0, 0)
+    assert sched.at(6.0)[0] == pytest.approx(0.75)  # half way up a symmetric ramp
+    t = np.concatenate([np.random.default_rng(0).uniform(-2, 18, 500), [4.0, 8.0, 10.0, 14.0]])
+    batch = np.stack(sched.at_times(t), axis=1)
+    np.testing.assert_array_equal(batch, np.array([sched.at(float(x)) for x in t]))
+    single = Schedule.from_knots([(2.0, 0.3)], ramp)
+    np.testing.assert_array_equal(np.stack(single.at_times(t), 1), np.array([single.at(float(x)) for x in t]))
 
 
 def test_door_schedule_hits_breakpoints():

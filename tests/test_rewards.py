@@ -7,11 +7,11 @@ from swarm_region_env.motion import to_region_frame
 
 
 def test_penalties_and_reward_match_brute_force():
-    env = make(num_robots=60, reward={"w_region": 2.0, "w_spacing": 3.0, "w_effort": 0.01, "w_collision": 5.0})
+    env = make(num_robots=100, reward={"w_region": 2.0, "w_spacing": 3.0, "w_effort": 0.01, "w_collision": 5.0})
     env.reset_arrays(seed=0)
     rng = np.random.default_rng(0)
     for _ in range(20):
-        res = env.step_arrays(rng.uniform(-0.3, 0.3, (60, 2)))
+        res = env.step_arrays(rng.uniform(-0.3, 0.3, (100, 2)))
     y = to_region_frame(env.region_state, env.positions)
     f = env.region.values(y)
     region = np.sum(np.maximum(f, 0) ** 2, axis=1)
