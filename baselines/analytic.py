@@ -14,11 +14,12 @@ import numpy as np
 
 from baselines.analytic_kernel import control_arrays
 from baselines.policies import Policy
+from swarm_region_env.actions import force_to_action
+from swarm_region_env.backend import make_backend
 from swarm_region_env.config import ControllerConfig, SwarmConfig
-from swarm_region_env.env import SwarmRegionEnv
-from swarm_region_env.kernels import use_kernels
+from swarm_region_env.metrics import lyapunov
 from swarm_region_env.motion import RegionState, inverse2
-from swarm_region_env.observations import split
+from swarm_region_env.observations import observation_layout, split
 from swarm_region_env.regions import Region
 
 
@@ -47,16 +48,29 @@ def control_terms(
     """Eq. 8–16 for all robots at once.
 
     Args:
-        obs: (N, D) observations (float64 for full precision).
+        obs: (N, D) paper observations (float64 for full precision); rows of several swarms are
+            grouped by their published region state.
         theta_hat: (N, 2) current (M̂, β̂).
         compiled: run the numba kernel (:mod:`baselines.analytic_kernel`, same values) instead.
     """
-    o = split(obs, k_neighbors)
-    dx, xd = o["rel_position"], o["velocity"]
-    st = RegionState.from_published(o["region"][0]) if len(obs) else None
-    if st is None:
+    if len(obs) == 0:
         empty = np.zeros((0, 2))
         return ControlTerms(empty, empty, empty, empty, empty)
+    region_slice = observation_layout(k_neighbors)["region"][0]
+    blocks = obs[:, region_slice]
+    if not np.all(blocks == blocks[0]):  # several swarms: one evaluation per region state
+        unique, group = np.unique(blocks, axis=0, return_inverse=True)
+        out = [np.empty((len(obs), 2)) for _ in range(5)]
+        for g in range(len(unique)):
+            rows = np.flatnonzero(group.ravel() == g)
+            part = control_terms(obs[rows], theta_hat[rows], region, gains, r, k_region, k_spacing, k_neighbors,
+                                 compiled)
+            for o_, p_ in zip(out, (part.u, part.s, part.delta_eps, part.xr_dot, part.xr_ddot), strict=True):
+                o_[rows] = p_
+        return ControlTerms(*out)
+    o = split(obs, k_neighbors)
+    dx, xd = o["rel_position"], o["velocity"]
+    st = RegionState.from_published(o["region"][0])
     C, Cd, Cdd = st.frame()
     B = inverse2(C)  # S⁻¹ Rᵀ
     A = B @ Cd  # S⁻¹ Rᵀ (Ṙ S + R Ṡ)
@@ -116,25 +130,30 @@ class AnalyticController(Policy):
 
     Args:
         gains: override the scenario's published gains (defaults: the paper's).
+        track: how many robots' θ̂ the diagnostics report (for the figures).
     """
 
     name = "analytic"
 
-    def __init__(self, gains: ControllerConfig | None = None) -> None:
+    def __init__(self, gains: ControllerConfig | None = None, track: int = 5) -> None:
         self._gains_override = gains
+        self.track = track
         self.last: ControlTerms | None = None
 
-    def reset(self, env: SwarmRegionEnv, seed: int | None = None) -> None:
+    def reset(self, env, seed: int | None = None) -> None:
         self.configure(env.config, len(env.possible_agents))
 
     def configure(self, cfg: SwarmConfig, num_agents: int) -> None:
-        """Set up from a published scenario for ``num_agents`` possible robots."""
+        """Set up from a published scenario for ``num_agents`` possible robots (slots)."""
+        if cfg.interface != "paper" or cfg.action.kind != "force":
+            raise ValueError("the analytic controller reads the paper interface and commands forces: "
+                             f"got interface={cfg.interface!r}, action.kind={cfg.action.kind!r}")
         self.cfg = cfg
         self.gains = self._gains_override or cfg.controller
         self.region = cfg.region.build()
         self.dt = cfg.control_dt
         self.theta_hat = np.tile(np.asarray(self.gains.theta_hat0, dtype=float), (num_agents, 1))
-        self.compiled = use_kernels(cfg.kernels)
+        self.compiled = make_backend(cfg.kernels).compiled
         self.last = None
 
     def terms(self, obs: np.ndarray, agent_indices: np.ndarray) -> ControlTerms:
@@ -150,6 +169,17 @@ class AnalyticController(Policy):
         # dθ̂/dt = −L Yᵀ s with Y = [ẍ_r, ẋ_r]
         y_s = np.stack([np.einsum("ni,ni->n", terms.xr_ddot, terms.s), np.einsum("ni,ni->n", terms.xr_dot, terms.s)], 1)
         self.theta_hat[agent_indices] -= self.dt * np.asarray(self.gains.L) * y_s
-        if self.cfg.action_mode == "normalized":
-            return terms.u / self.cfg.u_max
-        return terms.u.copy()
+        return force_to_action(terms.u, self.cfg.action)
+
+    def diagnostics(self, env) -> dict:
+        """Of the last :meth:`act` (before its θ̂ update): ‖s‖, ‖Δε‖ (max and mean), V of eq. 19 with the
+        true masses and damping (evaluation only), the control time, θ̂ of the first ``track`` robots."""
+        terms, g = self.last, self.gains
+        s_norm = np.linalg.norm(terms.s, axis=1)
+        de_norm = np.linalg.norm(terms.delta_eps, axis=1)
+        region, spacing = env.current_penalties()
+        V = lyapunov(terms.s, self.last_theta_hat, env.world.masses, env.world.damping, region, spacing, g.alpha,
+                     g.gamma, g.k_p, np.asarray(g.L))
+        return {"max_s": s_norm.max(initial=0.0), "mean_s": s_norm.mean() if s_norm.size else 0.0,
+                "max_delta_eps": de_norm.max(initial=0.0), "mean_delta_eps": de_norm.mean() if de_norm.size else 0.0,
+                "V": V, "control_time": env.time, "theta_hat": self.theta_hat[: self.track].copy()}

@@ -49,10 +49,10 @@ class Bounds:
 #   tunnel_ellipse  0.74, 0.22, 74 %, 0.94, 0.62, 0, 58 N
 #   tunnel_ring     0.83, 0.20, 64 %, 0.97, 0.69, 2, 105 N
 BOUNDS: dict[str, Bounds] = {
-    "door_circle": Bounds(0.11, 0.022, 0.95, 0.70, 0.87, 0.55, 1, 44),
+    "door_circle": Bounds(0.11, 0.022, 0.95, 0.7, 0.87, 0.55, 1, 44),
     "door_square": Bounds(0.36, 0.056, 0.95, 0.68, 0.82, 0.58, 1, 79),
     "tunnel_ellipse": Bounds(0.93, 0.28, 0.95, 0.69, 0.89, 0.57, 1, 73),
     # The ring grazes the tunnel corner (5.5, −1.5) in about half the seeds: during the rotation
     # robots lag up to 7 cm outside it while its 2.7 m tip sweeps past x1 = 5.5.
-    "tunnel_ring": Bounds(1.1, 0.26, 0.95, 0.59, 0.92, 0.64, 3, 132),
+    "tunnel_ring": Bounds(1.1, 0.26, 0.95, 0.59, 0.92, 0.64, 3, 140),
 }

@@ -1,31 +1,37 @@
 """Policies acting on the environment's array path: (N, D) observations in, (N, 2) actions out.
 
-Every policy has ``reset(env, seed)`` (reads only what the scenario publishes: the config's
-region, gains, spacing radius, action mode and u_max) and ``act(obs, agent_indices)``.
+Every policy has ``reset(env, seed)`` (it reads only what the scenario publishes: the config's
+region, gains, spacing radius, action settings), ``act(obs, agent_indices)`` and, optionally,
+``diagnostics(env)``: values the rollout records at each step (the analytic controller's ‖s‖, ‖Δε‖,
+V and θ̂; none for the others).
 """
 
 from __future__ import annotations
 
-import numpy as np
+from typing import Any
 
-from swarm_region_env.env import SwarmRegionEnv
+import numpy as np
 
 
 class Policy:
-    """Interface shared by the analytic controller and the simple reference policies."""
+    """Interface shared by the analytic controller, the reference policies and learned ones."""
 
     name = "policy"
 
-    def reset(self, env: SwarmRegionEnv, seed: int | None = None) -> None:
+    def reset(self, env, seed: int | None = None) -> None:
         """Prepare for an episode of ``env`` (called after ``env.reset``)."""
 
     def act(self, obs: np.ndarray, agent_indices: np.ndarray) -> np.ndarray:
         """Actions (N, 2) in the env's action units for observations (N, D) of robots ``agent_indices`` (N,)."""
         raise TypeError(f"{type(self).__name__} must define act()")
 
+    def diagnostics(self, env) -> dict[str, Any]:
+        """Per-step values to record, computed by the last :meth:`act` (scalars, or arrays for θ̂)."""
+        return {}
+
 
 class ZeroPolicy(Policy):
-    """No force at all: the robots only coast and damp out."""
+    """No action at all: forces of zero (the robots coast and damp out), or zero commanded velocity."""
 
     name = "zero"
 
@@ -38,10 +44,38 @@ class RandomPolicy(Policy):
 
     name = "random"
 
-    def reset(self, env: SwarmRegionEnv, seed: int | None = None) -> None:
+    def reset(self, env, seed: int | None = None) -> None:
         self._rng = np.random.default_rng(seed)
         space = env.action_space(env.possible_agents[0])
         self._low, self._high = space.low.astype(float), space.high.astype(float)
 
     def act(self, obs: np.ndarray, agent_indices: np.ndarray) -> np.ndarray:
         return self._rng.uniform(self._low, self._high, size=(obs.shape[0], 2))
+
+
+POLICIES = ("analytic", "zero", "random")
+
+
+def make_policy(name: str) -> Policy:
+    """A built-in policy by name (``analytic``, ``zero``, ``random``), or a saved model (a path to a .zip).
+
+    Raises:
+        ValueError: an unknown name or a missing model file.
+    """
+    from pathlib import Path
+
+    if name == "analytic":
+        from baselines.analytic import AnalyticController
+
+        return AnalyticController()
+    if name == "zero":
+        return ZeroPolicy()
+    if name == "random":
+        return RandomPolicy()
+    if name.endswith(".zip"):
+        if not Path(name).is_file():
+            raise ValueError(f"model file {name!r} not found")
+        from baselines.learned import LearnedPolicy
+
+        return LearnedPolicy.load(name)
+    raise ValueError(f"unknown policy {name!r}; allowed: {', '.join(POLICIES)} or a saved model .zip")

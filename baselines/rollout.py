@@ -8,10 +8,8 @@ from typing import Any
 import numpy as np
 from tqdm.auto import tqdm
 
-from baselines.analytic import AnalyticController
 from baselines.policies import Policy
 from swarm_region_env.env import SwarmRegionEnv
-from swarm_region_env.metrics import lyapunov
 
 
 @dataclass
@@ -33,7 +31,7 @@ class Rollout:
 
 # Per-step metrics of the environment's episode record copied into the rollout (figures, metrics.json).
 STEP_SERIES = ("fraction_inside", "fraction_strictly_inside", "min_pair_distance_over_rs", "max_outside_distance",
-               "max_force", "mean_force", "centroid_lag")
+               "max_force", "mean_force", "centroid_lag", "collisions_began")
 
 
 # Seconds at the end of an episode over which the windowed metrics take their maximum.
@@ -52,7 +50,6 @@ def run_episode(
     snapshot_times: tuple[float, ...] = (),
     gif_every: int = 0,
     progress: bool = False,
-    track_robots: int = 5,
 ) -> Rollout:
     """Run one full episode of ``policy`` on ``env`` from ``env.reset_arrays(seed)``.
 
@@ -60,14 +57,15 @@ def run_episode(
         snapshot_times: times (s) at which to keep the rendered state (:class:`~swarm_region_env.render.Frame`).
         gif_every: keep an rgb frame every this many steps (0: none; needs render_mode="rgb_array").
         progress: show a tqdm progress bar.
-        track_robots: how many robots' θ̂ to record (analytic controller only).
+
+    The policy's :meth:`~baselines.policies.Policy.diagnostics` are recorded at every step as series
+    (an array under ``theta_hat`` goes to ``Rollout.theta_hat``).
     """
     obs = env.reset_arrays(seed=seed)
     policy.reset(env, seed=seed)
     out = Rollout(policy=policy.name, view=env.view)
     pending = sorted(snapshot_times)
     dt = env.config.control_dt
-    analytic = isinstance(policy, AnalyticController)
     bar = tqdm(total=env.max_cycles, desc=f"{env.config.name} · {policy.name}", disable=not progress, leave=False,
                mininterval=1.0)
 
@@ -82,8 +80,11 @@ def run_episode(
     while env.agents:
         indices = env.agent_indices
         actions = policy.act(obs, indices)
-        if analytic:
-            _record_controller(out, env, policy, track_robots)
+        for key, value in policy.diagnostics(env).items():
+            if key == "theta_hat":
+                out.theta_hat.append(value)
+            else:
+                out.add(key, value)
         res = env.step_arrays(actions)
         obs = res.observations[~res.terminated]
         step += 1
@@ -95,7 +96,7 @@ def run_episode(
     for key in STEP_SERIES:
         out.series[key] = episode.series(key).tolist()
     out.summary = episode.summary()
-    if analytic and "max_s" in out.series:
+    if "max_s" in out.series:
         out.summary["final_max_s"] = out.series["max_s"][-1]
         out.summary["final_max_delta_eps"] = out.series["max_delta_eps"][-1]
         # a late rearrangement shows as what it is: the worst of the last WINDOW seconds
@@ -107,29 +108,11 @@ def run_episode(
     return out
 
 
-def _record_controller(out: Rollout, env: SwarmRegionEnv, policy: AnalyticController,
-                       track: int) -> None:
-    """Controller terms at the current state (computed by ``act``, before its θ̂ update)."""
-    terms = policy.last
-    g = policy.gains
-    s_norm = np.linalg.norm(terms.s, axis=1)
-    de_norm = np.linalg.norm(terms.delta_eps, axis=1)
-    out.add("max_s", s_norm.max(initial=0.0))
-    out.add("mean_s", s_norm.mean() if s_norm.size else 0.0)
-    out.add("max_delta_eps", de_norm.max(initial=0.0))
-    out.add("mean_delta_eps", de_norm.mean() if de_norm.size else 0.0)
-    info = env.current_penalties()
-    out.add("V", lyapunov(terms.s, policy.last_theta_hat, env.world.masses, env.world.damping, info[0], info[1],
-                          g.alpha, g.gamma, g.k_p, np.asarray(g.L)))
-    out.add("control_time", env.time)
-    out.theta_hat.append(policy.theta_hat[:track].copy())
-
-
-def _last_clear_time(env: SwarmRegionEnv, out: Rollout) -> float:
-    """Time the last robot passed the obstacle's far side (nan if some never did, or no obstacle)."""
+def _last_clear_time(env: SwarmRegionEnv, out: Rollout) -> float | None:
+    """Time the last robot passed the obstacle's far side: None without an obstacle, inf if some never did."""
     if not env.walls:
-        return float("nan")
+        return None
     before = env.episode_metrics.series("robots_before_obstacle")
     if before.size == 0 or before[-1] > 0:
-        return float("nan")
+        return float("inf")
     return float(out.times[int(np.argmax(before == 0))])

@@ -197,6 +197,23 @@ class SensingConfig(_Strict):
     wall_range: float = Field(5.0, gt=0, description="walls farther than this read as absent, m (chosen)")
 
 
+class ActionConfig(_Strict):
+    """What a robot's action (2 values) commands, and its bounds.
+
+    ``force``: the force u (the paper's); ``velocity``: a commanded world-frame velocity, tracked at
+    every physics step by the robot's own P loop u = gain (v_cmd − v); ``flow_velocity``: a velocity
+    relative to the region's flow at the robot (the velocity of the region point it sits on), along
+    the region's rotated axes. Every force is saturated to ‖u‖ ≤ u_max. ``scale``: ``normalized``
+    actions are Box([−1, 1]²) times the bound (u_max or v_max), ``physical`` ones are in N or m/s.
+    """
+
+    kind: Literal["force", "velocity", "flow_velocity"] = "force"
+    scale: Literal["normalized", "physical"] = "normalized"
+    u_max: float = Field(200.0, gt=0, description="force limit on ‖u_i‖, N (chosen)")
+    v_max: float = Field(1.0, gt=0, description="bound of each velocity action component, m/s (chosen)")
+    gain: float = Field(20.0, gt=0, description="P-loop gain of velocity actions, N·s/m (chosen: 50 ms on 1 kg)")
+
+
 class RewardConfig(_Strict):
     """Weights of r_i = −Δt (w_region Σ k_l f⁺² + w_spacing Σ k_ij g⁺² + w_effort ‖u‖² + w_collision·contacts)."""
 
@@ -204,6 +221,32 @@ class RewardConfig(_Strict):
     w_spacing: float = Field(10.0, ge=0)
     w_effort: float = Field(1e-4, ge=0)
     w_collision: float = Field(1.0, ge=0)
+
+
+class LearnerRewardConfig(_Strict):
+    """Weights and scales of the learner's bounded reward (see :mod:`interfaces.learner`); each term is
+    in [0, 1], so one step's reward is in [−(w_region + w_outside + w_spacing + w_collision + w_effort), 0]."""
+
+    w_region: float = Field(1.0, ge=0, description="saturating distance outside, sat(d / region_scale)")
+    region_scale: float = Field(0.1, gt=0, description="d0: the distance outside (m) at which that term is ½")
+    w_outside: float = Field(1.0, ge=0, description="1 while the robot is beyond inside_tolerance")
+    w_spacing: float = Field(0.5, ge=0, description="saturating spacing violation, sat(Σ_j (g⁺/r²)² / spacing_scale)")
+    spacing_scale: float = Field(0.1, gt=0, description="g0 of the spacing term")
+    w_collision: float = Field(0.4, ge=0, description="1 while the robot touches a robot or a wall")
+    w_effort: float = Field(0.1, ge=0, description="‖u‖² / u_max²")
+    shaping: float = Field(0.0, ge=0, description="weight of potential-based shaping γΦ(s') − Φ(s), Φ = −sat(d/d0)")
+    gamma: float = Field(0.99, gt=0, le=1, description="the discount the shaping assumes")
+
+
+class LearnerConfig(_Strict):
+    """The learner interface (``interface: learner``): observation scales, the reward, lost robots."""
+
+    velocity_scale: float = Field(1.0, gt=0, description="velocities in the observation are divided by this, m/s")
+    clip: float = Field(5.0, gt=0, description="every observation value is clipped to ±clip")
+    lost_distance: float = Field(1.0, gt=0, description="a robot farther outside than this (m) is lost: terminated")
+    lost_penalty: float | None = Field(
+        None, ge=0, description="paid once by a lost robot; None: the per-step bound / (1 − 0.99)")
+    reward: LearnerRewardConfig = LearnerRewardConfig()
 
 
 class ControllerConfig(_Strict):
@@ -256,8 +299,15 @@ class SwarmConfig(_Strict):
     physics_dt: float = Field(0.002, gt=0, le=0.05, description="physics step, s (chosen: the longest step "
                               "whose ΔV matches eq. 20 within 1 %; see the README's control-period table)")
     substeps: int = Field(1, ge=1, description="physics steps per env.step; the action is held across them")
-    u_max: float = Field(200.0, gt=0, description="force limit on ‖u_i‖, N (chosen)")
-    action_mode: Literal["normalized", "newtons"] = "normalized"
+    start_time: float | tuple[float, float] = Field(
+        0.0, description="the episode starts at this schedule time, s, or at one drawn from [lo, hi] by the "
+        "seed each episode; it then lasts `duration`")
+    interface: Literal["paper", "learner"] = Field(
+        "paper", description="what agents observe and are rewarded with: the paper's world-frame state and cost, "
+        "or the learner's region-frame observation and bounded reward")
+    observation_clip: float | None = Field(
+        None, gt=0, description="paper interface: clip positions and velocities in the observation and state to "
+        "±this (m, m/s) so that every Box bound is finite; None leaves them unbounded")
     spacing_radius: float = Field(0.3, gt=0, description="r in g_ij = r² − ‖y_i − y_j‖², m")
     k_region: float = Field(1.0, ge=0, description="k_l, weight of each region constraint")
     k_spacing: float = Field(1.0, ge=0, description="k_ij, weight of each spacing pair")
@@ -273,6 +323,7 @@ class SwarmConfig(_Strict):
     kernels: Literal["auto", "numba", "numpy"] = Field(
         "auto", description="compiled numba kernels for the step's hot loops; auto: when numba is installed"
     )
+    action: ActionConfig = ActionConfig()
     robot: RobotConfig = RobotConfig()
     region: RegionConfig = RegionConfig()
     motion: MotionConfig = MotionConfig()
@@ -280,6 +331,7 @@ class SwarmConfig(_Strict):
     start: StartConfig = StartConfig()
     sensing: SensingConfig = SensingConfig()
     reward: RewardConfig = RewardConfig()
+    learner: LearnerConfig = LearnerConfig()
     controller: ControllerConfig = ControllerConfig()
     physics: PhysicsConfig = PhysicsConfig()
     events: tuple[EventConfig, ...] = ()
@@ -296,6 +348,14 @@ class SwarmConfig(_Strict):
         if self.max_cycles is not None:
             return self.max_cycles
         return max(1, round(self.duration / self.control_dt))
+
+    @field_validator("start_time")
+    @classmethod
+    def _start_range(cls, v: float | tuple[float, float]) -> float | tuple[float, float]:
+        values = v if isinstance(v, tuple) else (v,)
+        if any(not x >= 0 for x in values) or (isinstance(v, tuple) and v[0] > v[1]):
+            raise ValueError("must be ≥ 0, or a range [lo, hi] with 0 ≤ lo ≤ hi")
+        return v
 
     @property
     def smallest_scale(self) -> float:

@@ -1,12 +1,12 @@
 """Compiled (numba) kernels for the step's hot loops: neighbour table, spacing and region terms,
-wall vectors, outside distances, observation assembly.
+wall vectors, outside distances, observation assembly; :mod:`backend` chooses them once.
 
 At the paper's 100 robots a step is a few dozen small numpy calls, each a few µs of fixed
-cost; these kernels do the same work in one pass each. numba is an optional extra
-(``pip install "swarm-region-env[fast]"``); without it the environment runs the numpy
-versions in :mod:`neighbors`, :mod:`rewards`, :mod:`physics`, :mod:`metrics` and
-:mod:`observations`, which the tests hold these kernels to (same neighbours and ties, values
-equal to rounding).
+cost; these kernels do the same work in one pass each, over the robots of all swarms at once
+(a swarm index per robot). numba is an optional extra (``pip install "swarm-region-env[fast]"``);
+without it the environment runs the numpy versions in :mod:`neighbors`, :mod:`rewards`,
+:mod:`physics`, :mod:`metrics` and :mod:`observations`, which the tests hold these kernels to
+(same neighbours and ties, values equal to rounding).
 
 Neighbour search here is a uniform cell grid of the sensing radius (counting sort, then the
 3×3 cells around each robot), which is what the paper's fixed sensing radius asks for; when
@@ -26,18 +26,6 @@ except ImportError:  # the numpy path is used instead
     numba = None
 
 AVAILABLE = numba is not None
-KERNEL_CHOICES = ("auto", "numba", "numpy")
-
-
-def use_kernels(choice: str) -> bool:
-    """Resolve the config's ``kernels`` setting to whether the compiled kernels run."""
-    if choice not in KERNEL_CHOICES:
-        raise ValueError(f"kernels: {choice!r} is not one of {KERNEL_CHOICES}")
-    if choice == "numba" and not AVAILABLE:
-        raise ImportError('kernels="numba" needs numba: pip install "swarm-region-env[fast]" (or kernels="auto")')
-    return AVAILABLE and choice != "numpy"
-
-
 def jit(fn):
     """``numba.njit`` with this project's settings (cached on disk); the function itself without numba."""
     return numba.njit(cache=True, nogil=True, boundscheck=False)(fn) if AVAILABLE else fn
@@ -48,45 +36,64 @@ _MAX_CELLS_PER_ROBOT = 16
 
 
 @jit
-def _grid(x, cell):
-    """Counting sort of the points (N, 2) into square cells of side ``cell``.
+def _grid(x, swarm, num_swarms, cell):
+    """Counting sort of the points (N, 2) into square cells of side ``cell``, one grid per swarm
+    (``swarm`` (N,) in 0..num_swarms−1), each over that swarm's own bounding box.
 
-    Returns nx, ny, start (nx·ny + 1) and items (N): the points of cell c = ix·ny + iy are
-    items[start[c]:start[c+1]], in increasing index. nx = −1 when the grid would be too sparse
-    or a coordinate is not finite.
+    Returns nx, ny, base (each (K,): swarm k's cells are base[k] + ix·ny[k] + iy), start
+    (cells + 1) and items (N): the points of cell c are items[start[c]:start[c+1]], in increasing
+    index. nx[0] = −1 when the grids would be too sparse or a coordinate is not finite.
     """
     n = x.shape[0]
-    lo0, lo1, hi0, hi1 = x[0, 0], x[0, 1], x[0, 0], x[0, 1]
+    K = num_swarms
+    lo0, lo1 = np.full(K, np.inf), np.full(K, np.inf)
+    hi0, hi1 = np.full(K, -np.inf), np.full(K, -np.inf)
     finite = True
     for i in range(n):
+        s = swarm[i]
         finite &= math.isfinite(x[i, 0]) and math.isfinite(x[i, 1])
-        lo0, hi0 = min(lo0, x[i, 0]), max(hi0, x[i, 0])
-        lo1, hi1 = min(lo1, x[i, 1]), max(hi1, x[i, 1])
-    fx, fy = (hi0 - lo0) / cell + 1.0, (hi1 - lo1) / cell + 1.0
+        lo0[s], hi0[s] = min(lo0[s], x[i, 0]), max(hi0[s], x[i, 0])
+        lo1[s], hi1[s] = min(lo1[s], x[i, 1]), max(hi1[s], x[i, 1])
+    nx, ny, base = np.zeros(K, np.int64), np.zeros(K, np.int64), np.zeros(K, np.int64)
+    cells_f = 0.0
+    total = 0
+    for s in range(K):
+        if hi0[s] < lo0[s]:  # an empty swarm
+            continue
+        fx, fy = (hi0[s] - lo0[s]) / cell + 1.0, (hi1[s] - lo1[s]) / cell + 1.0
+        if not (math.isfinite(fx) and math.isfinite(fy)):
+            finite = False
+            break
+        cells_f += fx * fy
+        nx[s], ny[s] = np.int64(fx), np.int64(fy)
+        base[s] = total
+        total += nx[s] * ny[s]
     # a position that is not finite would index outside the grid; too sparse a grid does not pay:
     # either way the tree takes over
-    if not (finite and math.isfinite(fx) and math.isfinite(fy)) or fx * fy > _MAX_CELLS_PER_ROBOT * n + 64:
-        return -1, -1, np.empty(0, np.int64), np.empty(0, np.int64)
-    nx, ny = np.int64(fx), np.int64(fy)
+    if not finite or cells_f > _MAX_CELLS_PER_ROBOT * n + 64 * K:
+        nx[0] = -1
+        return nx, ny, base, np.empty(0, np.int64), np.empty(0, np.int64)
     cells = np.empty(n, np.int64)
-    start = np.zeros(nx * ny + 1, np.int64)
+    start = np.zeros(total + 1, np.int64)
     for i in range(n):
-        c = np.int64((x[i, 0] - lo0) / cell) * ny + np.int64((x[i, 1] - lo1) / cell)
+        s = swarm[i]
+        c = base[s] + np.int64((x[i, 0] - lo0[s]) / cell) * ny[s] + np.int64((x[i, 1] - lo1[s]) / cell)
         cells[i] = c
         start[c + 1] += 1
-    for c in range(nx * ny):
+    for c in range(total):
         start[c + 1] += start[c]
     fill = start[:-1].copy()
     items = np.empty(n, np.int64)
     for i in range(n):
         items[fill[cells[i]]] = i
         fill[cells[i]] += 1
-    return nx, ny, start, items
+    return nx, ny, base, start, items
 
 
 @jit
-def _sense(x, radius, index, distance, pairs):
-    """Pairs within ``radius`` (≤) and the K nearest of each robot, in one pass over the grid.
+def _sense(x, swarm, num_swarms, radius, index, distance, pairs):
+    """Pairs within ``radius`` (≤) in the same swarm and the K nearest of each robot, in one pass
+    over the grids.
 
     Fills index (N, K) / distance (N, K) (−1 / inf for empty slots; ties broken by the offset
     vector, as :func:`neighbors.nearest_from_pairs`) and the first rows of pairs (cap, 2) with
@@ -96,8 +103,8 @@ def _sense(x, radius, index, distance, pairs):
     n, k = index.shape
     cap = pairs.shape[0]
     r2 = radius * radius
-    nx, ny, start, items = _grid(x, radius)
-    if nx < 0:
+    nxs, nys, bases, start, items = _grid(x, swarm, num_swarms, radius)
+    if nxs[0] < 0:
         return -1
     xs = np.empty((n, 2))
     for q in range(n):
@@ -106,53 +113,57 @@ def _sense(x, radius, index, distance, pairs):
     best_j = np.empty(k, np.int64)
     best_d, best_x, best_y = np.empty(k), np.empty(k), np.empty(k)
     npairs = 0
-    for ix in range(nx):
-        for iy in range(ny):
-            c0 = ix * ny + iy
-            for p in range(start[c0], start[c0 + 1]):
-                px, py = xs[p, 0], xs[p, 1]
-                m = 0
-                for a in range(max(ix - 1, 0), min(ix + 2, nx)):
-                    lo, hi = start[a * ny + max(iy - 1, 0)], start[a * ny + min(iy + 2, ny)]
-                    for q in range(lo, hi):
-                        ox, oy = xs[q, 0] - px, xs[q, 1] - py
-                        # branch-free: the within-radius test is a coin flip the CPU cannot predict
-                        cand[m] = q
-                        m += (ox * ox + oy * oy <= r2) & (q != p)
-                i = items[p]
-                filled = 0
-                for c in range(m):
-                    q = cand[c]
-                    j = items[q]
-                    if q > p:
-                        if npairs < cap:
-                            pairs[npairs, 0], pairs[npairs, 1] = min(i, j), max(i, j)
-                        npairs += 1
-                    ox, oy = x[j, 0] - x[i, 0], x[j, 1] - x[i, 1]
-                    d = math.sqrt(ox * ox + oy * oy)
-                    s = filled
-                    while s > 0 and (best_d[s - 1] > d or (best_d[s - 1] == d and (
-                            best_x[s - 1] > ox or (best_x[s - 1] == ox and best_y[s - 1] > oy)))):
-                        s -= 1
-                    if s >= k:
-                        continue
-                    for t in range(min(filled, k - 1), s, -1):
-                        best_j[t], best_d[t] = best_j[t - 1], best_d[t - 1]
-                        best_x[t], best_y[t] = best_x[t - 1], best_y[t - 1]
-                    best_j[s], best_d[s], best_x[s], best_y[s] = j, d, ox, oy
-                    filled = min(filled + 1, k)
-                for t in range(filled):
-                    index[i, t], distance[i, t] = best_j[t], best_d[t]
-                for t in range(filled, k):
-                    index[i, t], distance[i, t] = -1, np.inf
+    for sw in range(num_swarms):
+        nx, ny, base = nxs[sw], nys[sw], bases[sw]
+        for ix in range(nx):
+            for iy in range(ny):
+                c0 = base + ix * ny + iy
+                for p in range(start[c0], start[c0 + 1]):
+                    px, py = xs[p, 0], xs[p, 1]
+                    m = 0
+                    for a in range(max(ix - 1, 0), min(ix + 2, nx)):
+                        lo, hi = start[base + a * ny + max(iy - 1, 0)], start[base + a * ny + min(iy + 2, ny)]
+                        for q in range(lo, hi):
+                            ox, oy = xs[q, 0] - px, xs[q, 1] - py
+                            # branch-free: the within-radius test is a coin flip the CPU cannot predict
+                            cand[m] = q
+                            m += (ox * ox + oy * oy <= r2) & (q != p)
+                    i = items[p]
+                    filled = 0
+                    for c in range(m):
+                        q = cand[c]
+                        j = items[q]
+                        if q > p:
+                            if npairs < cap:
+                                pairs[npairs, 0], pairs[npairs, 1] = min(i, j), max(i, j)
+                            npairs += 1
+                        ox, oy = x[j, 0] - x[i, 0], x[j, 1] - x[i, 1]
+                        d = math.sqrt(ox * ox + oy * oy)
+                        s = filled
+                        while s > 0 and (best_d[s - 1] > d or (best_d[s - 1] == d and (
+                                best_x[s - 1] > ox or (best_x[s - 1] == ox and best_y[s - 1] > oy)))):
+                            s -= 1
+                        if s >= k:
+                            continue
+                        for t in range(min(filled, k - 1), s, -1):
+                            best_j[t], best_d[t] = best_j[t - 1], best_d[t - 1]
+                            best_x[t], best_y[t] = best_x[t - 1], best_y[t - 1]
+                        best_j[s], best_d[s], best_x[s], best_y[s] = j, d, ox, oy
+                        filled = min(filled + 1, k)
+                    for t in range(filled):
+                        index[i, t], distance[i, t] = best_j[t], best_d[t]
+                    for t in range(filled, k):
+                        index[i, t], distance[i, t] = -1, np.inf
     return npairs
 
 
-def sense(points: np.ndarray, radius: float, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-    """Pairs (P, 2) with ‖p_i − p_j‖ ≤ radius, and index (N, K), distance (N, K) of the K nearest.
+def sense(points: np.ndarray, radius: float, k: int, swarm: np.ndarray | None = None, num_swarms: int = 1
+          ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Pairs (P, 2) with ‖p_i − p_j‖ ≤ radius in the same swarm, and index (N, K), distance (N, K)
+    of the K nearest of each robot among its swarm.
 
-    Same results as ``neighbors.pairs_within(strict=False)`` and ``neighbors.nearest_from_pairs``
-    (pairs in another order); ``None`` when the points are too spread out for the grid.
+    Same results as ``neighbors.sense`` (pairs in another order); ``None`` when the points are
+    too spread out for the grid. ``swarm`` (N,) defaults to one swarm.
     """
     n = points.shape[0]
     index = np.empty((n, k), np.int64)
@@ -162,13 +173,14 @@ def sense(points: np.ndarray, radius: float, k: int) -> tuple[np.ndarray, np.nda
         distance.fill(np.inf)
         return np.empty((0, 2), np.int64), index, distance
     x = np.ascontiguousarray(points, dtype=np.float64)
+    sw = np.zeros(n, np.int64) if swarm is None else np.ascontiguousarray(swarm, dtype=np.int64)
     pairs = np.empty((8 * n, 2), np.int64)
-    count = _sense(x, float(radius), index, distance, pairs)
+    count = _sense(x, sw, int(num_swarms), float(radius), index, distance, pairs)
     if count < 0:
         return None
     if count > pairs.shape[0]:
         pairs = np.empty((count, 2), np.int64)
-        _sense(x, float(radius), index, distance, pairs)
+        _sense(x, sw, int(num_swarms), float(radius), index, distance, pairs)
     return pairs[:count], index, distance
 
 
@@ -210,17 +222,20 @@ def spacing(pairs: np.ndarray, y: np.ndarray, r: float, k_spacing: float) -> tup
 
 
 @jit
-def _observations(rel, vel, published, index, wall_vec, wall_dist, obs):
+def _observations(rel, vel, published, swarm, index, wall_vec, wall_dist, offsets, obs):
+    """The paper observation in one pass; ``offsets`` = the layout's field starts (rel_position,
+    velocity, region, neighbor_rel_position, neighbor_rel_velocity, neighbor_mask, wall_vector,
+    wall_distance)."""
     n, k = index.shape
-    npub = published.shape[0]
-    o_pub, o_np = 4, 4 + npub
-    o_nv, o_mask = o_np + 2 * k, o_np + 4 * k
-    o_wall = o_mask + k
+    npub = published.shape[1]
+    o_rel, o_vel, o_pub, o_np, o_nv, o_mask, o_wall, o_wd = (offsets[0], offsets[1], offsets[2], offsets[3],
+                                                            offsets[4], offsets[5], offsets[6], offsets[7])
     for i in range(n):
-        obs[i, 0], obs[i, 1] = rel[i, 0], rel[i, 1]
-        obs[i, 2], obs[i, 3] = vel[i, 0], vel[i, 1]
+        obs[i, o_rel], obs[i, o_rel + 1] = rel[i, 0], rel[i, 1]
+        obs[i, o_vel], obs[i, o_vel + 1] = vel[i, 0], vel[i, 1]
+        sw = swarm[i]
         for c in range(npub):
-            obs[i, o_pub + c] = published[c]
+            obs[i, o_pub + c] = published[sw, c]
         for s in range(k):
             j = index[i, s]
             if j < 0:
@@ -231,17 +246,19 @@ def _observations(rel, vel, published, index, wall_vec, wall_dist, obs):
             obs[i, o_nv + 2 * s + 1] = vel[j, 1] - vel[i, 1]
             obs[i, o_mask + s] = 1.0 if index[i, s] >= 0 else 0.0
         obs[i, o_wall], obs[i, o_wall + 1] = wall_vec[i, 0], wall_vec[i, 1]
-        obs[i, o_wall + 2] = wall_dist[i]
+        obs[i, o_wd] = wall_dist[i]
 
 
-def observations(rel_position: np.ndarray, velocity: np.ndarray, published: np.ndarray, neighbor_index: np.ndarray,
-                 wall_vector: np.ndarray, wall_distance: np.ndarray, size: int) -> np.ndarray:
-    """As :func:`observations.build_observations`: (N, ``size``) float64."""
+def observations(rel_position: np.ndarray, velocity: np.ndarray, published: np.ndarray, swarm: np.ndarray,
+                 neighbor_index: np.ndarray, wall_vector: np.ndarray, wall_distance: np.ndarray,
+                 offsets: np.ndarray, size: int) -> np.ndarray:
+    """As :func:`observations.build_observations`: (N, ``size``) float64; ``published`` (K, 13)."""
     n = neighbor_index.shape[0]
     obs = np.empty((n, size))
     _observations(np.ascontiguousarray(rel_position), np.ascontiguousarray(velocity),
-                  np.ascontiguousarray(published, dtype=np.float64), np.ascontiguousarray(neighbor_index),
-                  np.ascontiguousarray(wall_vector), np.ascontiguousarray(wall_distance), obs)
+                  np.ascontiguousarray(published, dtype=np.float64), np.ascontiguousarray(swarm, dtype=np.int64),
+                  np.ascontiguousarray(neighbor_index), np.ascontiguousarray(wall_vector),
+                  np.ascontiguousarray(wall_distance), offsets, obs)
     return obs
 
 
@@ -301,7 +318,7 @@ def wall_vectors(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
 
 
 @jit
-def _outside_distances(y, f, B, kind, size, out):
+def _outside_distances(y, f, B, swarm, kind, size, out):
     for i in range(y.shape[0]):
         worst = f[i, 0]
         for c in range(1, f.shape[1]):
@@ -316,14 +333,16 @@ def _outside_distances(y, f, B, kind, size, out):
         else:  # square of half side ``size``, from outside: clamp into it
             q0, q1 = min(max(y0, -size), size), min(max(y1, -size), size)
         g0, g1 = y0 - q0, y1 - q1
-        w0, w1 = B[0, 0] * g0 + B[0, 1] * g1, B[1, 0] * g0 + B[1, 1] * g1
+        sw = swarm[i]
+        w0, w1 = B[sw, 0, 0] * g0 + B[sw, 0, 1] * g1, B[sw, 1, 0] * g0 + B[sw, 1, 1] * g1
         out[i] = math.sqrt(w0 * w0 + w1 * w1)
 
 
-def outside_distances(y: np.ndarray, f: np.ndarray, C_inv: np.ndarray, shape: str, size: float) -> np.ndarray:
+def outside_distances(y: np.ndarray, f: np.ndarray, C_inv: np.ndarray, swarm: np.ndarray, shape: str,
+                      size: float) -> np.ndarray:
     """As :func:`metrics.outside_distances` for a circle (``size`` its radius) or a square
-    (``size`` its half side), whose nearest boundary points have a closed form."""
+    (``size`` its half side), whose nearest boundary points have a closed form; C_inv (K, 2, 2)."""
     out = np.empty(y.shape[0])
     _outside_distances(np.ascontiguousarray(y), np.ascontiguousarray(f), np.ascontiguousarray(C_inv),
-                       0 if shape == "circle" else 1, float(size), out)
+                       np.ascontiguousarray(swarm, dtype=np.int64), 0 if shape == "circle" else 1, float(size), out)
     return out

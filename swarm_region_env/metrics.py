@@ -1,156 +1,250 @@
 """Swarm metrics: one module for the environment's infos, the reproduction, benchmarks and tests.
 
-Per-step values come from :func:`step_metrics`; :class:`EpisodeMetrics` accumulates them
-into per-episode values. Distances in m, times in s, forces in N.
+Per-step values of every swarm come from :func:`step_metrics` (arrays over the K swarms);
+:class:`EpisodeRecord` keeps them step by step, each swarm's episode on its own clock, and
+:class:`EpisodeMetrics` is one swarm's episode with its summary. Distances in m, times in s,
+forces in N.
 
-Names (keys of the dicts returned):
-    fraction_inside       robots within ``inside_tolerance`` of the region
-    fraction_strictly_inside  robots with every f_l ≤ 0
-    max_outside_distance, mean_outside_distance  distance of outside robots to the region
-    outside_distance_p50/p90/p99  distribution of the outside distance over all robots
+Names (keys of the dicts returned; per step unless said):
+    time                  the swarm's schedule time
+    robots                robots in the swarm
+    lost                  robots the interface ended as lost, so far this episode
+    fraction_inside       robots within ``inside_tolerance`` of the region, over robots + lost
+    fraction_strictly_inside  robots with every f_l ≤ 0, over robots + lost
+    max_outside_distance  the farthest robot's distance outside the region
     min_pair_distance     smallest centre distance between two robots
-    min_pair_distance_over_rs  smallest ‖y_i − y_j‖ / r (physical distance over r·s)
+    min_pair_distance_over_rs  smallest ‖y_i − y_j‖ / r (physical distance over r·s), at most 1
+    robots_inside_walls   robot centres inside a wall (a physics failure: always 0)
+    centroid_lag          x_o,1 minus the swarm's mean x1
+    robots_before_obstacle  robots not yet past the walls' far side (0 without walls)
+    max_force, mean_force  of ‖u_i‖ over the step
+    effort                Σ_i ‖u_i‖² dt over the step
+    collisions_began, wall_hits_began  robot–robot and robot–wall contacts that began in the step
+  and of the final state only (:func:`full_metrics`):
+    mean_outside_distance, outside_distance_p50/p90/p99  distribution of the outside distance
     spacing_violations    pairs with g_ij > 0
     robots_in_contact, robots_touching_wall  robots in contact now
-    collisions_began, wall_hits_began  (per step) robot–robot and robot–wall contacts that began in it
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from swarm_region_env import kernels
-from swarm_region_env.motion import inverse2
+STEP_KEYS = ("time", "robots", "lost", "fraction_inside", "fraction_strictly_inside", "max_outside_distance",
+             "min_pair_distance", "min_pair_distance_over_rs", "robots_inside_walls", "centroid_lag",
+             "robots_before_obstacle", "max_force", "mean_force", "effort", "collisions_began", "wall_hits_began")
+_COL = {k: i for i, k in enumerate(STEP_KEYS)}
 
 
-def outside_distances(region, C: np.ndarray, y: np.ndarray, f: np.ndarray, compiled: bool = False) -> np.ndarray:
+def outside_distances(region, C_inv: np.ndarray, swarm: np.ndarray, y: np.ndarray, f: np.ndarray) -> np.ndarray:
     """Distance (N,) of each robot to the region in the world frame; 0 inside.
 
-    The nearest boundary point is found in the region frame, then mapped back with C⁻¹,
-    which is exact for equal scalings s1 = s2 (all the paper's scenarios). ``compiled`` runs
-    the numba kernel for the circle and the square (same values).
+    The nearest boundary point is found in the region frame, then mapped back with the robot's
+    swarm's C⁻¹ (K, 2, 2), which is exact for equal scalings s1 = s2 (all the paper's scenarios).
     """
-    if compiled and region.closed_form is not None:
-        return kernels.outside_distances(y, f, inverse2(C), *region.closed_form)
     out = np.zeros(y.shape[0])
     outside = np.any(f > 0.0, axis=1)
     if np.any(outside):
         q = region.nearest_boundary_points(y[outside])
-        out[outside] = np.linalg.norm((y[outside] - q) @ inverse2(C).T, axis=1)
+        gap = y[outside] - q
+        if len(C_inv) == 1:
+            out[outside] = np.linalg.norm(gap @ C_inv[0].T, axis=1)
+            return out
+        B = C_inv[swarm[outside]]
+        world = np.stack([B[:, 0, 0] * gap[:, 0] + B[:, 0, 1] * gap[:, 1],
+                          B[:, 1, 0] * gap[:, 0] + B[:, 1, 1] * gap[:, 1]], axis=1)
+        out[outside] = np.sqrt(world[:, 0] * world[:, 0] + world[:, 1] * world[:, 1])
     return out
 
 
-def step_metrics(
-    f: np.ndarray,
-    outside: np.ndarray,
-    nearest_distance: np.ndarray,
-    spacing_d2: np.ndarray,
-    r: float,
-    tolerance: float,
-    robot_contacts: np.ndarray,
-    wall_contacts: np.ndarray,
-    full: bool = True,
-) -> dict[str, float]:
-    """Swarm-level metrics of one state.
+def _sum(values: np.ndarray, swarm: np.ndarray, K: int) -> np.ndarray:
+    if K == 1:
+        return np.array([float(np.sum(values))])
+    return np.bincount(swarm, weights=values, minlength=K)
+
+
+def _extreme(values: np.ndarray, swarm: np.ndarray, K: int, op, initial: float) -> np.ndarray:
+    if K == 1:
+        return np.array([float(op.reduce(values, initial=initial))])
+    out = np.full(K, initial)
+    op.at(out, swarm, values)
+    return out
+
+
+def step_metrics(snap, forces: np.ndarray, dt: float, r: float, tolerance: float, walls: bool,
+                 wall_far_side: float, new_collisions: np.ndarray, new_wall_hits: np.ndarray,
+                 lost: np.ndarray) -> np.ndarray:
+    """One step's metrics of K swarms, (K, len(STEP_KEYS)) in :data:`STEP_KEYS` order.
 
     Args:
-        f: (N, M) region constraint values. outside: (N,) outside distance, m.
-        nearest_distance: (N,) distance to the nearest robot (inf if none sensed), m.
-        spacing_d2: (P,) ‖y_i − y_j‖² of the pairs within r in the region frame.
-        robot_contacts, wall_contacts: (N,) contact counts.
-        full: also the distribution of outside distances and the counts (what the per-step
-            episode record does not need; the percentiles are the costly part).
+        snap: the :class:`~swarm_region_env.snapshot.Snapshot` after the step.
+        forces: (R, 2) applied over the step, N. dt: the control period, s.
+        r: spacing radius. tolerance: the inside tolerance, m.
+        walls: whether the scenario has walls; wall_far_side: their largest x1, m.
+        new_collisions, new_wall_hits: (K,) contacts that began. lost: (K,) robots lost so far.
     """
-    n = max(f.shape[0], 1)
-    min_y = float(np.sqrt(spacing_d2.min())) if spacing_d2.size else float("inf")
-    metrics = {
-        "fraction_inside": np.count_nonzero(outside <= tolerance) / n,
-        "fraction_strictly_inside": np.count_nonzero(f.max(axis=1, initial=-np.inf) <= 0.0) / n,
+    K = len(snap.region)
+    sw = snap.swarm
+    out = np.zeros((K, len(STEP_KEYS)))
+    robots = np.bincount(sw, minlength=K).astype(float) if K > 1 else np.array([float(len(sw))])
+    denom = np.maximum(robots + lost, 1.0)
+    c = _COL
+    out[:, c["time"]] = snap.region.t
+    out[:, c["robots"]] = robots
+    out[:, c["lost"]] = lost
+    out[:, c["fraction_inside"]] = _sum((snap.outside <= tolerance).astype(float), sw, K) / denom
+    out[:, c["fraction_strictly_inside"]] = _sum((snap.f.max(axis=1, initial=-np.inf) <= 0.0).astype(float), sw,
+                                                 K) / denom
+    out[:, c["max_outside_distance"]] = _extreme(snap.outside, sw, K, np.maximum, 0.0)
+    out[:, c["min_pair_distance"]] = _extreme(snap.neighbor_distance[:, 0], sw, K, np.minimum, np.inf) \
+        if snap.neighbor_distance.shape[1] else np.inf
+    pair_swarm = sw[snap.spacing_pairs[:, 0]] if len(snap.spacing_pairs) else np.empty(0, dtype=int)
+    min_d2 = _extreme(snap.spacing_d2, pair_swarm, K, np.minimum, np.inf)
+    out[:, c["min_pair_distance_over_rs"]] = np.minimum(np.sqrt(min_d2) / r, 1.0)
+    if walls:
+        out[:, c["robots_inside_walls"]] = _sum((snap.wall_distance <= 0.0).astype(float), sw, K)
+        out[:, c["robots_before_obstacle"]] = _sum((snap.x[:, 0] < wall_far_side).astype(float), sw, K)
+    mean_x = _sum(snap.x[:, 0], sw, K) / np.maximum(robots, 1.0)
+    out[:, c["centroid_lag"]] = np.where(robots > 0, snap.region.xo[:, 0] - mean_x, 0.0)
+    norms = np.sqrt(np.einsum("ni,ni->n", forces, forces)) if forces.size else np.zeros(0)
+    out[:, c["max_force"]] = _extreme(norms, sw, K, np.maximum, 0.0)
+    out[:, c["mean_force"]] = _sum(norms, sw, K) / np.maximum(robots, 1.0)
+    out[:, c["effort"]] = _sum(norms**2, sw, K) * dt
+    out[:, c["collisions_began"]] = new_collisions
+    out[:, c["wall_hits_began"]] = new_wall_hits
+    return out
+
+
+def full_metrics(snap, k: int, r: float, tolerance: float, lost: float = 0.0) -> dict[str, float]:
+    """Swarm k's metrics of the current state, with the distribution of the outside distance."""
+    rows = snap.rows_of(k)
+    outside, f = snap.outside[rows], snap.f[rows]
+    n = outside.size
+    denom = max(n + lost, 1)
+    in_pair = snap.swarm[snap.spacing_pairs[:, 0]] == k if len(snap.spacing_pairs) else np.zeros(0, dtype=bool)
+    d2 = snap.spacing_d2[in_pair]
+    out_only = outside[outside > 0]
+    p50, p90, p99 = np.percentile(outside, [50, 90, 99]) if n else (0.0, 0.0, 0.0)
+    nearest = snap.neighbor_distance[rows, 0] if snap.neighbor_distance.shape[1] else np.full(n, np.inf)
+    return {
+        "fraction_inside": float(np.count_nonzero(outside <= tolerance) / denom),
+        "fraction_strictly_inside": float(np.count_nonzero(f.max(axis=1, initial=-np.inf) <= 0.0) / denom),
         "max_outside_distance": float(outside.max(initial=0.0)),
-        "min_pair_distance": float(nearest_distance.min(initial=np.inf)),
-        "min_pair_distance_over_rs": min(min_y / r, 1.0),
+        "min_pair_distance": float(nearest.min(initial=np.inf)),
+        "min_pair_distance_over_rs": min(float(np.sqrt(d2.min())) / r if d2.size else np.inf, 1.0),
+        "mean_outside_distance": float(out_only.mean()) if out_only.size else 0.0,
+        "outside_distance_p50": float(p50), "outside_distance_p90": float(p90), "outside_distance_p99": float(p99),
+        "spacing_violations": int(d2.size),
+        "robots_in_contact": int(np.count_nonzero(snap.contacts_robot[rows])),
+        "robots_touching_wall": int(np.count_nonzero(snap.contacts_wall[rows])),
     }
-    if full:
-        out_only = outside[outside > 0]
-        p50, p90, p99 = np.percentile(outside, [50, 90, 99]) if outside.size else (0.0, 0.0, 0.0)
-        metrics.update(
-            mean_outside_distance=float(out_only.mean()) if out_only.size else 0.0,
-            outside_distance_p50=float(p50), outside_distance_p90=float(p90), outside_distance_p99=float(p99),
-            spacing_violations=int(spacing_d2.size),
-            robots_in_contact=int(np.count_nonzero(robot_contacts)),
-            robots_touching_wall=int(np.count_nonzero(wall_contacts)),
-        )
-    return metrics
+
+
+class EpisodeRecord:
+    """Per-step metrics of K swarms, each swarm's episode starting when it is reset."""
+
+    def __init__(self, num_swarms: int) -> None:
+        self.num_swarms = num_swarms
+        self._rows: list[np.ndarray] = []  # (K, len(STEP_KEYS)) per step
+        self._base = 0  # global step number of _rows[0]
+        self._start = np.zeros(num_swarms, dtype=np.int64)  # global step where each swarm's episode starts
+
+    def restart(self, swarms: np.ndarray | list[int]) -> None:
+        """Start new episodes for these swarms (after their reset)."""
+        self._start[np.asarray(swarms, dtype=int)] = self._base + len(self._rows)
+        drop = int(self._start.min()) - self._base
+        if drop > 0:
+            del self._rows[:drop]
+            self._base += drop
+
+    def add(self, row: np.ndarray) -> None:
+        """Record one step, (K, len(STEP_KEYS)) from :func:`step_metrics`."""
+        self._rows.append(row)
+
+    def steps(self, k: int) -> int:
+        """Steps recorded in swarm k's current episode."""
+        return self._base + len(self._rows) - int(self._start[k])
+
+    def episode(self, k: int, final: dict[str, float] | None = None, dt: float = 0.0,
+                convergence_level: float = 0.95) -> EpisodeMetrics:
+        """Swarm k's current episode so far."""
+        first = int(self._start[k]) - self._base
+        rows = self._rows[first:]
+        data = np.stack([r[k] for r in rows]) if rows else np.zeros((0, len(STEP_KEYS)))
+        return EpisodeMetrics(data, final, convergence_level)
 
 
 @dataclass
 class EpisodeMetrics:
-    """Accumulates per-step values into episode values (see :meth:`summary`)."""
+    """One swarm's episode: its per-step metrics (T, len(STEP_KEYS)) and the final state's full metrics."""
 
+    data: np.ndarray
+    final: dict[str, float] | None = None
     convergence_level: float = 0.95
-    times: list[float] = field(default_factory=list)
-    steps: list[dict[str, float]] = field(default_factory=list)
-    final: dict[str, float] | None = None  # full metrics of the last state, set at the episode's end
-    collisions: int = 0
-    wall_hits: int = 0
-    effort_integral: float = 0.0
-    peak_force: float = 0.0
 
-    def add(self, t: float, metrics: dict[str, float], forces: np.ndarray, dt: float, new_collisions: int,
-            new_wall_hits: int, extra: dict[str, float] | None = None) -> None:
-        """Record one step: its metrics, the force applied over it (N, 2) and the new contacts."""
-        row = dict(metrics)
-        if extra:
-            row.update(extra)
-        norms = np.sqrt(np.einsum("ni,ni->n", forces, forces)) if forces.size else np.zeros(1)
-        row["max_force"] = float(norms.max(initial=0.0))
-        row["mean_force"] = float(norms.mean()) if norms.size else 0.0
-        row["collisions_began"] = new_collisions
-        row["wall_hits_began"] = new_wall_hits
-        self.times.append(float(t))
-        self.steps.append(row)
-        self.collisions += new_collisions
-        self.wall_hits += new_wall_hits
-        self.effort_integral += float(np.sum(norms**2) * dt)
-        self.peak_force = max(self.peak_force, row["max_force"])
+    @property
+    def times(self) -> list[float]:
+        return self.data[:, _COL["time"]].tolist()
 
     def series(self, key: str) -> np.ndarray:
         """One metric over time, (T,)."""
-        return np.array([row.get(key, np.nan) for row in self.steps])
+        return self.data[:, _COL[key]].copy()
+
+    @property
+    def collisions(self) -> int:
+        return int(self.data[:, _COL["collisions_began"]].sum())
+
+    @property
+    def wall_hits(self) -> int:
+        return int(self.data[:, _COL["wall_hits_began"]].sum())
+
+    @property
+    def effort_integral(self) -> float:
+        return float(self.data[:, _COL["effort"]].sum())
+
+    @property
+    def peak_force(self) -> float:
+        return float(self.data[:, _COL["max_force"]].max(initial=0.0))
 
     def time_to_convergence(self) -> float:
-        """First time after which ``fraction_inside`` stays ≥ the convergence level (nan if never)."""
+        """First time after which ``fraction_inside`` stays ≥ the convergence level (inf if never)."""
         frac = self.series("fraction_inside")
         if frac.size == 0 or frac[-1] < self.convergence_level:
-            return float("nan")
+            return float("inf")
         below = np.flatnonzero(frac < self.convergence_level)
-        return self.times[0] if below.size == 0 else self.times[min(below[-1] + 1, len(self.times) - 1)]
+        times = self.data[:, _COL["time"]]
+        return float(times[0] if below.size == 0 else times[min(below[-1] + 1, len(times) - 1)])
 
     def summary(self) -> dict[str, Any]:
-        """Episode values: final step's metrics (``final_*``), extremes over time, totals."""
-        if not self.steps:
+        """Episode values: final step's metrics (``final_*``), extremes and averages over time, totals.
+
+        No value is NaN: a convergence never reached is ``inf`` with ``converged`` False."""
+        if self.data.shape[0] == 0:
             return {}
-        last = {**self.steps[-1], **(self.final or {})}
+        last = {k: float(v) for k, v in zip(STEP_KEYS, self.data[-1], strict=True)}
+        last.update(self.final or {})
         out: dict[str, Any] = {f"final_{k}": v for k, v in last.items()}
+        convergence = self.time_to_convergence()
+        frac = self.series("fraction_inside")
+        times = self.data[:, _COL["time"]]
         out.update(
-            {
-                "duration": self.times[-1],
-                "min_fraction_inside": float(np.min(self.series("fraction_inside"))),
-                "min_pair_distance": float(np.min(self.series("min_pair_distance"))),
-                "min_pair_distance_over_rs": float(np.min(self.series("min_pair_distance_over_rs"))),
-                "collisions": self.collisions,
-                "wall_contacts": self.wall_hits,
-                "peak_force": self.peak_force,
-                "effort_integral": self.effort_integral,
-                "time_to_convergence": self.time_to_convergence(),
-            }
+            duration=float(times[-1]),
+            steps=int(self.data.shape[0]),
+            time_avg_fraction_inside=float(frac.mean()),
+            min_fraction_inside=float(frac.min()),
+            min_pair_distance=float(self.series("min_pair_distance").min()),
+            min_pair_distance_over_rs=float(self.series("min_pair_distance_over_rs").min()),
+            collisions=self.collisions,
+            wall_contacts=self.wall_hits,
+            peak_force=self.peak_force,
+            effort_integral=self.effort_integral,
+            time_to_convergence=convergence,
+            converged=bool(np.isfinite(convergence)),
+            lost=int(last["lost"]),
         )
-        for key in ("centroid_lag", "last_clear_time"):
-            if key in last:
-                out[f"final_{key}"] = last[key]
         return out
 
 

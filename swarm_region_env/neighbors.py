@@ -1,8 +1,8 @@
-"""Neighbour search: pairs within a radius, then the K nearest per robot.
+"""Neighbour search, the numpy path: pairs within a radius, then the K nearest per robot.
 
-numpy path: scipy's cKDTree ``query_pairs`` at the sensing radius (several times cheaper
-than a k-nearest query, measured: issue 5), then the K nearest picked from the pairs by one
-sort. Compiled path (:mod:`kernels`, numba): a cell grid doing both in one pass, same result.
+scipy's cKDTree ``query_pairs`` at the sensing radius (several times cheaper than a k-nearest
+query), then the K nearest picked from the pairs by one sort. The compiled path
+(:mod:`kernels`, numba) does both in one pass over a cell grid, with the same result.
 """
 
 from __future__ import annotations
@@ -10,25 +10,27 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-from swarm_region_env import kernels
 
-
-def sense(
-    points: np.ndarray, radius: float, k: int, compiled: bool = False
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Pairs (P, 2), i < j, within ``radius`` (≤) of points (N, 2), and the K nearest of each
-    (index (N, K), distance (N, K), see :func:`nearest_neighbors`); ``compiled`` runs the numba kernel."""
-    if compiled:
-        found = kernels.sense(points, radius, k)
-        if found is not None:
-            return found
-    pairs = pairs_within(points, radius, strict=False)
+def sense(points: np.ndarray, radius: float, k: int, swarm: np.ndarray | None = None, num_swarms: int = 1
+          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Pairs (P, 2), i < j, within ``radius`` (≤) of points (N, 2) in the same swarm, and the K
+    nearest of each (see :func:`nearest_from_pairs`); ``swarm`` (N,) defaults to one swarm."""
+    pairs = pairs_within(points, radius, strict=False, swarm=swarm, num_swarms=num_swarms)
     index, distance = nearest_from_pairs(points, pairs, k)
     return pairs, index, distance
 
 
-def pairs_within(points: np.ndarray, radius: float, strict: bool = True) -> np.ndarray:
-    """Unordered index pairs (P, 2), i < j, with ‖p_i − p_j‖ < radius (≤ if not ``strict``); points (N, 2)."""
+def pairs_within(points: np.ndarray, radius: float, strict: bool = True, swarm: np.ndarray | None = None,
+                 num_swarms: int = 1) -> np.ndarray:
+    """Unordered index pairs (P, 2), i < j, with ‖p_i − p_j‖ < radius (≤ if not ``strict``); points (N, 2),
+    pairs only within a swarm when ``swarm`` (N,) is given."""
+    if swarm is not None and num_swarms > 1:
+        parts = []
+        for s in range(num_swarms):
+            rows = np.flatnonzero(swarm == s)
+            if len(rows) > 1:
+                parts.append(rows[pairs_within(points[rows], radius, strict)])
+        return np.concatenate(parts) if parts else np.empty((0, 2), dtype=np.intp)
     if points.shape[0] < 2:
         return np.empty((0, 2), dtype=np.intp)
     pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
@@ -39,23 +41,14 @@ def pairs_within(points: np.ndarray, radius: float, strict: bool = True) -> np.n
     return pairs
 
 
-def nearest_neighbors(points: np.ndarray, radius: float, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """The K nearest other robots within ``radius`` of each robot.
-
-    Args:
-        points: (N, 2) positions, m.
-        radius: sensing radius, m. k: slots per robot.
+def nearest_from_pairs(points: np.ndarray, pairs: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """The K nearest other robots of each robot among the pairs (P, 2) found within the radius.
 
     Returns:
         index (N, K) of neighbours by increasing distance, −1 for an empty slot;
         distance (N, K), inf for an empty slot. Ties are broken by the offset vector
         (not by index), so relabelling robots permutes the result and nothing else.
     """
-    return nearest_from_pairs(points, pairs_within(points, radius), k)
-
-
-def nearest_from_pairs(points: np.ndarray, pairs: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """As :func:`nearest_neighbors`, from pairs (P, 2) already found within the radius."""
     n = points.shape[0]
     index = np.full((n, k), -1, dtype=np.intp)
     distance = np.full((n, k), np.inf)

@@ -18,7 +18,6 @@ from functools import cache
 
 import numpy as np
 
-from swarm_region_env import kernels
 from swarm_region_env.motion import PUBLISHED_FIELDS
 
 
@@ -48,27 +47,28 @@ def observation_size(k: int) -> int:
     return max(s.stop for s, _ in observation_layout(k).values())
 
 
+def layout_offsets(k: int) -> np.ndarray:
+    """The start of each field in :func:`observation_layout` order, (8,) int64 (for the kernels)."""
+    return np.array([sl.start for sl, _ in observation_layout(k).values()], dtype=np.int64)
+
+
 def build_observations(
     rel_position: np.ndarray,
     velocity: np.ndarray,
     published: np.ndarray,
+    swarm: np.ndarray,
     neighbor_index: np.ndarray,
     wall_vector: np.ndarray,
     wall_distance: np.ndarray,
-    compiled: bool = False,
 ) -> np.ndarray:
-    """Observations (N, D) float64 from the state; ``neighbor_index`` (N, K) with −1 for empty.
-
-    ``compiled`` assembles them in one numba pass (same values)."""
+    """Observations (N, D) float64 from the state; ``published`` (K, 13) per swarm, ``swarm`` (N,)
+    each robot's swarm, ``neighbor_index`` (N, K) with −1 for empty."""
     n, k = neighbor_index.shape
-    if compiled:
-        return kernels.observations(rel_position, velocity, published, neighbor_index, wall_vector, wall_distance,
-                                    observation_size(k))
     layout = observation_layout(k)
     obs = np.empty((n, observation_size(k)))
     obs[:, layout["rel_position"][0]] = rel_position
     obs[:, layout["velocity"][0]] = velocity
-    obs[:, layout["region"][0]] = published
+    obs[:, layout["region"][0]] = published[swarm]
     valid = neighbor_index >= 0
     j = np.where(valid, neighbor_index, np.arange(n)[:, None])  # empty slots point at the robot itself: 0
     # write the neighbour blocks in place, through (N, K, 2) views of the flat rows

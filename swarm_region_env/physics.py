@@ -4,15 +4,19 @@ Each robot obeys ``M_i ẍ_i + β_i ẋ_i = u_i`` in free space. pymunk's own st
 with the velocity it has *before* the step and only then adds ``F/M·dt`` to the velocity, which
 is explicit Euler for a force set before the step: an undamped oscillator gains energy by
 ``1 + ω²dt²`` per step, and the paper's stiff region forces make the square chatter. So the
-velocity is updated here, before each physics step, from the held control force and the
-model damping, ``v ← v + dt (u − β v) / M``, and written back through ``pymunk.batch``; the
-bodies' pymunk force stays zero and pymunk's global damping off. pymunk then moves the bodies
-with the new velocity, ``x ← x + dt v`` (semi-implicit, or symplectic, Euler: first order,
-bounded energy error), and resolves robot–robot and robot–wall contacts, which stay hard.
-All body I/O goes through ``pymunk.batch`` in one call per field set; rows are robots in the
-order they were given.
-Bodies are inserted in a label-free order (sorted by start position) so that relabelling
-the robots cannot change the solver's order, and so the trajectories.
+velocity is updated here, before each physics step, from the control force and the model
+damping, ``v ← v + dt (u − β v) / M``, and written back through ``pymunk.batch``; the bodies'
+pymunk force stays zero and pymunk's global damping off. pymunk then moves the bodies with the
+new velocity, ``x ← x + dt v`` (semi-implicit, or symplectic, Euler: first order, bounded energy
+error), and resolves robot–robot and robot–wall contacts, which stay hard.
+
+One world holds K independent swarms in one pymunk space, swarm k shifted by ``offsets[k]`` so
+that they never meet, with its own copy of the walls; positions in and out are each swarm's own
+(local) frame. Robots of swarms k and j collide only if k ≡ j (mod 31) (pymunk's collision
+categories), so even a lost robot cannot touch a neighbouring swarm. Rows are robots ordered by
+swarm, each swarm a contiguous block in the order its robots were given; all body I/O goes
+through ``pymunk.batch``, one call per field set. Bodies of a swarm enter pymunk in a label-free
+order (sorted by start position), so relabelling the robots cannot change the solver's order.
 """
 
 from __future__ import annotations
@@ -23,13 +27,11 @@ import numpy as np
 import pymunk
 import pymunk.batch as pb
 
-from swarm_region_env import kernels
-
 ROBOT_TYPE = 1
 WALL_TYPE = 2
+_CATEGORIES = 31  # pymunk has 32 category bits
 
-_READ = pb.BodyFields.POSITION | pb.BodyFields.VELOCITY
-_IDS = pb.BodyFields.BODY_ID
+_POS_VEL = pb.BodyFields.POSITION | pb.BodyFields.VELOCITY
 _AF = pb.ArbiterFields
 _ARB = _AF.BODY_A_ID | _AF.BODY_B_ID | _AF.IS_FIRST_CONTACT | _AF.CONTACT_COUNT
 
@@ -39,34 +41,42 @@ class Contacts:
     """Contacts over one env step (several physics steps).
 
     Attributes:
-        robot: (N,) most robot–robot contacts a robot had at any physics step.
-        wall: (N,) most robot–wall contacts a robot had at any physics step.
-        new_robot_pairs: robot–robot contacts that began during the step (collisions).
-        new_wall_hits: robot–wall contacts that began during the step.
+        robot: (R,) most robot–robot contacts a robot had at any physics step.
+        wall: (R,) most robot–wall contacts a robot had at any physics step.
+        new_robot_pairs: (K,) robot–robot contacts that began during the step (collisions), per swarm.
+        new_wall_hits: (K,) robot–wall contacts that began during the step, per swarm.
+        mean_force: (R, 2) the force applied to each robot, averaged over the physics steps, N.
     """
 
     robot: np.ndarray
     wall: np.ndarray
-    new_robot_pairs: int = 0
-    new_wall_hits: int = 0
+    new_robot_pairs: np.ndarray
+    new_wall_hits: np.ndarray
+    mean_force: np.ndarray
+
+
+@dataclass(frozen=True)
+class VelocityCommand:
+    """A commanded velocity (R, 2), m/s, tracked by each robot's P loop at every physics step:
+    u = gain (v_cmd − v), saturated to ‖u‖ ≤ u_max (gain in N·s/m, u_max in N)."""
+
+    target: np.ndarray
+    gain: float
+    u_max: float
 
 
 class World:
-    """A pymunk space with N robots and static walls; rebuilt from scratch for every episode.
+    """A pymunk space with K swarms of robots and their walls; see the module docstring.
 
     Args:
-        positions: (N, 2) start positions, m.
-        masses: (N,) kg. damping: (N,) N·s/m. radius: body radius, m.
-        walls: rectangles (x_min, x_max, y_min, y_max), m.
+        radius: body radius, m. walls: rectangles (x_min, x_max, y_min, y_max), m, per swarm.
         dt: physics step, s. iterations, collision_slop, spatial_hash: pymunk settings.
         overlap_correction: fraction of a contact's overlap removed per physics step.
+        offsets: (K, 2) where each swarm's frame sits in the space, m (default: one swarm at 0).
     """
 
     def __init__(
         self,
-        positions: np.ndarray,
-        masses: np.ndarray,
-        damping: np.ndarray,
         radius: float,
         walls: list[tuple[float, float, float, float]],
         dt: float,
@@ -74,9 +84,12 @@ class World:
         collision_slop: float = 1e-4,
         spatial_hash: bool = False,
         overlap_correction: float = 0.3,
+        offsets: np.ndarray | None = None,
     ) -> None:
         self.dt = float(dt)
         self.radius = float(radius)
+        self.offsets = np.zeros((1, 2)) if offsets is None else np.asarray(offsets, dtype=float).reshape(-1, 2)
+        self.num_swarms = len(self.offsets)
         self.space = pymunk.Space()
         self.space.iterations = iterations
         self.space.collision_slop = collision_slop
@@ -88,69 +101,133 @@ class World:
         # records (which then include it) have one length for the life of the world
         self._static_id = self.space.static_body.id
         if spatial_hash:
-            self.space.use_spatial_hash(4.0 * radius, max(1000, 4 * len(positions)))
+            self.space.use_spatial_hash(4.0 * radius, 1000)
         self.walls = [tuple(map(float, w)) for w in walls]
         boxes = np.array(self.walls, dtype=float).reshape(-1, 4)
         self._box_lo, self._box_hi = np.ascontiguousarray(boxes[:, [0, 2]]), np.ascontiguousarray(boxes[:, [1, 3]])
-        for x0, x1, y0, y1 in self.walls:
-            verts = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
-            shape = pymunk.Poly(self.space.static_body, verts)
-            shape.collision_type = WALL_TYPE
-            shape.friction = 0.0
-            shape.elasticity = 0.0
-            self.space.add(shape)
+        for k, (ox, oy) in enumerate(self.offsets):
+            for x0, x1, y0, y1 in self.walls:
+                verts = [(x0 + ox, y0 + oy), (x1 + ox, y0 + oy), (x1 + ox, y1 + oy), (x0 + ox, y1 + oy)]
+                shape = pymunk.Poly(self.space.static_body, verts)
+                shape.collision_type = WALL_TYPE
+                shape.friction = 0.0
+                shape.elasticity = 0.0
+                shape.filter = self._filter(k)
+                self.space.add(shape)
         self._bodies: list[pymunk.Body] = []
+        self._ids = np.empty(0, dtype=np.int64)
+        self.swarm = np.empty(0, dtype=np.int64)  # (R,) swarm of each row
         self._masses = np.empty(0)
         self._damping = np.empty(0)
         self._read_buf = pb.Buffer()
         self._arb_buf = pb.Buffer()
-        order = np.lexsort((positions[:, 1], positions[:, 0]))
-        rows = np.empty(len(positions), dtype=int)
-        for k, i in enumerate(order):
-            rows[i] = k
-        # Bodies go in sorted by start position; rows keep the caller's order.
-        created = [self._make_body(positions[i], masses[i], damping[i]) for i in order]
-        self._bodies = [created[rows[i]] for i in range(len(positions))]
-        self._masses = np.asarray(masses, dtype=float).copy()
-        self._damping = np.asarray(damping, dtype=float).copy()
         self._reindex()
 
-    def _make_body(self, position: np.ndarray, mass: float, damping: float) -> pymunk.Body:
+    @classmethod
+    def of(cls, positions: np.ndarray, masses: np.ndarray, damping: np.ndarray, radius: float,
+           walls: list[tuple[float, float, float, float]], dt: float, **settings) -> World:
+        """A world of one swarm with these robots: positions (N, 2), m; masses (N,), kg; damping (N,), N·s/m."""
+        world = cls(radius, walls, dt, **settings)
+        world.add_swarm(0, positions, masses, damping)
+        return world
+
+    def _filter(self, k: int) -> pymunk.ShapeFilter:
+        bit = 1 << (k % _CATEGORIES)
+        return pymunk.ShapeFilter(categories=bit, mask=bit)
+
+    # ----- building -------------------------------------------------------------------
+
+    def add_swarm(self, k: int, positions: np.ndarray, masses: np.ndarray, damping: np.ndarray) -> None:
+        """Append robots (n, 2) (swarm k's frame, m) with masses (n,), kg, and damping (n,), N·s/m,
+        at the end of swarm k's rows, entering pymunk in the order of their positions."""
+        positions = np.asarray(positions, dtype=float).reshape(-1, 2)
+        order = np.lexsort((positions[:, 1], positions[:, 0]))
+        created = {int(i): self._make_body(k, positions[i], masses[i], damping[i]) for i in order}
+        at = int(np.searchsorted(self.swarm, k, side="right"))
+        bodies = [created[i] for i in range(len(positions))]
+        self._bodies[at:at] = bodies
+        self._ids = np.insert(self._ids, at, [b.id for b in bodies])
+        self.swarm = np.insert(self.swarm, at, np.full(len(bodies), k, dtype=np.int64))
+        self._masses = np.insert(self._masses, at, np.asarray(masses, dtype=float))
+        self._damping = np.insert(self._damping, at, np.asarray(damping, dtype=float))
+        self._reindex()
+
+    def add(self, k: int, position: np.ndarray, mass: float, damping: float) -> None:
+        """Append one robot at rest at ``position`` (2,), m, as the last row of swarm k."""
+        self.add_swarm(k, np.asarray(position, dtype=float)[None], np.array([mass]), np.array([damping]))
+
+    def remove(self, rows: np.ndarray) -> None:
+        """Remove the robots at ``rows``; the other rows keep their order."""
+        gone = np.zeros(self.num_robots, dtype=bool)
+        gone[np.atleast_1d(rows).astype(int)] = True
+        for r in np.flatnonzero(gone):
+            body = self._bodies[r]
+            self.space.remove(body, *body.shapes)
+        keep = ~gone
+        self._bodies = [b for b, k in zip(self._bodies, keep, strict=True) if k]
+        self._ids, self.swarm = self._ids[keep], self.swarm[keep]
+        self._masses, self._damping = self._masses[keep], self._damping[keep]
+        self._reindex()
+
+    def place(self, rows: np.ndarray, positions: np.ndarray, masses: np.ndarray, damping: np.ndarray) -> None:
+        """Move existing robots at ``rows`` to ``positions`` (their swarm's frame, m), at rest, with new
+        masses and damping (a swarm's reset without new bodies)."""
+        rows = np.asarray(rows, dtype=int)
+        x, v = self._read_native()
+        native = self._row_native[rows]
+        x[native] = positions + self.offsets[self.swarm[rows]]
+        v[native] = 0.0
+        self._write_native(x, v)
+        masses, damping = np.asarray(masses, dtype=float), np.asarray(damping, dtype=float)
+        changed = np.flatnonzero(self._masses[rows] != masses)
+        for i in changed:
+            self._bodies[rows[i]].mass = float(masses[i])
+        self._masses[rows], self._damping[rows] = masses, damping
+        self._refresh_parameters()
+
+    def _make_body(self, k: int, position: np.ndarray, mass: float, damping: float) -> pymunk.Body:
         body = pymunk.Body(float(mass), float("inf"))
-        body.position = (float(position[0]), float(position[1]))
+        body.position = (float(position[0] + self.offsets[k, 0]), float(position[1] + self.offsets[k, 1]))
         shape = pymunk.Circle(body, self.radius)
         shape.collision_type = ROBOT_TYPE
         shape.friction = 0.0
         shape.elasticity = 0.0
+        shape.filter = self._filter(k)
         self.space.add(body, shape)
         return body
 
     def _reindex(self) -> None:
-        """Recompute the native iteration order of bodies (changes when bodies leave)."""
+        """Map pymunk's native body order (which changes when bodies come and go) to rows."""
         buf = pb.Buffer()
-        pb.get_space_bodies(self.space, _IDS, buf)
+        pb.get_space_bodies(self.space, pb.BodyFields.BODY_ID, buf)
         native_ids = np.frombuffer(buf.int_buf(), dtype=np.int64).copy()
-        row_of_id = {b.id: i for i, b in enumerate(self._bodies)}
-        # native position k holds robot row native_rows[k]; static records (walls) map to -1.
-        self._native_rows = np.array([row_of_id.get(int(i), -1) for i in native_ids], dtype=int)
-        self._native_robot = self._native_rows >= 0
-        self._row_native = np.empty(len(self._bodies), dtype=int)
-        self._row_native[self._native_rows[self._native_robot]] = np.flatnonzero(self._native_robot)
-        self._sorted_ids = np.array(sorted(row_of_id), dtype=np.int64)
-        self._sorted_rows = np.array([row_of_id[i] for i in self._sorted_ids], dtype=int)
+        self._sorted = np.argsort(self._ids, kind="stable")
+        self._sorted_ids = self._ids[self._sorted]
+        native_rows = self._rows_of(native_ids)  # −1 for the static body
+        self._native_robot = native_rows >= 0
+        self._robot_native = native_rows[self._native_robot]  # row of each robot record, in native order
+        self._row_native = np.empty(self.num_robots, dtype=int)
+        self._row_native[self._robot_native] = np.flatnonzero(self._native_robot)
+        self._native_offset = np.zeros((len(native_ids), 2))
+        self._native_offset[self._native_robot] = self.offsets[self.swarm[self._robot_native]]
         # The velocity written back each physics step: a buffer over this array (pymunk reads it in place).
         self._velocity = np.zeros((len(native_ids), 2))
         self._velocity_buf = pb.Buffer()
         self._velocity_buf.set_float_buf(self._velocity)
         self._native_u = np.zeros_like(self._velocity)
         self._accel = np.zeros_like(self._velocity)
-        robot_rows = self._native_rows[self._native_robot]
-        self._native_beta = np.zeros((len(native_ids), 1))
-        self._native_beta[self._native_robot, 0] = self._damping[robot_rows]
+        self._refresh_parameters()
+
+    def _refresh_parameters(self) -> None:
+        n_native = len(self._native_robot)
+        rows = self._robot_native
+        self._native_beta = np.zeros((n_native, 1))
+        self._native_beta[self._native_robot, 0] = self._damping[rows]
         # dt / M per native record; 0 for the static body, which never moves
-        self._native_dt_m = np.zeros((len(native_ids), 1))
-        self._native_dt_m[self._native_robot, 0] = self.dt / self._masses[robot_rows]
-        self._robot_native = robot_rows
+        self._native_dt_m = np.zeros((n_native, 1))
+        self._native_dt_m[self._native_robot, 0] = self.dt / self._masses[rows]
+
+    # ----- reading and stepping ---------------------------------------------------------
 
     @property
     def num_robots(self) -> int:
@@ -158,26 +235,46 @@ class World:
 
     @property
     def masses(self) -> np.ndarray:
-        """(N,) true masses, kg (evaluation only: the controller is not given them)."""
+        """(R,) true masses, kg (evaluation only: the controller is not given them)."""
         return self._masses
 
     @property
     def damping(self) -> np.ndarray:
-        """(N,) true damping coefficients β_i, N·s/m (evaluation only)."""
+        """(R,) true damping coefficients β_i, N·s/m (evaluation only)."""
         return self._damping
 
-    def read(self) -> tuple[np.ndarray, np.ndarray]:
-        """Positions and velocities, each (N, 2), m and m/s, in row order."""
+    def _read_native(self) -> tuple[np.ndarray, np.ndarray]:
         buf = self._read_buf
         buf.clear()
-        pb.get_space_bodies(self.space, _READ, buf)
-        data = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 4)[self._row_native]
+        pb.get_space_bodies(self.space, _POS_VEL, buf)
+        data = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 4)
         return data[:, 0:2].copy(), data[:, 2:4].copy()
 
-    def set_velocities(self, velocities: np.ndarray) -> None:
-        """Set every robot's velocity (N, 2), m/s, rows in row order (one batched write)."""
-        self._velocity[:] = 0.0
-        self._velocity[self._native_robot] = velocities[self._robot_native]
+    def _write_native(self, x: np.ndarray, v: np.ndarray) -> None:
+        data = np.ascontiguousarray(np.hstack([x, v]))
+        buf = pb.Buffer()
+        buf.set_float_buf(data)
+        pb.set_space_bodies(self.space, _POS_VEL, buf)
+
+    def read(self) -> tuple[np.ndarray, np.ndarray]:
+        """Positions and velocities, each (R, 2), m and m/s, in row order and each swarm's frame."""
+        buf = self._read_buf
+        buf.clear()
+        pb.get_space_bodies(self.space, _POS_VEL, buf)
+        data = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 4)[self._row_native]
+        x = data[:, 0:2].copy()
+        if self.num_swarms > 1:
+            x -= self.offsets[self.swarm]
+        return x, data[:, 2:4].copy()
+
+    def set_velocities(self, velocities: np.ndarray, rows: np.ndarray | None = None) -> None:
+        """Set the velocities (n, 2), m/s, of ``rows`` (default: every robot, in row order)."""
+        buf = self._read_buf
+        buf.clear()
+        pb.get_space_bodies(self.space, pb.BodyFields.VELOCITY, buf)
+        self._velocity[:] = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 2)
+        native = self._row_native if rows is None else self._row_native[np.asarray(rows, dtype=int)]
+        self._velocity[native] = velocities
         pb.set_space_bodies(self.space, pb.BodyFields.VELOCITY, self._velocity_buf)
 
     def _velocities(self) -> np.ndarray:
@@ -186,15 +283,37 @@ class World:
         pb.get_space_bodies(self.space, pb.BodyFields.VELOCITY, buf)
         return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 2)
 
-    def step(self, forces: np.ndarray, substeps: int) -> Contacts:
-        """Hold ``forces`` (N, 2), N, for ``substeps`` physics steps; return the contacts seen."""
+    def step(self, command: np.ndarray | VelocityCommand, substeps: int) -> Contacts:
+        """Advance ``substeps`` physics steps; return the contacts seen.
+
+        Args:
+            command: forces (R, 2), N, held over the steps, or a :class:`VelocityCommand` whose
+                P loop is evaluated at every physics step.
+        """
         n = self.num_robots
         native_u, beta = self._native_u, self._native_beta
-        native_u[self._native_robot] = forces[self._robot_native]
-        contacts = Contacts(np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64))
         accel, vel, dt_m = self._accel, self._velocity, self._native_dt_m
+        track = isinstance(command, VelocityCommand)
+        if track:
+            target = np.zeros_like(native_u)
+            target[self._native_robot] = command.target[self._robot_native]
+            force_sum = np.zeros_like(native_u)
+        else:
+            native_u[self._native_robot] = command[self._robot_native]
+        robot = np.zeros(n, dtype=np.int64)
+        wall = np.zeros(n, dtype=np.int64)
+        new_pairs = np.zeros(self.num_swarms, dtype=np.int64)
+        new_walls = np.zeros(self.num_swarms, dtype=np.int64)
         for _ in range(substeps):
             v = self._velocities()
+            if track:
+                np.subtract(target, v, out=native_u)
+                native_u *= command.gain
+                norm = np.hypot(native_u[:, 0], native_u[:, 1])
+                over = norm > command.u_max
+                if np.any(over):
+                    native_u[over] *= (command.u_max / norm[over])[:, None]
+                force_sum += native_u
             # v ← v + dt (u − β v) / M, then pymunk moves x with it and resolves contacts
             np.multiply(beta, v, out=accel)
             np.subtract(native_u, accel, out=accel)
@@ -202,10 +321,15 @@ class World:
             np.add(v, accel, out=vel)
             pb.set_space_bodies(self.space, pb.BodyFields.VELOCITY, self._velocity_buf)
             self.space.step(self.dt)
-            self._collect_contacts(contacts)
-        return contacts
+            self._collect_contacts(robot, wall, new_pairs, new_walls)
+        if track:
+            mean = (force_sum / substeps)[self._row_native]
+        else:
+            mean = np.asarray(command, dtype=float)
+        return Contacts(robot, wall, new_pairs, new_walls, mean)
 
-    def _collect_contacts(self, out: Contacts) -> None:
+    def _collect_contacts(self, robot: np.ndarray, wall: np.ndarray, new_pairs: np.ndarray,
+                          new_walls: np.ndarray) -> None:
         buf = self._arb_buf
         buf.clear()
         pb.get_space_arbiters(self.space, _ARB, buf)
@@ -216,64 +340,58 @@ class World:
         ints = ints[ints[:, 3] > 0]
         a, b, first = self._rows_of(ints[:, 0]), self._rows_of(ints[:, 1]), ints[:, 2].astype(bool)
         pair = (a >= 0) & (b >= 0)
-        wall = (a >= 0) ^ (b >= 0)
+        walled = (a >= 0) ^ (b >= 0)
         robot_count = np.bincount(np.concatenate([a[pair], b[pair]]), minlength=self.num_robots)
-        wall_rows = np.where(a >= 0, a, b)[wall]
+        wall_rows = np.where(a >= 0, a, b)[walled]
         wall_count = np.bincount(wall_rows, minlength=self.num_robots)
-        np.maximum(out.robot, robot_count, out=out.robot)
-        np.maximum(out.wall, wall_count, out=out.wall)
-        out.new_robot_pairs += int(np.count_nonzero(first & pair))
-        out.new_wall_hits += int(np.count_nonzero(first & wall))
+        np.maximum(robot, robot_count, out=robot)
+        np.maximum(wall, wall_count, out=wall)
+        if first.any():
+            new_pairs += np.bincount(self.swarm[a[first & pair]], minlength=self.num_swarms)
+            new_walls += np.bincount(self.swarm[wall_rows[first[walled]]], minlength=self.num_swarms)
 
     def _rows_of(self, ids: np.ndarray) -> np.ndarray:
+        if len(self._sorted_ids) == 0:
+            return np.full(len(ids), -1, dtype=int)
         pos = np.searchsorted(self._sorted_ids, ids)
         pos = np.clip(pos, 0, len(self._sorted_ids) - 1)
         found = self._sorted_ids[pos] == ids
-        return np.where(found, self._sorted_rows[pos], -1)
+        return np.where(found, self._sorted[pos], -1)
 
-    def remove(self, rows: np.ndarray) -> None:
-        """Remove the robots at ``rows``; later rows shift down, order otherwise kept."""
-        rows = set(int(r) for r in np.atleast_1d(rows))
-        for r in sorted(rows):
-            body = self._bodies[r]
-            self.space.remove(body, *body.shapes)
-        keep = [i for i in range(self.num_robots) if i not in rows]
-        self._bodies = [self._bodies[i] for i in keep]
-        self._masses, self._damping = self._masses[keep], self._damping[keep]
-        self._reindex()
+    # ----- walls --------------------------------------------------------------------------
 
-    def add(self, position: np.ndarray, mass: float, damping: float) -> None:
-        """Append a robot at rest at ``position`` (2,), m, as the last row."""
-        self._bodies.append(self._make_body(np.asarray(position, dtype=float), mass, damping))
-        self._masses = np.append(self._masses, float(mass))
-        self._damping = np.append(self._damping, float(damping))
-        self._reindex()
-
-    def wall_vectors(self, positions: np.ndarray, max_range: float, compiled: bool = False
-                     ) -> tuple[np.ndarray, np.ndarray]:
-        """Vector (N, 2) from each position to its nearest wall point and its length (N,), m.
-
-        Walls farther than ``max_range`` (or none) read as a zero vector at distance ``max_range``.
-        ``compiled`` runs the numba kernel (same values).
-        """
-        n = positions.shape[0]
-        if not self.walls or n == 0:
-            return np.zeros((n, 2)), np.full(n, float(max_range))
-        if compiled:
-            return kernels.wall_vectors(positions, self._box_lo, self._box_hi, max_range)
-        # clamp every position into every box at once: (N, W, 2)
-        d_vec = np.clip(positions[:, None, :], self._box_lo, self._box_hi) - positions[:, None, :]
-        d2 = np.einsum("nwi,nwi->nw", d_vec, d_vec)
-        k = np.argmin(d2, axis=1)
-        rows = np.arange(n)
-        vec, dist = d_vec[rows, k], np.sqrt(d2[rows, k])
-        far = dist >= max_range
-        vec[far], dist[far] = 0.0, max_range
-        return vec, dist
+    @property
+    def wall_boxes(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper corners (W, 2) of the wall rectangles, m (each swarm's frame)."""
+        return self._box_lo, self._box_hi
 
     def inside_walls(self, positions: np.ndarray) -> np.ndarray:
-        """Boolean (N,): robot centre strictly inside a wall rectangle."""
+        """Boolean (N,): robot centre strictly inside a wall rectangle (positions in a swarm's frame)."""
         inside = np.zeros(positions.shape[0], dtype=bool)
         for x0, x1, y0, y1 in self.walls:
             inside |= (positions[:, 0] > x0) & (positions[:, 0] < x1) & (positions[:, 1] > y0) & (positions[:, 1] < y1)
         return inside
+
+    def wall_vectors(self, positions: np.ndarray, max_range: float) -> tuple[np.ndarray, np.ndarray]:
+        """:func:`wall_vectors` against this world's walls (positions in a swarm's frame)."""
+        return wall_vectors(positions, self._box_lo, self._box_hi, max_range)
+
+
+def wall_vectors(positions: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Vector (N, 2) from each position to its nearest point of the boxes [lo, hi] (W, 2) and its length (N,), m.
+
+    Walls farther than ``max_range`` (or none) read as a zero vector at distance ``max_range``.
+    """
+    n = positions.shape[0]
+    if len(lo) == 0 or n == 0:
+        return np.zeros((n, 2)), np.full(n, float(max_range))
+    # clamp every position into every box at once: (N, W, 2)
+    d_vec = np.clip(positions[:, None, :], lo, hi) - positions[:, None, :]
+    d2 = np.einsum("nwi,nwi->nw", d_vec, d_vec)
+    k = np.argmin(d2, axis=1)
+    rows = np.arange(n)
+    vec, dist = d_vec[rows, k], np.sqrt(d2[rows, k])
+    far = dist >= max_range
+    vec[far], dist[far] = 0.0, max_range
+    return vec, dist

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from swarm_region_env import kernels
 from swarm_region_env.config import RewardConfig
 from swarm_region_env.regions import Region
 
@@ -32,26 +31,19 @@ def spacing_penalty(pairs: np.ndarray, d2: np.ndarray, n: int, r: float, k_spaci
     return np.bincount(pairs[:, 0], w, minlength=n) + np.bincount(pairs[:, 1], w, minlength=n)
 
 
-def region_terms(region: Region, y: np.ndarray, k_region: float, compiled: bool = False
-                 ) -> tuple[np.ndarray, np.ndarray]:
-    """Constraint values f (N, M) at region-frame positions y (N, 2) and Σ_l k_l f_l⁺² (N,);
-    ``compiled`` runs the numba kernel (same values)."""
-    if compiled:
-        return kernels.region_terms(y, region.parameters, k_region)
+def region_terms(region: Region, y: np.ndarray, k_region: float) -> tuple[np.ndarray, np.ndarray]:
+    """Constraint values f (N, M) at region-frame positions y (N, 2) and Σ_l k_l f_l⁺² (N,)."""
     f = region.values(y)
     return f, region_penalty(f, k_region)
 
 
-def spacing_terms(
-    candidates: np.ndarray, y: np.ndarray, r: float, k_spacing: float, compiled: bool = False
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def spacing_terms(candidates: np.ndarray, y: np.ndarray, r: float, k_spacing: float
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The spacing pairs among ``candidates`` (P, 2) at region-frame positions y (N, 2).
 
     Returns the pairs (Q, 2) with ‖y_i − y_j‖ < r, their ‖y_i − y_j‖² (Q,) and the penalty
-    Σ_j k_ij g_ij⁺² per robot (N,). ``compiled`` runs the numba kernel (same values).
+    Σ_j k_ij g_ij⁺² per robot (N,).
     """
-    if compiled:
-        return kernels.spacing(candidates, y, r, k_spacing)
     d = y[candidates[:, 0]] - y[candidates[:, 1]]
     d2 = np.einsum("pi,pi->p", d, d)
     close = d2 < r * r

@@ -76,6 +76,19 @@ class Schedule:
         p, dp, ddp = _ramp(tau, self.ramp)
         return values[k] + jump * p, jump * dp / width, jump * ddp / width**2
 
+    def bounds(self) -> tuple[tuple[float, float], tuple[float, float], tuple[float, float]]:
+        """(lo, hi) of v, dv/dt and d²v/dt² over all times (finite: the observation's Box bounds).
+
+        On a ramp of height J over width w the quintic's dv/dt peaks at 15/8·J/w and d²v/dt² at
+        ±10/√3·J/w²; the linear ramp's slope is J/w (its second derivative is 0 between knots)."""
+        values = np.asarray(self.values)
+        jumps, widths = np.diff(values), np.diff(np.asarray(self.times))
+        peak_d, peak_dd = (15.0 / 8.0, 10.0 / np.sqrt(3.0)) if self.ramp == "quintic" else (1.0, 0.0)
+        d = np.concatenate([[0.0], peak_d * jumps / widths])
+        dd = np.concatenate([[0.0], peak_dd * np.abs(jumps) / widths**2])
+        return ((float(values.min()), float(values.max())), (float(d.min()), float(d.max())),
+                (float(-dd.max()), float(dd.max())))
+
     def at_times(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(v, dv/dt, d²v/dt²) at times t (K,), s, each (K,): :meth:`at` for many times at once,
         equal to it bit for bit."""

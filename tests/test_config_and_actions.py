@@ -24,7 +24,10 @@ def test_scenarios_listed():
         ({"region": {"shape": "hexagon"}}, "region.shape: Input should be 'circle', 'ellipse', 'square', 'ring'"),
         ({"region": {"shape": "ring", "c": 2.0}}, "the hole (c=2.0, d=2.0) must lie inside"),
         ({"obstacle": {"kind": "moat"}}, "obstacle.kind: Input should be 'none', 'door' or 'tunnel'"),
-        ({"action_mode": "raw"}, "action_mode: Input should be 'normalized' or 'newtons'"),
+        ({"action": {"scale": "raw"}}, "action.scale: Input should be 'normalized' or 'physical'"),
+        ({"action": {"kind": "torque"}}, "action.kind: Input should be 'force', 'velocity' or 'flow_velocity'"),
+        ({"interface": "robot"}, "interface: Input should be 'paper' or 'learner'"),
+        ({"start_time": [3.0, 1.0]}, "start_time: must be ≥ 0, or a range [lo, hi]"),
         ({"motion": {"s1": {"knots": [[2, 1], [1, 0.5]]}}}, "knot times must increase strictly"),
         ({"motion": {"s1": {"knots": [[0, 0.0]]}}}, "s1: scaling values must be > 0"),
         ({"motion": {"theta": {"knots": [[0, 0]], "ramp": "cubic"}}}, "ramp: Input should be 'quintic' or 'linear'"),
@@ -109,7 +112,7 @@ def _snapshot(env):
         (lambda a: {**a, "robot_0": np.array([np.nan, 0.0])}, "non-finite"),
         (lambda a: {**a, "robot_1": np.array([np.inf, 0.0])}, "non-finite"),
         (lambda a: {**a, "robot_0": np.zeros(3)}, "shape"),
-        (lambda a: {**a, "robot_99": np.zeros(2)}, "unknown or finished agents"),
+        (lambda a: {**a, "robot_99": np.zeros(2)}, "unknown agents ['robot_99']"),
         (lambda a: {k: v for k, v in a.items() if k != "robot_2"}, "missing actions"),
         (lambda a: {**a, "robot_0": "left"}, "numeric"),
     ],
@@ -137,16 +140,39 @@ def test_array_path_rejects_wrong_shape_and_dtype():
         env.step_arrays(np.zeros((12, 2), dtype=object))
 
 
-def test_force_saturates_at_u_max_in_both_action_modes():
+def test_force_saturates_at_u_max_in_both_action_scales_and_maps_back():
     env = make(**SMALL)
     env.reset_arrays(seed=0)
     u = env.action_to_force(np.full((12, 2), 5.0))
-    np.testing.assert_allclose(np.linalg.norm(u, axis=1), env.config.u_max)
-    env = make(**SMALL, action_mode="newtons")
+    np.testing.assert_allclose(np.linalg.norm(u, axis=1), env.config.action.u_max)
+    a = np.random.default_rng(0).uniform(-0.7, 0.7, (12, 2))
+    np.testing.assert_allclose(env.force_to_action(env.action_to_force(a)), a, rtol=1e-15)
+    env = make(**SMALL, action={"scale": "physical"})
     env.reset_arrays(seed=0)
-    assert env.action_space("robot_0").high[0] == env.config.u_max
+    assert env.action_space("robot_0").high[0] == env.config.action.u_max
     u = env.action_to_force(np.full((12, 2), 3.0))
     np.testing.assert_allclose(u, 3.0)
+    np.testing.assert_allclose(env.force_to_action(u), 3.0)
+    vel = make(**SMALL, action={"kind": "velocity", "v_max": 2.0})
+    assert vel.action_space("robot_0").high[0] == 1.0
+    vel.reset_arrays(seed=0)
+    with pytest.raises(ValueError, match="commands a velocity"):
+        vel.action_to_force(np.zeros((12, 2)))
+
+
+def test_actions_for_agents_that_left_are_ignored_and_unknown_names_refused():
+    """TorchRL, BenchMARL and AgileRL send an action for every agent, departed or not."""
+    env = make(**SMALL, events=[{"time": 0.002, "kind": "leave", "robot": 3}])
+    env.reset(seed=0)
+    all_actions = {a: np.zeros(2) for a in env.possible_agents}
+    _, _, term, _, _ = env.step(all_actions)
+    assert term["robot_3"] and "robot_3" not in env.agents
+    obs, *_ = env.step(all_actions)  # robot_3's action is ignored
+    assert set(obs) == set(env.agents) and "robot_3" not in obs
+    with pytest.raises(KeyError, match="unknown agents"):
+        env.step({**all_actions, "robot_12": np.zeros(2)})
+    with pytest.raises(KeyError, match="is not one of possible_agents"):
+        env.observation_space("robot_1000")
 
 
 def test_step_after_the_end_asks_for_reset():

@@ -177,7 +177,7 @@ def test_region_held_at_half_scale_settles_without_collision(scenario):
         roll = run_episode(env, AnalyticController(), seed=0)
         m = roll.summary
         assert m["final_max_s"] < 0.01 and m["final_fraction_inside"] == 1.0
-        assert m["peak_force"] < env.config.u_max
+        assert m["peak_force"] < env.config.action.u_max
         if velocity == "flow":
             assert m["collisions"] == 0
         else:

@@ -5,11 +5,14 @@ import numpy as np
 import pytest
 
 from baselines.analytic import AnalyticController, control_terms
-from swarm_region_env import ConfigError, kernels, make, neighbors, observations, rewards
-from swarm_region_env.physics import World
-from tests.test_regions import SHAPES
+from swarm_region_env import ConfigError, kernels, make, neighbors
+from swarm_region_env.backend import NumbaBackend, NumpyBackend, make_backend
+from tests.conftest import SHAPES
 
 pytest.importorskip("numba")
+
+NUMPY, NUMBA = NumpyBackend(), NumbaBackend()
+BACKENDS = {"numpy": NUMPY, "numba": NUMBA}
 
 RADIUS, K = 0.45, 12
 
@@ -44,9 +47,9 @@ def clouds():
 
 
 @pytest.mark.parametrize("name,x", list(clouds()), ids=[c[0] for c in clouds()])
-@pytest.mark.parametrize("compiled", [False, True], ids=["numpy", "numba"])
-def test_sense_equals_brute_force(name, x, compiled):
-    pairs, index, distance = neighbors.sense(x, RADIUS, K, compiled)
+@pytest.mark.parametrize("backend", list(BACKENDS))
+def test_sense_equals_brute_force(name, x, backend):
+    pairs, index, distance = BACKENDS[backend].sense(x, RADIUS, K, np.zeros(len(x), dtype=int), 1)
     b_pairs, b_index, b_distance = brute_neighbors(x, RADIUS, K)
     assert set(map(tuple, pairs.tolist())) == b_pairs and len(pairs) == len(b_pairs)
     np.testing.assert_array_equal(index, b_index)
@@ -58,6 +61,25 @@ def test_grid_gives_way_to_the_tree_when_sparse():
     assert kernels.sense(x, RADIUS, K) is None
     assert kernels.sense(np.random.default_rng(0).uniform(0, 3, (50, 2)), RADIUS, K) is not None
     assert kernels.sense(np.array([[0.0, 0.0], [np.nan, 0.1], [0.2, 0.0]]), RADIUS, K) is None
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
+def test_sense_keeps_swarms_apart_and_matches_each_swarm_alone(backend):
+    """Swarms sharing coordinates never see each other: the table of three swarms at once is the
+    table of each swarm alone (rows shifted by the swarm's offset)."""
+    rng = np.random.default_rng(11)
+    parts = [rng.uniform(0, 1.5, (n, 2)) for n in (40, 1, 25)]
+    x = np.concatenate(parts)
+    swarm = np.repeat(np.arange(3), [len(p) for p in parts])
+    pairs, index, distance = BACKENDS[backend].sense(x, RADIUS, K, swarm, 3)
+    assert np.all(swarm[pairs[:, 0]] == swarm[pairs[:, 1]])
+    start = 0
+    for part in parts:
+        rows = slice(start, start + len(part))
+        _, i_alone, d_alone = BACKENDS[backend].sense(part, RADIUS, K, np.zeros(len(part), dtype=int), 1)
+        np.testing.assert_array_equal(index[rows], np.where(i_alone >= 0, i_alone + start, -1))
+        np.testing.assert_array_equal(distance[rows], d_alone)
+        start += len(part)
 
 
 def test_sense_relabelling_permutes_the_table():
@@ -76,8 +98,8 @@ def test_spacing_terms_agree():
     x = rng.uniform(0, 2.0, (120, 2))
     y = x @ np.array([[0.9, 0.3], [-0.3, 0.9]]).T
     pairs, _, _ = neighbors.sense(x, RADIUS, K)
-    a_pairs, a_d2, a_pen = rewards.spacing_terms(pairs, y, 0.3, 1.7, compiled=False)
-    b_pairs, b_d2, b_pen = rewards.spacing_terms(pairs, y, 0.3, 1.7, compiled=True)
+    a_pairs, a_d2, a_pen = NUMPY.spacing(pairs, y, 0.3, 1.7)
+    b_pairs, b_d2, b_pen = NUMBA.spacing(pairs, y, 0.3, 1.7)
     np.testing.assert_array_equal(a_pairs, b_pairs)
     np.testing.assert_array_equal(a_d2, b_d2)
     np.testing.assert_allclose(b_pen, a_pen, rtol=1e-13, atol=0)
@@ -87,8 +109,8 @@ def test_spacing_terms_agree():
 @pytest.mark.parametrize("shape", SHAPES)
 def test_region_terms_agree(shape):
     y = np.random.default_rng(6).uniform(-3, 3, (200, 2))
-    f, pen = rewards.region_terms(SHAPES[shape], y, 2.0, compiled=False)
-    fk, penk = rewards.region_terms(SHAPES[shape], y, 2.0, compiled=True)
+    f, pen = NUMPY.region_terms(SHAPES[shape], y, 2.0)
+    fk, penk = NUMBA.region_terms(SHAPES[shape], y, 2.0)
     np.testing.assert_allclose(fk, f, rtol=1e-14, atol=1e-14)
     np.testing.assert_allclose(penk, pen, rtol=1e-13, atol=0)
     assert (f > 0).any() and (f < 0).any()
@@ -98,19 +120,22 @@ def test_wall_vectors_and_observations_agree():
     rng = np.random.default_rng(8)
     walls = [(5.0, 5.5, -3.0, -0.4), (5.0, 5.5, 0.4, 3.0)]
     x = rng.uniform(-1, 8, (200, 2))
-    world = World(x, np.ones(200), np.full(200, 0.5), 0.01, walls, 1e-3)
-    vec, dist = world.wall_vectors(x, 2.0, compiled=False)
-    vec_k, dist_k = world.wall_vectors(x, 2.0, compiled=True)
+    lo, hi = np.array([[5.0, -3.0], [5.0, 0.4]]), np.array([[5.5, -0.4], [5.5, 3.0]])
+    assert [tuple(np.r_[a, b][[0, 2, 1, 3]]) for a, b in zip(lo, hi, strict=True)] == walls
+    vec, dist = NUMPY.walls(x, lo, hi, 2.0)
+    vec_k, dist_k = NUMBA.walls(x, lo, hi, 2.0)
     np.testing.assert_array_equal(vec_k, vec)
     np.testing.assert_array_equal(dist_k, dist)
     assert (dist < 2.0).any() and (dist == 2.0).any()
     v = rng.normal(size=(200, 2))
     _, index, _ = neighbors.sense(x, 1.0, 5)
     assert (index < 0).any() and (index >= 0).any()
-    published = rng.normal(size=13)
-    a = observations.build_observations(x, v, published, index, vec, dist, compiled=False)
-    b = observations.build_observations(x, v, published, index, vec, dist, compiled=True)
+    published = rng.normal(size=(2, 13))
+    swarm = (np.arange(200) >= 120).astype(int)
+    a = NUMPY.observations(x, v, published, swarm, index, vec, dist)
+    b = NUMBA.observations(x, v, published, swarm, index, vec, dist)
     np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(a[130, 4:17], published[1])
 
 
 @pytest.mark.parametrize("scenario", ["door_circle", "door_square", "tunnel_ellipse", "tunnel_ring"])
@@ -154,7 +179,7 @@ def test_kernels_setting_is_checked(monkeypatch):
     monkeypatch.setattr(kernels, "AVAILABLE", False)
     with pytest.raises(ImportError, match=r"swarm-region-env\[fast\]"):
         make("door_circle", kernels="numba")
-    assert not make("door_circle", kernels="auto")._compiled
+    assert make_backend("auto").name == "numpy" and make("door_circle", kernels="auto").core.backend.name == "numpy"
 
 
 @pytest.mark.parametrize("shape", ["circle", "square"])
@@ -164,8 +189,13 @@ def test_outside_distances_agree(shape):
     region = SHAPES[shape]
     y = np.random.default_rng(9).uniform(-3, 3, (300, 2))
     f = region.values(y)
-    C = np.array([[0.8, 0.4], [-0.4, 0.8]])
-    ref = outside_distances(region, C, y, f, compiled=False)
-    fast = outside_distances(region, C, y, f, compiled=True)
+    C_inv = np.linalg.inv(np.array([[[0.8, 0.4], [-0.4, 0.8]], [[1.5, 0.0], [0.0, 1.5]]]))
+    one = np.zeros(len(y), dtype=int)
+    ref = outside_distances(region, C_inv[:1], one, y, f)
+    fast = NUMBA.outside(region, C_inv[:1], one, y, f)
     np.testing.assert_allclose(fast, ref, rtol=1e-13, atol=1e-15)
     assert (ref == 0).any() and (ref > 0.1).any()
+    two = (np.arange(len(y)) % 2).astype(int)  # rows of two swarms, each mapped back with its own C⁻¹
+    ref2, fast2 = outside_distances(region, C_inv, two, y, f), NUMBA.outside(region, C_inv, two, y, f)
+    np.testing.assert_allclose(fast2, ref2, rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(ref2[two == 0], ref[two == 0], rtol=1e-13)

@@ -19,7 +19,7 @@ def closed_form(t, M, beta, u, v0=0.0):
 def test_one_step_is_semi_implicit_euler():
     """x₁ = x₀ + dt·v₁ with v₁ = v₀ + dt·F/M: the position moves with the *new* velocity.
     pymunk's own order (explicit for a force set before the step) gives x₁ = 0.001 m here."""
-    world = World(np.zeros((1, 2)), np.array([1.0]), np.array([0.0]), 0.05, [], 1e-3)
+    world = World.of(np.zeros((1, 2)), np.array([1.0]), np.array([0.0]), 0.05, [], 1e-3)
     world._bodies[0].velocity = (1.0, 0.0)
     world.step(np.array([[1000.0, 0.0]]), 1)
     x, v = world.read()
@@ -29,7 +29,7 @@ def test_one_step_is_semi_implicit_euler():
 
 def _damped_error(M, beta, dt, t_end=2.0):
     u = np.array([[1.5, -0.4]])
-    world = World(np.zeros((1, 2)), np.array([M]), np.array([beta]), 0.05, [], dt)
+    world = World.of(np.zeros((1, 2)), np.array([M]), np.array([beta]), 0.05, [], dt)
     world.step(u, round(t_end / dt))
     x, v = world.read()
     xe, ve = closed_form(t_end, M, beta, u[0])
@@ -48,7 +48,7 @@ def test_free_robot_follows_damped_point_mass_to_first_order(M, beta):
 def test_free_robot_matches_semi_implicit_euler_exactly():
     dt, M, beta = 1e-3, 1.3, 0.5
     u = np.array([0.8, 0.3])
-    world = World(np.zeros((1, 2)), np.array([M]), np.array([beta]), 0.05, [], dt)
+    world = World.of(np.zeros((1, 2)), np.array([M]), np.array([beta]), 0.05, [], dt)
     x, v = np.zeros(2), np.zeros(2)
     for _ in range(500):
         world.step(u[None], 1)
@@ -64,7 +64,7 @@ def test_undamped_oscillator_energy_stays_bounded():
     multiplies the energy by (1 + ω²dt²) per step, ×2·10⁴³ here; semi-implicit Euler keeps it
     within ωdt/2 of the start (it conserves a nearby quadratic form)."""
     k, dt = 1e4, 1e-3
-    world = World(np.array([[1.0, 0.0]]), np.array([1.0]), np.array([0.0]), 0.05, [], dt)
+    world = World.of(np.array([[1.0, 0.0]]), np.array([1.0]), np.array([0.0]), 0.05, [], dt)
     energy = []
     for _ in range(10_000):
         x, v = world.read()
@@ -79,7 +79,7 @@ def test_undamped_oscillator_energy_stays_bounded():
 
 
 def test_damping_is_the_model_not_pymunk_global_damping():
-    world = World(np.zeros((1, 2)), np.array([1.0]), np.array([0.0]), 0.05, [], 1e-3)
+    world = World.of(np.zeros((1, 2)), np.array([1.0]), np.array([0.0]), 0.05, [], 1e-3)
     world.step(np.array([[1.0, 0.0]]), 1000)
     _, v = world.read()
     np.testing.assert_allclose(v[0], [1.0, 0.0], rtol=1e-12)  # no damping at β = 0
@@ -87,9 +87,9 @@ def test_damping_is_the_model_not_pymunk_global_damping():
 
 def test_rows_survive_removal_and_addition():
     pos = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0]])
-    world = World(pos, np.ones(4), np.full(4, 0.5), 0.05, [], 1e-3)
+    world = World.of(pos, np.ones(4), np.full(4, 0.5), 0.05, [], 1e-3)
     world.remove(np.array([1]))
-    world.add(np.array([9.0, 9.0]), 1.0, 0.5)
+    world.add(0, np.array([9.0, 9.0]), 1.0, 0.5)
     x, _ = world.read()
     np.testing.assert_array_equal(x, [[0.0, 0.0], [2.0, 0.0], [3.0, 0.0], [9.0, 9.0]])
     world.step(np.array([[0, 0], [0, 0], [0, 0], [1.0, 0]]), 10)
@@ -103,7 +103,7 @@ def test_rows_survive_removal_and_addition():
 )
 def test_robot_pushed_into_wall_at_u_max_never_enters_it(start, direction, dt):
     env = make(num_robots=1, region={"radius": 0.5}, motion={"velocity": [0.0, 0.0]}, physics_dt=dt, substeps=1,
-               start={"kind": "grid", "grid_center": list(start)}, u_max=200.0, obstacle={"kind": "door"})
+               start={"kind": "grid", "grid_center": list(start)}, action={"u_max": 200.0}, obstacle={"kind": "door"})
     env.reset_arrays(seed=0)
     a = np.array([direction]) / np.linalg.norm(direction)
     touched, closest, fastest = 0, np.inf, 0.0
@@ -123,7 +123,7 @@ def test_robot_pushed_into_wall_at_u_max_never_enters_it(start, direction, dt):
     slop = cfg.physics.collision_slop
     assert closest > radius - fastest * dt - slop
     if direction != (1.0, 0.3):  # the sliding robot has left the wall's end by now
-        pressed = cfg.u_max * dt**2 / (1.0 * cfg.physics.overlap_correction) + slop
+        pressed = cfg.action.u_max * dt**2 / (1.0 * cfg.physics.overlap_correction) + slop
         depth = radius - env.world.wall_vectors(x, 5.0)[1][0]
         assert depth < 1.05 * pressed
         if dt == 1e-3:
@@ -131,11 +131,11 @@ def test_robot_pushed_into_wall_at_u_max_never_enters_it(start, direction, dt):
 
 
 def test_robot_contacts_counted():
-    world = World(np.array([[0.0, 0.0], [0.3, 0.0]]), np.ones(2), np.zeros(2), 0.05, [], 1e-3)
+    world = World.of(np.array([[0.0, 0.0], [0.3, 0.0]]), np.ones(2), np.zeros(2), 0.05, [], 1e-3)
     total = 0
     for _ in range(400):
         c = world.step(np.array([[2.0, 0.0], [-2.0, 0.0]]), 1)
-        total += c.new_robot_pairs
+        total += int(c.new_robot_pairs.sum())
         if c.robot.any():
             assert c.robot.tolist() == [1, 1]
     assert total == 1
@@ -148,8 +148,8 @@ def test_relabelling_permutes_bodies_bit_identically():
     pos = rng.uniform(-1, 1, (30, 2))
     u = rng.uniform(-5, 5, (30, 2))
     perm = rng.permutation(30)
-    a = World(pos, np.ones(30), np.full(30, 0.5), 0.05, [], 1e-3)
-    b = World(pos[perm], np.ones(30), np.full(30, 0.5), 0.05, [], 1e-3)
+    a = World.of(pos, np.ones(30), np.full(30, 0.5), 0.05, [], 1e-3)
+    b = World.of(pos[perm], np.ones(30), np.full(30, 0.5), 0.05, [], 1e-3)
     for _ in range(200):
         a.step(u, 1)
         b.step(u[perm], 1)

@@ -3,18 +3,10 @@
 import numpy as np
 import pytest
 
-from swarm_region_env import regions
 from swarm_region_env.config import load_config
 from swarm_region_env.motion import RegionMotion, frame_matrices, rotation
 from swarm_region_env.schedules import Schedule
-
-SHAPES = {
-    "circle": regions.circle(1.5),
-    "ellipse": regions.ellipse(1.0, 2.25),
-    "square": regions.square(1.4),
-    "ring": regions.ring(1.2, 2.7, 0.5, 2.0),
-    "superellipse": regions.superellipse(1.0, 2.0, 4),
-}
+from tests.conftest import SHAPES
 
 
 @pytest.mark.parametrize("name", SHAPES)

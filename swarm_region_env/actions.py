@@ -1,0 +1,95 @@
+"""Actions: their space, their checks, and what they command (a force, or a velocity a P loop tracks).
+
+One mapping each way: :func:`to_command` turns actions (R, 2) into the forces or the velocity
+command the world applies, :func:`force_to_action` turns a force into the action that commands
+it (for a controller that computes forces). Units: N, m/s; see :class:`config.ActionConfig`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import gymnasium
+import numpy as np
+
+from swarm_region_env.config import ActionConfig
+from swarm_region_env.physics import VelocityCommand
+from swarm_region_env.snapshot import Snapshot
+
+
+def bound(action: ActionConfig) -> float:
+    """The Box bound of each action component: 1 when normalized, else u_max (N) or v_max (m/s)."""
+    if action.scale == "normalized":
+        return 1.0
+    return action.u_max if action.kind == "force" else action.v_max
+
+
+def physical_bound(action: ActionConfig) -> float:
+    """What an action component of 1 (normalized) stands for: u_max (N) or v_max (m/s)."""
+    return action.u_max if action.kind == "force" else action.v_max
+
+
+def space(action: ActionConfig) -> gymnasium.spaces.Box:
+    """The per-agent action space, Box([−b, b]², float32)."""
+    b = bound(action)
+    return gymnasium.spaces.Box(-b, b, (2,), np.float32)
+
+
+def check(actions: np.ndarray, n: int, name: Callable[[int], str]) -> np.ndarray:
+    """Actions (n, 2) as float64, one row per live agent; ``name(row)`` labels a row in messages.
+
+    Raises:
+        ValueError: naming ``actions``, for a non-numeric array, a wrong shape or a NaN/inf value.
+    """
+    a = np.asarray(actions)
+    if a.dtype.kind not in "fiu":
+        raise ValueError(f"actions: expected a numeric array of shape ({n}, 2), got dtype {a.dtype}")
+    if a.shape != (n, 2):
+        raise ValueError(f"actions: expected shape ({n}, 2) (one 2-D action per live agent), got {a.shape}")
+    a = a.astype(float)
+    if not np.all(np.isfinite(a)):
+        bad = name(int(np.flatnonzero(~np.all(np.isfinite(a), axis=1))[0]))
+        raise ValueError(f"actions: non-finite value (NaN or inf) for {bad}; actions must be finite")
+    return a
+
+
+def saturate(u: np.ndarray, u_max: float) -> np.ndarray:
+    """Forces (N, 2) scaled down, in place, to ‖u‖ ≤ u_max."""
+    norm = np.hypot(u[:, 0], u[:, 1])
+    over = norm > u_max
+    if np.any(over):
+        u[over] *= (u_max / norm[over])[:, None]
+    return u
+
+
+def flow_velocity(snap: Snapshot) -> np.ndarray:
+    """(R, 2): the velocity of the region point each robot sits on, ẋ_o − C⁻¹ Ċ (x − x_o), m/s."""
+    st = snap.region
+    if len(st) == 1:
+        return st.xo_dot[0] - snap.rel @ (st.C_inv[0] @ st.C_dot[0]).T
+    A = np.einsum("kij,kjl->kil", st.C_inv, st.C_dot)[snap.swarm]
+    return st.xo_dot[snap.swarm] - np.einsum("nij,nj->ni", A, snap.rel)
+
+
+def region_axes(snap: Snapshot) -> np.ndarray:
+    """(R, 2, 2): Rᵀ of each robot's region, whose columns are the region's axes in the world frame."""
+    th = snap.region.theta[snap.swarm]
+    c, s = np.cos(th), np.sin(th)
+    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], 1)
+
+
+def to_command(actions: np.ndarray, action: ActionConfig, snap: Snapshot) -> np.ndarray | VelocityCommand:
+    """What checked actions (R, 2) command: forces (R, 2), N, saturated to u_max, or a velocity command."""
+    a = actions * physical_bound(action) if action.scale == "normalized" else actions.copy()
+    if action.kind == "force":
+        return saturate(a, action.u_max)
+    if action.kind == "flow_velocity":
+        a = flow_velocity(snap) + np.einsum("nij,nj->ni", region_axes(snap), a)
+    return VelocityCommand(a, action.gain, action.u_max)
+
+
+def force_to_action(forces: np.ndarray, action: ActionConfig) -> np.ndarray:
+    """The force actions (R, 2) that command ``forces`` (R, 2), N (the inverse of :func:`to_command`)."""
+    if action.kind != "force":
+        raise ValueError(f"action.kind: a force maps to an action only for kind 'force', not {action.kind!r}")
+    return forces / action.u_max if action.scale == "normalized" else np.array(forces, dtype=float)

@@ -1,0 +1,108 @@
+"""Where the step's hot loops run, chosen once: the numba kernels or the numpy reference.
+
+    backend = make_backend("auto")      # numba when it is installed, else numpy
+    pairs, index, distance = backend.sense(x, radius, k, swarm, num_swarms)
+
+:class:`NumpyBackend` is the readable reference (:mod:`neighbors`, :mod:`rewards`,
+:mod:`metrics`, :mod:`observations`, :mod:`physics`); :class:`NumbaBackend` runs the compiled
+kernels of :mod:`kernels`, which the tests hold to it (same neighbours and ties, values equal
+to rounding). Shapes: N robots (rows), K swarms; ``swarm`` (N,) gives each row's swarm.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from swarm_region_env import kernels, neighbors, rewards
+from swarm_region_env.metrics import outside_distances
+from swarm_region_env.observations import build_observations, layout_offsets, observation_size
+from swarm_region_env.physics import wall_vectors
+from swarm_region_env.regions import Region
+
+CHOICES = ("auto", "numba", "numpy")
+
+
+class NumpyBackend:
+    """The numpy reference path."""
+
+    name = "numpy"
+    compiled = False
+
+    def sense(self, x: np.ndarray, radius: float, k: int, swarm: np.ndarray, num_swarms: int
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Pairs (P, 2) within ``radius`` (≤) in the same swarm; index (N, K), distance (N, K) of the K nearest."""
+        return neighbors.sense(x, radius, k, swarm, num_swarms)
+
+    def pairs_within(self, y: np.ndarray, radius: float, swarm: np.ndarray, num_swarms: int) -> np.ndarray:
+        """Pairs (P, 2) closer than ``radius`` in the same swarm (the spacing candidates when sensing
+        does not hold them all)."""
+        return neighbors.pairs_within(y, radius, True, swarm, num_swarms)
+
+    def region_terms(self, region: Region, y: np.ndarray, k_region: float) -> tuple[np.ndarray, np.ndarray]:
+        """f (N, M) at region-frame positions y (N, 2) and Σ_l k_l f_l⁺² (N,)."""
+        return rewards.region_terms(region, y, k_region)
+
+    def spacing(self, candidates: np.ndarray, y: np.ndarray, r: float, k_spacing: float
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Spacing pairs (Q, 2) with ‖y_i − y_j‖ < r, their d² (Q,), Σ_j k_ij g_ij⁺² (N,)."""
+        return rewards.spacing_terms(candidates, y, r, k_spacing)
+
+    def outside(self, region: Region, C_inv: np.ndarray, swarm: np.ndarray, y: np.ndarray, f: np.ndarray
+                ) -> np.ndarray:
+        """World-frame distance (N,) of each robot outside the region, m; C_inv (K, 2, 2)."""
+        return outside_distances(region, C_inv, swarm, y, f)
+
+    def walls(self, x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
+              ) -> tuple[np.ndarray, np.ndarray]:
+        """Vector (N, 2) to the nearest wall point and its length (N,), m (``max_range`` if none nearer)."""
+        return wall_vectors(x, lo, hi, max_range)
+
+    def observations(self, rel: np.ndarray, v: np.ndarray, published: np.ndarray, swarm: np.ndarray,
+                     index: np.ndarray, wall_vec: np.ndarray, wall_dist: np.ndarray) -> np.ndarray:
+        """The paper observation (N, D) float64; ``published`` (K, 13)."""
+        return build_observations(rel, v, published, swarm, index, wall_vec, wall_dist)
+
+
+class NumbaBackend(NumpyBackend):
+    """The compiled kernels (the ``fast`` extra); the numpy path where a kernel gives way."""
+
+    name = "numba"
+    compiled = True
+
+    def sense(self, x, radius, k, swarm, num_swarms):
+        found = kernels.sense(x, radius, k, swarm, num_swarms)
+        return found if found is not None else super().sense(x, radius, k, swarm, num_swarms)
+
+    def region_terms(self, region, y, k_region):
+        return kernels.region_terms(y, region.parameters, k_region)
+
+    def spacing(self, candidates, y, r, k_spacing):
+        return kernels.spacing(candidates, y, r, k_spacing)
+
+    def outside(self, region, C_inv, swarm, y, f):
+        if region.closed_form is None:
+            return super().outside(region, C_inv, swarm, y, f)
+        return kernels.outside_distances(y, f, C_inv, swarm, *region.closed_form)
+
+    def walls(self, x, lo, hi, max_range):
+        if len(lo) == 0 or len(x) == 0:
+            return super().walls(x, lo, hi, max_range)
+        return kernels.wall_vectors(x, lo, hi, max_range)
+
+    def observations(self, rel, v, published, swarm, index, wall_vec, wall_dist):
+        k = index.shape[1]
+        return kernels.observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout_offsets(k),
+                                    observation_size(k))
+
+
+def make_backend(choice: str = "auto") -> NumpyBackend:
+    """The backend for the config's ``kernels`` setting: ``auto`` (numba when installed), ``numba``, ``numpy``.
+
+    Raises:
+        ValueError: an unknown choice. ImportError: ``numba`` asked for but not installed.
+    """
+    if choice not in CHOICES:
+        raise ValueError(f"kernels: {choice!r} is not one of {CHOICES}")
+    if choice == "numba" and not kernels.AVAILABLE:
+        raise ImportError('kernels="numba" needs numba: pip install "swarm-region-env[fast]" (or kernels="auto")')
+    return NumbaBackend() if kernels.AVAILABLE and choice != "numpy" else NumpyBackend()

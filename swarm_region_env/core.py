@@ -1,0 +1,369 @@
+"""The engine: K independent swarms of one scenario stepped as one array program.
+
+Every view of the environment is a thin layer over :class:`SwarmBatch`: the PettingZoo parallel
+env is the case K = 1, :func:`swarm_region_env.make_vector` the case of many swarms, and the SB3
+and TorchRL adapters sit on those. One step, for all swarms at once:
+
+    actions (R, 2) ──check──► command (forces, or velocities a P loop tracks) ──► World.step (pymunk)
+    positions, velocities ──► Snapshot (region frame, f, neighbours, spacing, outside, walls)
+    Snapshot ──► interface.observe / interface.reward / interface.lost, metrics per swarm
+
+Rows are robots ordered by swarm (each swarm a contiguous block, its robots in slot order: robot_k
+is slot k). Each swarm has its own seed, clock (start phase and step count), pending leave and
+join events, lost robots and episode record; a swarm whose episode ended waits for
+:meth:`SwarmBatch.reset_swarms` (the vector env resets it at once, the single env at ``reset()``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from swarm_region_env import actions as act
+from swarm_region_env.backend import make_backend
+from swarm_region_env.config import SwarmConfig
+from swarm_region_env.interfaces import make_interface
+from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics, step_metrics
+from swarm_region_env.motion import RegionMotion, flow_velocity, to_world
+from swarm_region_env.physics import Contacts, World
+from swarm_region_env.placement import start_positions
+from swarm_region_env.rewards import reward as paper_reward
+from swarm_region_env.snapshot import Snapshot, take
+
+INFO_KEYS = ("region_violation", "spacing_violation", "contacts", "wall_contacts", "inside", "outside_distance",
+             "paper_reward")
+# Room between two swarms' bands of the one pymunk space beyond the scenario's own extent, m.
+_SWARM_GAP = 50.0
+
+
+@dataclass
+class CoreStep:
+    """One step of the core; rows are the robots acted on plus any that joined, before any left."""
+
+    swarm: np.ndarray  # (R,) swarm of each row
+    slot: np.ndarray  # (R,) robot index within the swarm
+    observations: np.ndarray  # (R, D) float64: a robot that stays sees the swarm without those that left
+    rewards: np.ndarray  # (R,)
+    terminated: np.ndarray  # (R,) bool: the robot left (an event) or was lost
+    truncated: np.ndarray  # (R,) bool: the swarm's time is up
+    lost: np.ndarray  # (R,) bool: terminated because it was lost
+    ended: np.ndarray  # (K,) bool: the swarm's episode ended in this step
+    infos: dict[str, np.ndarray] = field(default_factory=dict)  # per-row columns, INFO_KEYS
+
+
+def scenario_view(cfg: SwarmConfig) -> tuple[float, float, float, float]:
+    """(x_min, x_max, y_min, y_max), m: a box holding the region over the whole episode and the walls."""
+    from swarm_region_env.render import view_box
+
+    motion, region = RegionMotion(cfg.motion), cfg.region.build()
+    t_end = max(cfg.start_time if isinstance(cfg.start_time, float) else cfg.start_time[1], 0.0) + cfg.duration
+    knots = [k[0] for sched in (cfg.motion.theta, cfg.motion.s1, cfg.motion.s2) for k in sched.knots]
+    times = np.union1d(np.linspace(0.0, t_end, 81), [t for t in knots if 0 <= t <= t_end])
+    states = motion.states(times)
+    curves = [to_world(states.state(i), c[::16]) for i in range(len(times)) for c in region.boundaries]
+    return view_box(curves, cfg.obstacle.boxes())
+
+
+class SwarmBatch:
+    """K swarms of one scenario (see the module docstring).
+
+    Args:
+        config: the validated scenario; every swarm runs it.
+        num_swarms: K ≥ 1.
+    """
+
+    def __init__(self, config: SwarmConfig, num_swarms: int = 1) -> None:
+        if num_swarms < 1:
+            raise ValueError(f"num_swarms: expected at least 1 swarm, got {num_swarms}")
+        cfg = self.config = config
+        self.num_swarms = K = int(num_swarms)
+        self.backend = make_backend(cfg.kernels)
+        self.region = cfg.region.build()
+        self.motion = RegionMotion(cfg.motion)
+        self.walls = cfg.obstacle.boxes()
+        self.wall_far_side = max((w[1] for w in self.walls), default=np.inf)
+        self.interface = make_interface(cfg, self.backend)
+        self.joins = [e for e in cfg.events if e.kind == "join"]
+        self.slots = cfg.num_robots + len(self.joins)
+        self.max_steps = cfg.num_steps
+        self.view = scenario_view(cfg)
+        band = self.view[3] - self.view[2] + _SWARM_GAP
+        self.offsets = np.column_stack([np.zeros(K), band * np.arange(K)])
+        self.world: World | None = None
+        self.snapshot: Snapshot | None = None
+        self.slot = np.empty(0, dtype=np.int64)
+        self._rngs = [np.random.default_rng() for _ in range(K)]
+        self.record = EpisodeRecord(K)
+        self.t0 = np.zeros(K)
+        self.steps = np.zeros(K, dtype=np.int64)
+        self.done = np.ones(K, dtype=bool)
+        self.lost = np.zeros(K)
+        self.returns = np.zeros((K, self.slots))
+        self.paper_returns = np.zeros((K, self.slots))
+        self.final: list[dict[str, float] | None] = [None] * K
+        self.last_forces = np.zeros((0, 2))
+        self._pending: list[list] = [[] for _ in range(K)]
+        self._join_params: list[list[tuple[float, float]]] = [[] for _ in range(K)]
+        self._joined = np.zeros(K, dtype=np.int64)
+        self._contacts = self._no_contacts(0)
+
+    # ----- resets -----------------------------------------------------------------------
+
+    def reset(self, seeds: list[int | None] | None = None, positions: list[np.ndarray | None] | None = None
+              ) -> np.ndarray:
+        """Rebuild the world with every swarm at the start; observations (R, D) float64.
+
+        Args:
+            seeds: one per swarm; ``None`` continues that swarm's generator (Gymnasium's rule).
+            positions: per swarm, (N, 2) start positions (m) instead of the packing, or None.
+        """
+        cfg = self.config
+        self.world = World(cfg.robot.radius, self.walls, cfg.physics_dt, cfg.physics.iterations,
+                           cfg.physics.collision_slop, cfg.physics.spatial_hash, cfg.physics.overlap_correction,
+                           self.offsets)
+        self.slot = np.empty(0, dtype=np.int64)
+        for k in range(self.num_swarms):
+            self._populate(k, None if seeds is None else seeds[k], None if positions is None else positions[k])
+        self.record.restart(np.arange(self.num_swarms))
+        self.last_forces = np.zeros((self.world.num_robots, 2))
+        self._contacts = self._no_contacts(self.world.num_robots)
+        self._observe()
+        return self.interface.observe(self.snapshot)
+
+    def reset_swarms(self, swarms: np.ndarray, seeds: list[int | None] | None = None) -> None:
+        """Start new episodes for these swarms in place (their robots re-placed, their clocks reset)."""
+        swarms = np.asarray(swarms, dtype=int)
+        world = self.world
+        for i, k in enumerate(swarms):
+            rows = np.flatnonzero(world.swarm == k)
+            if len(rows) == self.config.num_robots and not self.joins:
+                self._populate(int(k), None if seeds is None else seeds[i], None, rows)
+            else:
+                world.remove(rows)
+                self.slot = np.delete(self.slot, rows)
+                self.last_forces = np.delete(self.last_forces, rows, axis=0)
+                self._populate(int(k), None if seeds is None else seeds[i], None)
+        self.record.restart(swarms)
+        self._contacts = self._no_contacts(world.num_robots)
+        self._observe()
+
+    def _draw(self, rng: np.random.Generator, spec: float | tuple[float, float], n: int) -> np.ndarray:
+        if isinstance(spec, tuple):
+            return rng.uniform(spec[0], spec[1], size=n)
+        return np.full(n, float(spec))
+
+    def _populate(self, k: int, seed: int | None, positions: np.ndarray | None, rows: np.ndarray | None = None
+                  ) -> None:
+        """Place swarm k's robots for a new episode: as new bodies, or moving the bodies at ``rows``."""
+        cfg = self.config
+        if seed is not None:
+            self._rngs[k] = np.random.default_rng(seed)
+        rng = self._rngs[k]
+        n = cfg.num_robots
+        st0 = cfg.start_time
+        self.t0[k] = rng.uniform(st0[0], st0[1]) if isinstance(st0, tuple) else float(st0)
+        self.steps[k] = 0
+        state = self.motion.states(self.t0[k : k + 1]).state(0)
+        masses = self._draw(rng, cfg.robot.mass, n)
+        damping = self._draw(rng, cfg.robot.damping, n)
+        x0 = start_positions(self.region, cfg.start, n, lambda y: to_world(state, y), rng,
+                             spacing=cfg.spacing_radius,
+                             min_spacing=2.0 * cfg.robot.radius / float(np.min(state.s)) * 1.02,
+                             target=cfg.capacity_spacing * cfg.spacing_radius)
+        if positions is not None:
+            x0 = np.asarray(positions, dtype=float)
+            if x0.shape != (n, 2) or not np.all(np.isfinite(x0)):
+                raise ValueError(f"options['positions']: expected a finite array of shape ({n}, 2), got {x0.shape}")
+        self._join_params[k] = [(self._draw(rng, cfg.robot.mass, 1)[0], self._draw(rng, cfg.robot.damping, 1)[0])
+                                for _ in self.joins]
+        world = self.world
+        if rows is None:
+            world.add_swarm(k, x0, masses, damping)
+            at = int(np.searchsorted(world.swarm, k))
+            self.slot = np.insert(self.slot, at, np.arange(n))
+            self.last_forces = np.insert(self.last_forces, at, np.zeros((n, 2)), axis=0)
+            rows = np.arange(at, at + n)
+        else:
+            world.place(rows, x0, masses, damping)
+            self.last_forces[rows] = 0.0
+        if cfg.start.velocity == "flow":
+            world.set_velocities(flow_velocity(state, x0), rows)
+        self._pending[k] = sorted(cfg.events, key=lambda e: e.time)
+        self._joined[k] = 0
+        self.lost[k] = 0.0
+        self.returns[k] = 0.0
+        self.paper_returns[k] = 0.0
+        self.final[k] = None
+        self.done[k] = False
+
+    # ----- stepping ---------------------------------------------------------------------
+
+    @property
+    def time(self) -> np.ndarray:
+        """(K,) each swarm's schedule time, s."""
+        return self.t0 + self.steps * self.config.control_dt
+
+    def name(self, row: int) -> str:
+        """A row's label for messages: robot_k, with its swarm when there are several."""
+        if self.num_swarms == 1:
+            return f"robot_{self.slot[row]}"
+        return f"swarm {self.world.swarm[row]} robot_{self.slot[row]}"
+
+    def command(self, actions: np.ndarray):
+        """Checked actions (R, 2) → what they command (forces or a velocity command)."""
+        a = act.check(actions, self.world.num_robots, self.name)
+        return act.to_command(a, self.config.action, self.snapshot)
+
+    def step(self, actions: np.ndarray) -> CoreStep:
+        """Act for one control period with actions (R, 2) in row order; see :class:`CoreStep`.
+
+        Raises:
+            ValueError: wrong shape, non-numeric or non-finite actions (the state is left untouched).
+            FloatingPointError: the simulation produced a non-finite state (names robot and step).
+        """
+        cfg = self.config
+        world = self.world
+        command = self.command(actions)
+        prev_potential = self.interface.potential(self.snapshot)
+        prev_keys = world.swarm * self.slots + self.slot
+        contacts = world.step(command, cfg.substeps)
+        live = ~self.done
+        self.steps[live] += 1
+        x, v = world.read()
+        self._check_finite(x, v)
+        forces = contacts.mean_force
+        joined = self._apply_joins()
+        keys = world.swarm * self.slots + self.slot
+        acted = np.isin(keys, prev_keys) if joined else np.ones(len(keys), dtype=bool)
+        if joined:
+            forces = _spread(forces, acted)
+            contacts = Contacts(_spread(contacts.robot, acted), _spread(contacts.wall, acted),
+                                contacts.new_robot_pairs, contacts.new_wall_hits, forces)
+            prev_potential = _spread(prev_potential, acted)
+            x, v = world.read()
+        self.last_forces = forces
+        self._contacts = contacts
+        snap = self._observe(x, v)
+        rewards = self.interface.reward(snap, prev_potential, forces)
+        paper = paper_reward(snap.region_penalty, snap.spacing_penalty, forces,
+                             snap.contacts_robot + snap.contacts_wall, cfg.reward, cfg.control_dt)
+        rewards[~acted] = 0.0
+        paper[~acted] = 0.0
+        swarm, slot = world.swarm.copy(), self.slot.copy()
+        lost = self.interface.lost(snap)
+        rewards[lost] -= self.interface.lost_penalty
+        leaving = self._due_leaves(swarm, slot) | lost
+        self.returns[swarm, slot] += rewards
+        self.paper_returns[swarm, slot] += paper
+        if lost.any():
+            self.lost += np.bincount(swarm[lost], minlength=self.num_swarms)
+        time_up = self.steps >= self.max_steps
+        truncated = time_up[swarm] & ~leaving & live[swarm]
+        row = step_metrics(snap, forces, cfg.control_dt, cfg.spacing_radius, cfg.inside_tolerance, bool(self.walls),
+                           self.wall_far_side, contacts.new_robot_pairs, contacts.new_wall_hits, self.lost)
+        self.record.add(row)
+        stays = np.bincount(swarm[~leaving], minlength=self.num_swarms)
+        ended = live & (time_up | (stays == 0))
+        for k in np.flatnonzero(ended):
+            self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])
+        self.done |= ended
+        obs = self.interface.observe(snap)
+        infos = dict(zip(INFO_KEYS, (snap.region_penalty, snap.spacing_penalty,
+                                     snap.contacts_robot + snap.contacts_wall, snap.contacts_wall,
+                                     snap.outside <= cfg.inside_tolerance, snap.outside, paper), strict=True))
+        if leaving.any():
+            self._remove(leaving)
+            # Those who stay see the swarm without the robots that left, from this step on.
+            obs = obs.copy()
+            obs[~leaving] = self.interface.observe(self.snapshot)
+        return CoreStep(swarm, slot, obs, rewards, leaving, truncated, lost, ended, infos)
+
+    def _check_finite(self, x: np.ndarray, v: np.ndarray) -> None:
+        if np.isfinite(x).all() and np.isfinite(v).all():
+            return
+        bad = int(np.flatnonzero(~(np.all(np.isfinite(x), axis=1) & np.all(np.isfinite(v), axis=1)))[0])
+        k = int(self.world.swarm[bad])
+        raise FloatingPointError(
+            f"non-finite state of {self.name(bad)} at step {self.steps[k]} (t = {self.time[k]:.4f} s); "
+            "lower physics_dt or action.u_max, or start the robots inside the region")
+
+    def _due(self, k: int, kind: str) -> list:
+        t = self.time[k] + 1e-9
+        due = [e for e in self._pending[k] if e.kind == kind and e.time <= t]
+        if due:
+            self._pending[k] = [e for e in self._pending[k] if e not in due]
+        return due
+
+    def _apply_joins(self) -> int:
+        joined = 0
+        if not self.joins:
+            return 0
+        for k in np.flatnonzero(~self.done):
+            for ev in self._due(int(k), "join"):
+                mass, beta = self._join_params[k][self._joined[k]]
+                self.world.add(int(k), np.asarray(ev.position), mass, beta)
+                at = int(np.searchsorted(self.world.swarm, k, side="right")) - 1
+                self.slot = np.insert(self.slot, at, self.config.num_robots + self._joined[k])
+                self._joined[k] += 1
+                joined += 1
+        return joined
+
+    def _due_leaves(self, swarm: np.ndarray, slot: np.ndarray) -> np.ndarray:
+        leaving = np.zeros(len(swarm), dtype=bool)
+        for k in np.flatnonzero(~self.done):
+            if self._pending[k]:
+                robots = [e.robot for e in self._due(int(k), "leave")]
+                if robots:
+                    leaving |= (swarm == k) & np.isin(slot, robots)
+        return leaving
+
+    def _remove(self, rows: np.ndarray) -> None:
+        keep = ~rows
+        self.world.remove(np.flatnonzero(rows))
+        self.slot = self.slot[keep]
+        self.last_forces = self.last_forces[keep]
+        c = self._contacts
+        self._contacts = Contacts(c.robot[keep], c.wall[keep], c.new_robot_pairs, c.new_wall_hits, c.mean_force[keep])
+        self._observe()
+
+    def _no_contacts(self, n: int) -> Contacts:
+        z = np.zeros(n, dtype=np.int64)
+        K = self.num_swarms
+        return Contacts(z, z.copy(), np.zeros(K, dtype=np.int64), np.zeros(K, dtype=np.int64), np.zeros((n, 2)))
+
+    def _observe(self, x: np.ndarray | None = None, v: np.ndarray | None = None) -> Snapshot:
+        """Take the snapshot of the current state (reading the bodies unless given)."""
+        if x is None:
+            x, v = self.world.read()
+        states = self.motion.states(self.time)
+        c = self._contacts
+        self.snapshot = take(self.config, self.region, self.backend, states, self.world.swarm, self.slot, x, v,
+                             self.world.wall_boxes, c.robot, c.wall)
+        return self.snapshot
+
+    # ----- what the views read ------------------------------------------------------------
+
+    def episode(self, k: int) -> EpisodeMetrics:
+        """Swarm k's episode so far (its final full metrics once it ended)."""
+        return self.record.episode(k, self.final[k])
+
+    def metrics(self, k: int = 0) -> dict[str, float]:
+        """Swarm k's metrics of the current state (see :mod:`swarm_region_env.metrics`)."""
+        cfg = self.config
+        m = full_metrics(self.snapshot, k, cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])
+        rows = self.snapshot.rows_of(k)
+        x = self.snapshot.x[rows]
+        m["time"] = float(self.time[k])
+        m["robots_inside_walls"] = int(np.count_nonzero(self.snapshot.wall_distance[rows] <= 0.0)) if self.walls else 0
+        m["centroid_lag"] = float(self.snapshot.region.xo[k, 0] - x[:, 0].mean()) if len(x) else 0.0
+        if self.walls:
+            m["robots_before_obstacle"] = int(np.count_nonzero(x[:, 0] < self.wall_far_side))
+        return m
+
+
+def _spread(values: np.ndarray, acted: np.ndarray) -> np.ndarray:
+    """Rows of ``values`` placed at the True entries of ``acted`` (R_new,), zeros elsewhere."""
+    out = np.zeros((len(acted), *values.shape[1:]), dtype=values.dtype)
+    out[acted] = values
+    return out

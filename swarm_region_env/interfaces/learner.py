@@ -1,0 +1,175 @@
+"""The learner's interface: region-frame observations of order one and a bounded reward.
+
+The paper's interface asks a policy to compute y = C (x − x_o) from θ and s itself and pays it
+a cost quartic in the distance outside; a new policy starts ten orders of magnitude below the
+controller. This interface keeps the task and changes what a learner sees and is paid:
+
+Observation (per robot, each field clipped to ±``clip`` and scaled to be of order one;
+L is the region's half extent in its own frame, r the spacing radius, v the velocity scale):
+
+    position             2    y_i / L, the robot in region coordinates (|·| ≤ 1 inside a circle)
+    velocity             2    ẏ_i / v = C (ẋ_i − flow) / v, its velocity relative to the region's flow
+    outside              1    distance outside the region / (r·s̄), 0 inside
+    phase                5    s1, s2, ṡ1, ṡ2, θ̇ of the region (is it shrinking, turning?)
+    neighbor_position   2K    (y_j − y_i) / r of the K nearest (|·| < 1: closer than the spacing)
+    neighbor_velocity   2K    (ẏ_j − ẏ_i) / v
+    neighbor_mask        K    1 where the slot holds a robot
+    wall_vector          2    R · (nearest wall point − x_i) / wall range, in the region's axes
+    wall_distance        1    its length / wall range, 1 if none in range
+
+Reward per robot and step, every term in [0, 1] and the total in [−Σ w, 0] (−3 by default),
+region above spacing; sat(z) = z / (1 + z); d the distance outside (m); g_ij = r² − ‖y_i − y_j‖²:
+
+    r_i = −( w_region sat(d / d0) + w_outside [d > tolerance] + w_spacing sat(Σ_j (g_ij⁺/r²)² / g0)
+             + w_collision [robot in contact] + w_effort ‖u_i‖² / u_max² )
+          + shaping (γ Φ(s') − Φ(s)),   Φ = −sat(d / d0)   (potential-based: it changes no optimal policy)
+
+A robot more than ``lost_distance`` outside is lost: it is terminated (it leaves the swarm, as a
+PettingZoo agent that is done) and paid −``lost_penalty`` once. The default penalty is the
+per-step bound over (1 − 0.99), the most a robot could lose by staying, so being lost never pays.
+The paper's cost is computed beside it and reported in infos and in every evaluation.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import gymnasium
+import numpy as np
+
+from swarm_region_env.backend import NumpyBackend
+from swarm_region_env.config import SwarmConfig
+from swarm_region_env.snapshot import Snapshot
+
+
+@cache
+def learner_layout(k: int) -> dict[str, tuple[slice, tuple[int, ...]]]:
+    """Name → (slice into the flat vector, shape of the field) for K neighbour slots."""
+    sizes = [("position", (2,)), ("velocity", (2,)), ("outside", (1,)), ("phase", (5,)),
+             ("neighbor_position", (k, 2)), ("neighbor_velocity", (k, 2)), ("neighbor_mask", (k,)),
+             ("wall_vector", (2,)), ("wall_distance", (1,))]
+    layout, start = {}, 0
+    for name, shape in sizes:
+        n = int(np.prod(shape))
+        layout[name] = (slice(start, start + n), shape)
+        start += n
+    return layout
+
+
+def saturate(z: np.ndarray) -> np.ndarray:
+    """z / (1 + z) for z ≥ 0: 0 at 0, ½ at 1, below 1 always."""
+    return z / (1.0 + z)
+
+
+class LearnerInterface:
+    """Region-frame observations, bounded reward, lost robots ended (see the module docstring)."""
+
+    name = "learner"
+
+    def __init__(self, cfg: SwarmConfig, backend: NumpyBackend) -> None:
+        self.cfg, self.backend = cfg, backend
+        self.settings = cfg.learner
+        k = cfg.sensing.k_neighbors
+        self.layout = learner_layout(k)
+        self.size = max(sl.stop for sl, _ in self.layout.values())
+        region = cfg.region.build()
+        self.extent = float(np.abs(np.concatenate(region.boundaries)).max())
+        lo, hi = self.bounds()
+        self.observation_space = gymnasium.spaces.Box(lo.astype(np.float32), hi.astype(np.float32), (self.size,),
+                                                      np.float32)
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Low and high (D,): ±clip, [0, clip] for the outside distance, [0, 1] for mask and wall distance."""
+        c = self.settings.clip
+        lo, hi = np.full(self.size, -c), np.full(self.size, c)
+        for name, (low, high) in {"outside": (0.0, c), "neighbor_mask": (0.0, 1.0), "wall_vector": (-1.0, 1.0),
+                                  "wall_distance": (0.0, 1.0)}.items():
+            sl = self.layout[name][0]
+            lo[sl], hi[sl] = low, high
+        return lo, hi
+
+    def _frame_velocity(self, snap: Snapshot) -> np.ndarray:
+        """ẏ (R, 2) = Ċ Δx + C Δẋ, the region-frame velocity."""
+        st = snap.region
+        dxd = snap.v - st.xo_dot[snap.swarm]
+        C, Cd = st.C[snap.swarm], st.C_dot[snap.swarm]
+        return np.einsum("nij,nj->ni", Cd, snap.rel) + np.einsum("nij,nj->ni", C, dxd)
+
+    def observe(self, snap: Snapshot) -> np.ndarray:
+        """(R, D) float64 observations in :func:`learner_layout` order."""
+        cfg, s = self.cfg, self.settings
+        n, k = snap.neighbors.shape
+        L = self.layout
+        obs = np.zeros((n, self.size))
+        st = snap.region
+        yd = self._frame_velocity(snap)
+        obs[:, L["position"][0]] = snap.y / self.extent
+        obs[:, L["velocity"][0]] = yd / s.velocity_scale
+        s_mean = st.s.mean(axis=1)[snap.swarm]
+        obs[:, L["outside"][0]] = (snap.outside / (cfg.spacing_radius * s_mean))[:, None]
+        obs[:, L["phase"][0]] = np.column_stack([st.s, st.s_dot, st.theta_dot])[snap.swarm]
+        valid = snap.neighbors >= 0
+        j = np.where(valid, snap.neighbors, np.arange(n)[:, None])
+        obs[:, L["neighbor_position"][0]] = ((snap.y[j] - snap.y[:, None, :]) / cfg.spacing_radius).reshape(n, 2 * k)
+        obs[:, L["neighbor_velocity"][0]] = ((yd[j] - yd[:, None, :]) / s.velocity_scale).reshape(n, 2 * k)
+        obs[:, L["neighbor_mask"][0]] = valid
+        th = st.theta[snap.swarm]
+        c, sn = np.cos(th), np.sin(th)
+        w = snap.wall_vector / cfg.sensing.wall_range
+        obs[:, L["wall_vector"][0]] = np.column_stack([c * w[:, 0] + sn * w[:, 1], -sn * w[:, 0] + c * w[:, 1]])
+        obs[:, L["wall_distance"][0]] = (snap.wall_distance / cfg.sensing.wall_range)[:, None]
+        return np.clip(obs, *self.observation_space_bounds)
+
+    @property
+    def observation_space_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.observation_space.low.astype(float), self.observation_space.high.astype(float)
+
+    def terms(self, snap: Snapshot, forces: np.ndarray) -> dict[str, np.ndarray]:
+        """Each reward term (R,) in [0, 1], before its weight."""
+        cfg, w = self.cfg, self.settings.reward
+        r2 = cfg.spacing_radius**2
+        spacing = snap.spacing_penalty / (max(cfg.k_spacing, 1e-12) * r2 * r2)  # Σ_j (g_ij⁺ / r²)²
+        effort = np.einsum("ni,ni->n", forces, forces) / cfg.action.u_max**2
+        return {
+            "region": saturate(snap.outside / w.region_scale),
+            "outside": (snap.outside > cfg.inside_tolerance).astype(float),
+            "spacing": saturate(spacing / w.spacing_scale),
+            "collision": ((snap.contacts_robot + snap.contacts_wall) > 0).astype(float),
+            "effort": np.minimum(effort, 1.0),
+        }
+
+    def potential(self, snap: Snapshot) -> np.ndarray:
+        """Φ (R,) = −sat(d / d0) of the shaping term."""
+        return -saturate(snap.outside / self.settings.reward.region_scale)
+
+    def reward(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
+        """(R,) the bounded reward of the last control period (see the module docstring);
+        ``prev_potential`` (R,) is Φ of each row before the step (None: no shaping this step)."""
+        w = self.settings.reward
+        t = self.terms(snap, forces)
+        r = -(w.w_region * t["region"] + w.w_outside * t["outside"] + w.w_spacing * t["spacing"]
+              + w.w_collision * t["collision"] + w.w_effort * t["effort"])
+        if w.shaping and prev_potential is not None:
+            r += w.shaping * (w.gamma * self.potential(snap) - prev_potential)
+        return r
+
+    def lost(self, snap: Snapshot) -> np.ndarray:
+        """(R,) robots more than ``lost_distance`` outside the region."""
+        return snap.outside > self.settings.lost_distance
+
+    @property
+    def lost_penalty(self) -> float:
+        """What a lost robot is paid once, negated."""
+        s = self.settings
+        if s.lost_penalty is not None:
+            return s.lost_penalty
+        w = s.reward
+        bound = w.w_region + w.w_outside + w.w_spacing + w.w_collision + w.w_effort
+        return bound / (1.0 - 0.99)
+
+    @property
+    def reward_range(self) -> tuple[float, float]:
+        """The bounds of one step's reward (without the lost penalty)."""
+        w = self.settings.reward
+        low = -(w.w_region + w.w_outside + w.w_spacing + w.w_collision + w.w_effort) - w.shaping * (1 + w.gamma)
+        return low, w.shaping * (1 + w.gamma)

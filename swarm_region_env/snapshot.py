@@ -1,0 +1,84 @@
+"""The state after a step, computed once and read by observations, rewards, infos and metrics.
+
+:func:`take` is the step's observation pass: from the bodies' positions and velocities and the
+regions' states it computes, for every robot of every swarm, the region frame, the constraint
+values and penalties, the neighbour table, the spacing pairs, the outside distance and the wall
+vector, through the backend's kernels. Nothing reads a value another method wrote earlier.
+Shapes: R robots (rows, ordered by swarm), K swarms, M constraints, K_nb neighbour slots.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from swarm_region_env.backend import NumpyBackend
+from swarm_region_env.config import SwarmConfig
+from swarm_region_env.motion import RegionStates
+from swarm_region_env.regions import Region
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """One state of K swarms (see the module docstring); units m, m/s, s."""
+
+    region: RegionStates  # K regions at their swarms' times
+    swarm: np.ndarray  # (R,) swarm of each row
+    slot: np.ndarray  # (R,) k of robot_k within its swarm
+    x: np.ndarray  # (R, 2) positions, each swarm's frame
+    v: np.ndarray  # (R, 2) velocities
+    rel: np.ndarray  # (R, 2) x − x_o
+    y: np.ndarray  # (R, 2) region-frame positions C (x − x_o)
+    f: np.ndarray  # (R, M) constraint values
+    region_penalty: np.ndarray  # (R,) Σ_l k_l f_l⁺²
+    neighbors: np.ndarray  # (R, K_nb) rows of the nearest robots of the same swarm, −1 empty
+    neighbor_distance: np.ndarray  # (R, K_nb), inf empty
+    spacing_pairs: np.ndarray  # (Q, 2) rows with ‖y_i − y_j‖ < r
+    spacing_d2: np.ndarray  # (Q,) their ‖y_i − y_j‖²
+    spacing_penalty: np.ndarray  # (R,) Σ_j k_ij g_ij⁺²
+    outside: np.ndarray  # (R,) distance outside the region (world frame), 0 inside
+    wall_vector: np.ndarray  # (R, 2) to the nearest wall point, 0 if none in range
+    wall_distance: np.ndarray  # (R,) its length, the wall range if none
+    contacts_robot: np.ndarray  # (R,) robot–robot contacts during the last step
+    contacts_wall: np.ndarray  # (R,) robot–wall contacts during the last step
+
+    @property
+    def t(self) -> np.ndarray:
+        """(K,) each swarm's time, s."""
+        return self.region.t
+
+    @property
+    def num_rows(self) -> int:
+        return len(self.swarm)
+
+    def rows_of(self, k: int) -> slice:
+        """The rows of swarm k (a contiguous block)."""
+        lo, hi = np.searchsorted(self.swarm, [k, k + 1])
+        return slice(int(lo), int(hi))
+
+
+def take(cfg: SwarmConfig, region: Region, backend: NumpyBackend, states: RegionStates, swarm: np.ndarray,
+         slot: np.ndarray, x: np.ndarray, v: np.ndarray, walls: tuple[np.ndarray, np.ndarray],
+         contacts_robot: np.ndarray, contacts_wall: np.ndarray) -> Snapshot:
+    """The observation pass: a :class:`Snapshot` of the robots at rows (x, v) of K swarms."""
+    K = len(states)
+    if K == 1:
+        rel = x - states.xo[0]
+        y = rel @ states.C[0].T
+    else:
+        rel = x - states.xo[swarm]
+        C = states.C[swarm]
+        y = np.einsum("nji,ni->nj", C, rel)
+    f, region_pen = backend.region_terms(region, y, cfg.k_region)
+    sensed, idx, dist = backend.sense(x, cfg.sensing.radius, cfg.sensing.k_neighbors, swarm, K)
+    # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair.
+    if cfg.spacing_radius * float(np.max(states.s)) < cfg.sensing.radius:
+        candidates = sensed
+    else:
+        candidates = backend.pairs_within(y, cfg.spacing_radius, swarm, K)
+    pairs, d2, spacing_pen = backend.spacing(candidates, y, cfg.spacing_radius, cfg.k_spacing)
+    outside = backend.outside(region, states.C_inv, swarm, y, f)
+    wall_vec, wall_dist = backend.walls(x, walls[0], walls[1], cfg.sensing.wall_range)
+    return Snapshot(states, swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside,
+                    wall_vec, wall_dist, contacts_robot, contacts_wall)
