@@ -21,8 +21,8 @@ VALUES = st.one_of(
     st.dictionaries(st.sampled_from(["shape", "radius", "kind", "knots", "mass", "a", "foo"]),
                     st.one_of(st.floats(-2, 5), st.text(max_size=6), st.integers(-1, 3)), max_size=3),
 )
-KEYS = st.sampled_from(["num_robots", "duration", "physics_dt", "substeps", "action", "start_time", "interface", "region",
-                        "robot", "obstacle", "motion", "start", "sensing", "reward", "events", "bogus",
+KEYS = st.sampled_from(["num_robots", "duration", "physics_dt", "substeps", "action", "start_time", "interface",
+                        "region", "robot", "obstacle", "motion", "start", "sensing", "reward", "events", "bogus",
                         "robot.radius", "region.shape", "max_cycles", "spacing_radius", "inside_tolerance"])
 
 
