@@ -121,7 +121,8 @@ def run(scenario: str, out: Path, seeds: int = 20, gif: bool = False, progress: 
 
 def build_parser(parser: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
     parser = parser or argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--scenario", default="door_circle", help="a scenario name, or 'all' (default door_circle)")
+    parser.add_argument("--scenario", default="door_circle", help="a scenario name, or 'all' for the paper's four "
+                        "(default door_circle)")
     parser.add_argument("--out", type=Path, default=Path("runs/reproduce"),
                         help="output folder (one sub-folder per scenario with 'all'; default runs/reproduce)")
     parser.add_argument("--seeds", type=int, default=20, help="episodes with seeds 0..SEEDS−1 (default 20; "

@@ -1,22 +1,23 @@
-"""The robots of one or more swarm environments as one Stable-Baselines3 ``VecEnv``.
+"""The robot slots of one or more vector envs (K swarms × P slots each) as one Stable-Baselines3 ``VecEnv``.
 
-Parameter sharing: one policy, every robot a sub-environment (a "slot"). Each environment
-owns ``len(possible_agents)`` consecutive slots, so the batch size never changes.
-What SuperSuit 3.11 gets wrong and this adapter does right (each is tested):
+Parameter sharing: one policy, every robot slot a sub-environment. Each runner steps a
+:class:`~swarm_region_env.vector.SwarmVectorEnv` (one array program for its K swarms), so the
+batch never changes size and no Python runs per swarm. What SuperSuit 3.11 gets wrong and this
+adapter does right (each is tested):
 
 - the end of an episode by time is reported as truncation: ``done`` with
   ``info["TimeLimit.truncated"] = True`` and ``info["terminal_observation"]``, so SB3
-  bootstraps from the value of the last state; a robot that leaves is a true termination;
-- ``seed(s)`` (and so ``PPO(seed=s)``) seeds environment k with ``s + k`` (its first slot's
-  seed) at the next reset, and runs repeat bit for bit;
+  bootstraps from the value of the last state; a robot that leaves (or is lost) is a true termination;
+- ``seed(s)`` (and so ``PPO(seed=s)``) seeds swarm j of the runner whose first slot is o with
+  ``s + o + j·P`` (its first slot's index) at the next reset, and runs repeat bit for bit;
 - every slot gets its own fresh info dict each step;
-- a robot that leaves mid-episode reports ``done`` once, then its slot returns zero
-  observations and rewards until the episode ends ("black death"); a robot that joins
-  fills its reserved slot from its first step;
-- environments can live in this process or in worker processes (``subprocess=True``).
+- a robot that leaves reports ``done`` once, then its slot returns zero observations and rewards
+  until its swarm's episode ends ("black death"); a robot that joins fills its reserved slot;
+- a swarm whose episode ends is reset at once, in the same array program;
+- runners can live in this process or in worker processes (``subprocess=True``).
 
-It steps the environments' array path; ``residual=True`` adds the analytic controller's
-action to the learned one (``residual_scale`` × learned, clipped to the action box).
+``residual=True`` adds the analytic controller's action to the learned one (``residual_scale`` ×
+learned, clipped to the action box).
 """
 
 from __future__ import annotations
@@ -30,68 +31,72 @@ from stable_baselines3.common.vec_env import VecEnv
 from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper, VecEnvIndices
 
 from baselines.analytic import AnalyticController, residual_action
-from swarm_region_env.env import SwarmRegionEnv
+from swarm_region_env import SwarmRegionEnv, SwarmVectorEnv, make_vector
 
-EnvFn = Callable[[], SwarmRegionEnv]
+EnvFn = Callable[[], SwarmVectorEnv | SwarmRegionEnv]
+
+
+def as_vector(env: SwarmVectorEnv | SwarmRegionEnv) -> SwarmVectorEnv:
+    """A single env becomes the one-swarm vector env of its config."""
+    return env if isinstance(env, SwarmVectorEnv) else SwarmVectorEnv(env.config, 1)
 
 
 class SwarmRunner:
-    """One environment and its slots, stepped on the array path (runs in a worker or here)."""
+    """One vector env and its slots (runs in a worker or here)."""
 
-    def __init__(self, env: SwarmRegionEnv, residual: bool = False, residual_scale: float = 0.25) -> None:
-        self.env = env
-        self.slots = len(env.possible_agents)
-        self.obs_dim = env.observation_space(env.possible_agents[0]).shape[0]
+    def __init__(self, env: SwarmVectorEnv | SwarmRegionEnv, residual: bool = False,
+                 residual_scale: float = 0.25, info_terms: bool = False) -> None:
+        self.env = venv = as_vector(env)
+        self.info_terms = info_terms
+        self.slots = venv.num_rows
+        self.obs_dim = venv.obs_dim
         self.residual = AnalyticController() if residual else None
         self.residual_scale = residual_scale
-        space = env.action_space(env.possible_agents[0])
-        self.low, self.high = space.low.astype(float), space.high.astype(float)
+        self.low, self.high = venv.action_space.low.astype(float), venv.action_space.high.astype(float)
+        self._index = np.arange(self.slots)
 
     def reset(self, seed: int | None) -> np.ndarray:
         obs = self.env.reset_arrays(seed=seed)
         if self.residual is not None:
-            self.residual.reset(self.env)
-        self._obs, self._returns, self._lengths = obs, np.zeros(self.slots), np.zeros(self.slots, dtype=int)
-        return self._scatter(obs, self.env.agent_indices)
-
-    def _scatter(self, rows: np.ndarray, indices: np.ndarray) -> np.ndarray:
-        out = np.zeros((self.slots, self.obs_dim), dtype=np.float32)
-        out[indices] = rows
-        return out
+            self.residual.configure(self.env.config, self.slots)
+        self._obs = obs
+        self._returns, self._lengths = np.zeros(self.slots), np.zeros(self.slots, dtype=int)
+        return obs.astype(np.float32)
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
         """actions (slots, 2) → obs (slots, D), rewards (slots,), dones (slots,), infos (slots dicts)."""
-        env = self.env
-        acting = env.agent_indices
-        a = np.asarray(actions, dtype=float)[acting]
+        venv = self.env
+        a = np.asarray(actions, dtype=float)
         if self.residual is not None:
-            a = residual_action(self.residual, self._obs, acting, a, self.residual_scale, self.low, self.high)
-        res = env.step_arrays(a)
-        obs = self._scatter(res.observations, res.indices)
-        rewards = np.zeros(self.slots, dtype=np.float32)
-        rewards[res.indices] = res.rewards
-        self._returns[res.indices] += res.rewards
-        self._lengths[res.indices] += 1
-        dones = np.zeros(self.slots, dtype=bool)
-        infos: list[dict[str, Any]] = [{} for _ in range(self.slots)]
-        columns = {k: v.tolist() for k, v in res.infos.items()}
-        for row, k in enumerate(res.indices.tolist()):
+            active = venv.active
+            a = a.copy()
+            a[active] = residual_action(self.residual, self._obs[active], self._index[active], a[active],
+                                        self.residual_scale, self.low, self.high)
+        res = venv.step_arrays(a)
+        self._returns += res.rewards
+        self._lengths += res.active | res.terminated | res.truncated
+        dones = res.terminated | res.truncated
+        if self.info_terms:
+            columns = [(key, v.tolist()) for key, v in res.infos.items()]
+            infos: list[dict[str, Any]] = [{key: v[k] for key, v in columns} for k in range(self.slots)]
+        else:
+            infos = [{} for _ in range(self.slots)]
+        for k in np.flatnonzero(dones):
             info = infos[k]
-            for key, values in columns.items():
-                info[key] = values[row]
-            if res.terminated[row] or res.truncated[row]:
-                dones[k] = True
-                info["terminal_observation"] = obs[k].copy()
-                info["TimeLimit.truncated"] = bool(res.truncated[row] and not res.terminated[row])
-                info["episode"] = {"r": float(self._returns[k]), "l": int(self._lengths[k]), "t": env.time}
-                obs[k] = 0.0  # until the swarm's episode ends, a robot that left is a zero slot
-        self._obs = res.observations[~res.terminated]
-        if not env.agents:
-            swarm = env.episode_metrics.summary()
-            for k in res.indices.tolist():
-                infos[k]["swarm"] = dict(swarm)
-            obs = self.reset(seed=None)
-        return obs, rewards, dones, infos
+            info["terminal_observation"] = res.final_observations[k].astype(np.float32)
+            info["TimeLimit.truncated"] = bool(res.truncated[k] and not res.terminated[k])
+            info["episode"] = {"r": float(self._returns[k]), "l": int(self._lengths[k]),
+                               "t": float(venv.core.time[k // venv.slots])}
+            summary = res.summaries.get(int(k // venv.slots))
+            if summary is not None:
+                info["swarm"] = dict(summary)
+            self._returns[k], self._lengths[k] = 0.0, 0
+        if self.residual is not None and res.ended.any():  # θ̂ starts again with the swarm's new episode
+            for k in np.flatnonzero(res.ended):
+                rows = slice(k * venv.slots, (k + 1) * venv.slots)
+                self.residual.theta_hat[rows] = np.asarray(self.residual.gains.theta_hat0)
+        self._obs = res.observations
+        return res.observations.astype(np.float32), res.rewards.astype(np.float32), dones, infos
 
     def call(self, name: str, *args: Any, **kwargs: Any) -> Any:
         return getattr(self.env, name)(*args, **kwargs)
@@ -103,9 +108,10 @@ class SwarmRunner:
         setattr(self.env, name, value)
 
 
-def _worker(remote, parent_remote, fn_wrapper: CloudpickleWrapper, residual: bool, residual_scale: float) -> None:
+def _worker(remote, parent_remote, fn_wrapper: CloudpickleWrapper, residual: bool, residual_scale: float,
+            info_terms: bool) -> None:
     parent_remote.close()
-    runner = SwarmRunner(fn_wrapper.var(), residual, residual_scale)
+    runner = SwarmRunner(fn_wrapper.var(), residual, residual_scale, info_terms)
     try:
         while True:
             cmd, data = remote.recv()
@@ -125,8 +131,7 @@ def _worker(remote, parent_remote, fn_wrapper: CloudpickleWrapper, residual: boo
                 name, args, kwargs = data
                 remote.send(runner.call(name, *args, **kwargs))
             elif cmd == "info":
-                remote.send((runner.slots, runner.env.observation_space(runner.env.possible_agents[0]),
-                             runner.env.action_space(runner.env.possible_agents[0]), runner.env.render_mode))
+                remote.send((runner.slots, runner.env.observation_space, runner.env.action_space))
     except (EOFError, KeyboardInterrupt):
         pass
 
@@ -134,14 +139,14 @@ def _worker(remote, parent_remote, fn_wrapper: CloudpickleWrapper, residual: boo
 class _Remote:
     """A runner in a worker process, with the runner's interface."""
 
-    def __init__(self, fn: EnvFn, ctx, residual: bool, residual_scale: float) -> None:
+    def __init__(self, fn: EnvFn, ctx, residual: bool, residual_scale: float, info_terms: bool) -> None:
         self.pipe, child = ctx.Pipe()
         self.process = ctx.Process(target=_worker, args=(child, self.pipe, CloudpickleWrapper(fn), residual,
-                                                         residual_scale), daemon=True)
+                                                         residual_scale, info_terms), daemon=True)
         self.process.start()
         child.close()
         self.pipe.send(("info", None))
-        self.slots, self.observation_space, self.action_space, self.render_mode = self.pipe.recv()
+        self.slots, self.observation_space, self.action_space = self.pipe.recv()
 
     def send_step(self, actions: np.ndarray) -> None:
         self.pipe.send(("step", actions))
@@ -171,32 +176,30 @@ class _Remote:
 
 
 class SwarmVecEnv(VecEnv):
-    """Robots of ``len(env_fns)`` environments as one SB3 VecEnv (see the module docstring).
+    """Robot slots of ``len(env_fns)`` vector envs as one SB3 VecEnv (see the module docstring).
 
     Args:
-        env_fns: callables building a :class:`SwarmRegionEnv` each.
-        subprocess: run each environment in its own worker process.
-        start_method: multiprocessing start method for the workers (default: forkserver/spawn-safe "spawn").
+        env_fns: callables building a :class:`SwarmVectorEnv` (or a single env, one swarm) each.
+        subprocess: run each in its own worker process (use about one per core).
+        start_method: multiprocessing start method for the workers (default "spawn").
         residual: add the analytic controller's action (learned action scaled by ``residual_scale``).
+        info_terms: also put each robot's reward terms (:data:`core.INFO_KEYS`) in its info every step
+            (SB3 does not read them; they cost a dict per slot).
     """
 
     def __init__(self, env_fns: Sequence[EnvFn], subprocess: bool = False, start_method: str | None = None,
-                 residual: bool = False, residual_scale: float = 0.25) -> None:
+                 residual: bool = False, residual_scale: float = 0.25, info_terms: bool = False) -> None:
         if not env_fns:
-            raise ValueError("env_fns: give at least one function that builds a SwarmRegionEnv")
+            raise ValueError("env_fns: give at least one function that builds a SwarmVectorEnv")
         self.subprocess = subprocess
         if subprocess:
             ctx = mp.get_context(start_method or "spawn")
-            self.runners: list[Any] = [_Remote(fn, ctx, residual, residual_scale) for fn in env_fns]
-            first = self.runners[0]
-            obs_space, act_space, render_mode = first.observation_space, first.action_space, first.render_mode
+            self.runners: list[Any] = [_Remote(fn, ctx, residual, residual_scale, info_terms) for fn in env_fns]
+            obs_space, act_space = self.runners[0].observation_space, self.runners[0].action_space
         else:
-            self.runners = [SwarmRunner(fn(), residual, residual_scale) for fn in env_fns]
-            env = self.runners[0].env
-            agent = env.possible_agents[0]
-            obs_space, act_space, render_mode = env.observation_space(agent), env.action_space(agent), env.render_mode
+            self.runners = [SwarmRunner(fn(), residual, residual_scale, info_terms) for fn in env_fns]
+            obs_space, act_space = self.runners[0].env.observation_space, self.runners[0].env.action_space
         self.offsets = np.cumsum([0] + [r.slots for r in self.runners])
-        self._render_mode = render_mode
         super().__init__(int(self.offsets[-1]), obs_space, act_space)
         self._actions: np.ndarray | None = None
 
@@ -236,7 +239,7 @@ class SwarmVecEnv(VecEnv):
 
     def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
         if attr_name == "render_mode":
-            return [self._render_mode for _ in self._get_indices(indices)]
+            return [None for _ in self._get_indices(indices)]
         return [self.runners[k].get(attr_name) for k in self._runner_of(indices)]
 
     def set_attr(self, attr_name: str, value: Any, indices: VecEnvIndices = None) -> None:
@@ -249,6 +252,22 @@ class SwarmVecEnv(VecEnv):
     def env_is_wrapped(self, wrapper_class, indices: VecEnvIndices = None) -> list[bool]:
         return [False for _ in self._get_indices(indices)]
 
-    def render(self, mode: str | None = None) -> np.ndarray | None:
-        """The first environment's frame (every robot of it), not a tile of per-robot images."""
-        return self.runners[0].call("render")
+
+class VectorFactory:
+    """A picklable builder of one vector env (for worker processes)."""
+
+    def __init__(self, scenario: str, num_swarms: int, overrides: dict[str, Any]) -> None:
+        self.scenario, self.num_swarms, self.overrides = scenario, num_swarms, overrides
+
+    def __call__(self) -> SwarmVectorEnv:
+        return make_vector(self.scenario, self.num_swarms, **self.overrides)
+
+
+def make_sb3_env(scenario: str, num_swarms: int, workers: int = 1, residual: bool = False,
+                 residual_scale: float = 0.25, **overrides: Any) -> SwarmVecEnv:
+    """``num_swarms`` swarms of a scenario as one SB3 VecEnv, split over ``workers`` processes (1: in process)."""
+    if workers < 1 or num_swarms < workers:
+        raise ValueError(f"workers: expected 1 ≤ workers ≤ num_swarms ({num_swarms}), got {workers}")
+    sizes = [num_swarms // workers + (i < num_swarms % workers) for i in range(workers)]
+    fns = [VectorFactory(scenario, k, overrides) for k in sizes]
+    return SwarmVecEnv(fns, subprocess=workers > 1, residual=residual, residual_scale=residual_scale)

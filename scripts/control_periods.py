@@ -95,7 +95,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--scenarios", nargs="+", default=None)
     p.add_argument("--out", type=Path, default=Path("runs/control_periods"))
     args = p.parse_args(argv)
-    scenarios = args.scenarios or list_scenarios()
+    scenarios = args.scenarios or list_scenarios("paper")
     jobs = [(s, seed, dt, sub) for _, dt, sub in VARIANTS for s in scenarios for seed in range(args.seeds)]
     with ProcessPoolExecutor(args.workers) as pool:
         gaps = dict(zip([v[0] for v in VARIANTS], pool.map(lyapunov_gap, [v[1] for v in VARIANTS],

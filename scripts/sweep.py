@@ -107,7 +107,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--derive-bounds", action="store_true", help="print baselines/bounds.py's BOUNDS from this run")
     p.add_argument("--out", type=Path, default=Path("runs/sweep"))
     args = p.parse_args(argv)
-    jobs = [(s, seed, args.duration, {}) for s in list_scenarios() for seed in range(args.seeds)]
+    jobs = [(s, seed, args.duration, {}) for s in list_scenarios("paper") for seed in range(args.seeds)]
     if not args.no_large:
         # 1,000 robots in a circle scaled to the same density (radius 1.5·√10 m), no walls.
         jobs.append(("door_circle", 0, args.duration, {"num_robots": 1000, "scale_geometry": True}))

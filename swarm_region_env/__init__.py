@@ -7,6 +7,7 @@ from typing import Any
 
 from swarm_region_env.config import ConfigError, SwarmConfig, list_scenarios, load_config
 from swarm_region_env.env import StepResult, SwarmRegionEnv
+from swarm_region_env.vector import SwarmVectorEnv, VectorStep, make_vector
 
 __version__ = "0.1.0"
 
@@ -21,9 +22,12 @@ __all__ = [
     "StepResult",
     "SwarmConfig",
     "SwarmRegionEnv",
+    "SwarmVectorEnv",
+    "VectorStep",
     "list_scenarios",
     "load_config",
     "make",
+    "make_vector",
 ]
 
 

@@ -434,9 +434,13 @@ def configs_dir() -> Path:
     raise FileNotFoundError("scenario folder 'configs/' not found beside the package")
 
 
-def list_scenarios() -> list[str]:
-    """Names of the scenarios shipped in ``configs/``."""
-    return sorted(p.stem for p in configs_dir().glob("*.yaml"))
+def list_scenarios(interface: str | None = None) -> list[str]:
+    """Names of the scenarios shipped in ``configs/``; with ``interface``, those of that interface
+    (``"paper"``: the paper's four simulations; ``"learner"``: the learning levels)."""
+    names = sorted(p.stem for p in configs_dir().glob("*.yaml"))
+    if interface is None:
+        return names
+    return [n for n in names if scenario_data(n).get("interface", "paper") == interface]
 
 
 def scenario_names(name: str, allow_all: bool = False) -> list[str]:
@@ -447,7 +451,7 @@ def scenario_names(name: str, allow_all: bool = False) -> list[str]:
     """
     names = list_scenarios()
     if allow_all and name == "all":
-        return names
+        return list_scenarios("paper")
     if name not in names:
         allowed = (["all"] if allow_all else []) + names
         raise ConfigError(f"scenario: unknown scenario {name!r}; allowed: {', '.join(allowed)}")
@@ -485,6 +489,19 @@ def _deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
         else:
             out[key] = copy.deepcopy(value)
     return out
+
+
+def scenario_data(name: str, _seen: tuple[str, ...] = ()) -> dict[str, Any]:
+    """A scenario's YAML as a dict, with ``extends: <scenario>`` resolved (its keys merged over the base's)."""
+    if name in _seen:
+        raise ConfigError(f"extends: scenarios {' → '.join((*_seen, name))} extend each other in a circle")
+    if name not in list_scenarios():
+        raise ConfigError(f"extends: unknown scenario {name!r}; allowed: {', '.join(list_scenarios())}")
+    data = _read_yaml(configs_dir() / f"{name}.yaml")
+    base = data.pop("extends", None)
+    if base is None:
+        return data
+    return _deep_merge(scenario_data(str(base), (*_seen, name)), data)
 
 
 def _read_yaml(path: Path) -> dict[str, Any]:
@@ -550,7 +567,7 @@ def load_config(
     """
     data: dict[str, Any] = {}
     if scenario is not None:
-        data = _read_yaml(configs_dir() / f"{scenario_names(scenario)[0]}.yaml")
+        data = scenario_data(scenario_names(scenario)[0])
     if isinstance(config, SwarmConfig):
         data = _deep_merge(data, config.model_dump(exclude_unset=True))
     elif isinstance(config, (str, Path)):

@@ -33,8 +33,9 @@ from swarm_region_env.snapshot import Snapshot, take
 
 INFO_KEYS = ("region_violation", "spacing_violation", "contacts", "wall_contacts", "inside", "outside_distance",
              "paper_reward")
-# Room between two swarms' bands of the one pymunk space beyond the scenario's own extent, m.
-_SWARM_GAP = 50.0
+# Room between two swarms' bands in the one pymunk space, m: swarms k and j collide only if k ≡ j (mod 31), so
+# a robot that strays into a neighbouring band meets nothing there; sensing is per swarm too.
+_SWARM_GAP = 1.0
 
 
 @dataclass

@@ -8,13 +8,16 @@ from tests.conftest import SMALL
 
 
 def test_scenarios_listed():
-    assert list_scenarios() == ["door_circle", "door_square", "tunnel_ellipse", "tunnel_ring"]
+    paper = ["door_circle", "door_square", "tunnel_ellipse", "tunnel_ring"]
+    levels = ["level0_static", "level1_translating", "level2_scaling", "level3_door", "level4_tunnel"]
+    assert list_scenarios("paper") == paper and list_scenarios("learner") == levels
+    assert list_scenarios() == sorted(paper + levels)
 
 
 @pytest.mark.parametrize(
     "kwargs,fragment",
     [
-        ({"scenario": "door_triangle"}, "allowed: door_circle, door_square, tunnel_ellipse, tunnel_ring"),
+        ({"scenario": "door_triangle"}, "allowed: door_circle, door_square, level0_static"),
         ({"num_robot": 5}, "num_robot: unknown key; allowed keys here: name, description, num_robots"),
         ({"num_robots": "many"}, "num_robots: Input should be a valid integer"),
         ({"num_robots": 0}, "num_robots: Input should be greater than or equal to 1"),

@@ -12,7 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from swarm_region_env import ConfigError, load_config, make
+from swarm_region_env import ConfigError, list_scenarios, load_config, make
 from tests.conftest import SMALL
 
 VALUES = st.one_of(
@@ -140,7 +140,7 @@ def test_console_script_runs_and_reports_errors_in_one_line(tmp_path):
     assert script.is_file(), "install the project (pip install -e .) to get the swarm-region script"
     exe = [str(script)]
     out = subprocess.run([*exe, "scenarios"], capture_output=True, text=True, check=True).stdout
-    assert out.count("\n") == 4 and "door_circle" in out
+    assert out.count("\n") == len(list_scenarios()) and "door_circle" in out and "level3_door" in out
     res = subprocess.run([*exe, "run", "--scenario", "door_circle", "--policy", "analytic", "--seed", "0", "--out",
                           str(tmp_path / "r"), "--set", "num_robots=20", "--set", "region.radius=0.9",
                           "--set", "duration=0.2", "--quiet", "--gif"], capture_output=True, text=True)

@@ -19,7 +19,7 @@ def factory(**extra):
 
 
 def test_vec_env_follows_the_vec_env_contract():
-    venv = SwarmVecEnv([factory(), factory()])
+    venv = SwarmVecEnv([factory(), factory()], info_terms=True)
     assert venv.num_envs == 12
     venv.seed(2)
     venv.action_space.seed(2)

@@ -1,0 +1,162 @@
+"""Many swarms in one step: :func:`make_vector` and :class:`SwarmVectorEnv`.
+
+K independent swarms of one scenario, each with its own seed and start phase, stepped as one
+array program (:class:`core.SwarmBatch`: one pymunk space, one batched body read and write per
+physics step, one neighbour kernel over all robots with a swarm index). Rows are fixed: K swarms
+× P slots (P = ``num_robots`` plus joining robots), swarm-major, so row ``k·P + i`` is robot_i of
+swarm k. A slot whose robot has left, or has not joined yet, is inactive: its observation and
+reward are zero and its action is ignored.
+
+    venv = make_vector("door_circle", num_swarms=64, num_robots=10, scale_geometry=True)
+    obs = venv.reset_arrays(seed=0)                    # (K·P, D); swarm k is seeded with seed + k·P
+    out = venv.step_arrays(np.zeros((venv.num_rows, 2)))
+
+A swarm whose episode ends (its time is up, or every robot left) is reset at once by default
+(``auto_reset``): that step returns its new episode's first observations, its last ones in
+``final_observations``, and its episode summary in ``summaries``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium
+import numpy as np
+
+from swarm_region_env import actions as act
+from swarm_region_env.config import SwarmConfig, load_config
+from swarm_region_env.core import INFO_KEYS, SwarmBatch
+
+
+@dataclass
+class VectorStep:
+    """One step of every swarm; arrays over the K·P rows unless said."""
+
+    observations: np.ndarray  # (K·P, D) float64: the next observation (a reset swarm's first)
+    rewards: np.ndarray  # (K·P,)
+    terminated: np.ndarray  # (K·P,) bool: the robot left or was lost in this step
+    truncated: np.ndarray  # (K·P,) bool: its swarm's time ran out in this step
+    active: np.ndarray  # (K·P,) bool: the row holds a robot in ``observations``
+    final_observations: np.ndarray  # (K·P, D): the last observation of rows done in this step, else 0
+    ended: np.ndarray  # (K,) bool: the swarm's episode ended in this step
+    summaries: dict[int, dict[str, Any]] = field(default_factory=dict)  # ended swarm → episode summary
+    infos: dict[str, np.ndarray] = field(default_factory=dict)  # per-row columns (:data:`core.INFO_KEYS`)
+
+
+class SwarmVectorEnv:
+    """K swarms of one scenario as fixed rows (see the module docstring).
+
+    Args:
+        config: the validated scenario. num_swarms: K. auto_reset: reset a swarm when its episode ends.
+    """
+
+    def __init__(self, config: SwarmConfig, num_swarms: int, auto_reset: bool = True) -> None:
+        self.config = config
+        self.core = SwarmBatch(config, num_swarms)
+        self.num_swarms = num_swarms
+        self.slots = self.core.slots
+        self.num_rows = num_swarms * self.slots
+        self.auto_reset = auto_reset
+        self.observation_space: gymnasium.spaces.Box = self.core.interface.observation_space
+        self.action_space: gymnasium.spaces.Box = act.space(config.action)
+        self.obs_dim = self.observation_space.shape[0]
+        self._active = np.zeros(self.num_rows, dtype=bool)
+        self._seed: int | None = None
+
+    def _rows(self) -> np.ndarray:
+        """The global row (k·P + slot) of each core row."""
+        return self.core.world.swarm * self.slots + self.core.slot
+
+    def _scatter(self, values: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        out = np.zeros((self.num_rows, *values.shape[1:]), dtype=values.dtype)
+        out[rows] = values
+        return out
+
+    def reset_arrays(self, seed: int | None = None, options: dict | None = None) -> np.ndarray:
+        """Every swarm at the start of an episode; observations (K·P, D) float64.
+
+        Args:
+            seed: swarm k is seeded with ``seed + k·P`` (the index of its first row); None continues
+                each swarm's generator.
+        """
+        seeds = None if seed is None else [seed + k * self.slots for k in range(self.num_swarms)]
+        obs = self.core.reset(seeds)
+        rows = self._rows()
+        self._active = self._scatter(np.ones(len(rows), dtype=bool), rows)
+        return self._scatter(obs, rows)
+
+    def reset_swarms(self, swarms: np.ndarray, seeds: list[int | None] | None = None) -> np.ndarray:
+        """New episodes for these swarms only (TorchRL's partial reset); observations (K·P, D)."""
+        self.core.reset_swarms(np.asarray(swarms, dtype=int), seeds)
+        return self._observe_all()
+
+    def _observe_all(self) -> np.ndarray:
+        rows = self._rows()
+        self._active = self._scatter(np.ones(len(rows), dtype=bool), rows)
+        return self._scatter(self.core.interface.observe(self.core.snapshot), rows)
+
+    @property
+    def active(self) -> np.ndarray:
+        """(K·P,) bool: rows holding a robot now."""
+        return self._active.copy()
+
+    @property
+    def done(self) -> np.ndarray:
+        """(K,) bool: swarms whose episode is over and not yet reset (only without auto_reset)."""
+        return self.core.done.copy()
+
+    def step_arrays(self, actions: np.ndarray) -> VectorStep:
+        """Act for one control period: actions (K·P, 2), rows of inactive slots ignored.
+
+        Raises:
+            ValueError: wrong shape, non-numeric or non-finite actions of active rows (state untouched).
+        """
+        core = self.core
+        if core.world is None:
+            raise RuntimeError("step before reset_arrays(): call reset_arrays() first")
+        a = np.asarray(actions)
+        if a.shape != (self.num_rows, 2):
+            raise ValueError(f"actions: expected shape ({self.num_rows}, 2) (K·P = {self.num_swarms}·{self.slots} "
+                             f"rows, one 2-D action each), got {a.shape}")
+        if np.all(core.done):
+            raise RuntimeError("every swarm's episode is over: call reset_arrays() or reset_swarms()")
+        rows_before = self._rows()
+        a = a[rows_before]
+        if a.dtype.kind in "fiu":
+            a = a.astype(float)
+            a[~self._active[rows_before]] = 0.0  # inactive rows: ignored, whatever they hold
+        res = core.step(a)
+        rows = res.swarm * self.slots + res.slot
+        obs = self._scatter(res.observations, rows)
+        done_rows = res.terminated | res.truncated
+        final = np.zeros_like(obs)
+        final[rows[done_rows]] = res.observations[done_rows]
+        obs[rows[res.terminated]] = 0.0  # robots that left hold no row from now on
+        summaries = {int(k): core.episode(int(k)).summary() for k in np.flatnonzero(res.ended)}
+        infos = {key: self._scatter(v, rows) for key, v in res.infos.items()}
+        if self.auto_reset and res.ended.any():
+            obs = self.reset_swarms(np.flatnonzero(res.ended))
+        else:
+            # a swarm that ended without a reset keeps no active row
+            self._active = self._scatter(np.ones(core.world.num_robots, dtype=bool), self._rows())
+            self._active &= ~np.repeat(core.done, self.slots)
+            obs[~self._active] = 0.0
+        return VectorStep(obs, self._scatter(res.rewards, rows), self._scatter(res.terminated, rows),
+                          self._scatter(res.truncated, rows), self._active.copy(), final, res.ended, summaries, infos)
+
+    def episode_returns(self) -> np.ndarray:
+        """(K·P,) each row's return in its swarm's current episode."""
+        return self.core.returns.ravel().copy()
+
+    def close(self) -> None:
+        """Nothing to release (no renderer)."""
+
+
+def make_vector(scenario: str = "door_circle", num_swarms: int = 16, config: Any = None, auto_reset: bool = True,
+                **overrides: Any) -> SwarmVectorEnv:
+    """K swarms of a scenario stepped as one array program; same config keywords as ``parallel_env``."""
+    return SwarmVectorEnv(load_config(scenario, config, **overrides), num_swarms, auto_reset)
+
+
+__all__ = ["INFO_KEYS", "SwarmVectorEnv", "VectorStep", "make_vector"]

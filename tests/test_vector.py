@@ -1,0 +1,135 @@
+"""make_vector: K swarms in one step give the trajectories of K single envs, end and reset swarm by
+swarm, carry leaving and joining robots, and refuse bad input without touching the state."""
+
+import numpy as np
+import pytest
+
+from baselines.analytic import AnalyticController
+from swarm_region_env import ConfigError, make, make_vector
+
+SMALL = {"num_robots": 20, "scale_geometry": True}
+
+
+def _pair(K, seed=7, steps=300, **kw):
+    venv = make_vector(num_swarms=K, auto_reset=False, **kw)
+    obs = venv.reset_arrays(seed=seed)
+    P = venv.slots
+    singles = [make(**kw) for _ in range(K)]
+    s_obs = [e.reset_arrays(seed=seed + k * P) for k, e in enumerate(singles)]
+    ctrl = AnalyticController()
+    ctrl.configure(venv.config, venv.num_rows)
+    ctrls = [AnalyticController() for _ in range(K)]
+    for c, e in zip(ctrls, singles, strict=True):
+        c.reset(e)
+    worst, first = 0.0, 0.0
+    for _ in range(steps):
+        out = venv.step_arrays(ctrl.act(obs, np.arange(venv.num_rows)))
+        obs = out.observations
+        for k, (e, c) in enumerate(zip(singles, ctrls, strict=True)):
+            s_obs[k] = e.step_arrays(c.act(s_obs[k], e.agent_indices)).observations
+        x = venv.core.snapshot.x
+        worst = max(worst, max(np.abs(x[k * P:(k + 1) * P] - singles[k].positions).max() for k in range(K)))
+        first = max(first, np.abs(obs[:P] - s_obs[0]).max())
+    return worst, first
+
+
+@pytest.mark.parametrize("scenario", ["door_circle", "tunnel_ring"])
+def test_each_swarm_follows_its_single_env(scenario):
+    """Swarm 0 is bit-identical; the others, offset in the shared pymunk space, agree to 1e-12 m
+    (their positions round at their offset's precision)."""
+    kw = SMALL if scenario == "door_circle" else {}
+    worst, first = _pair(4, scenario=scenario, **kw)
+    assert first == 0.0
+    assert worst < 1e-12
+
+
+def test_swarms_end_and_reset_one_by_one():
+    venv = make_vector(num_swarms=3, max_cycles=5, **SMALL)
+    venv.reset_arrays(seed=0)
+    P = venv.slots
+    zeros = np.zeros((venv.num_rows, 2))
+    venv.step_arrays(zeros)
+    venv.reset_swarms([1])  # swarm 1 starts again: it ends one step after the others
+    for _ in range(3):
+        out = venv.step_arrays(zeros)
+        assert not out.ended.any() and not out.truncated.any()
+    out = venv.step_arrays(zeros)
+    assert out.ended.tolist() == [True, False, True]
+    assert out.truncated[:P].all() and not out.truncated[P:2 * P].any() and out.truncated[2 * P:].all()
+    assert set(out.summaries) == {0, 2} and out.summaries[0]["steps"] == 5
+    assert np.any(out.final_observations[:P] != 0) and np.all(out.final_observations[P:2 * P] == 0)
+    # auto-reset: the ended swarms' returned observations are their new episodes' first ones
+    assert not np.allclose(out.observations[:P], out.final_observations[:P]) and out.active.all()
+    out = venv.step_arrays(zeros)
+    assert out.ended.tolist() == [False, True, False] and out.summaries[1]["steps"] == 5
+
+
+def test_auto_reset_continues_each_swarms_generator_like_a_single_env():
+    venv = make_vector(num_swarms=2, max_cycles=3, **SMALL)
+    venv.reset_arrays(seed=5)
+    for _ in range(3):
+        out = venv.step_arrays(np.zeros((venv.num_rows, 2)))
+    assert out.ended.all()
+    P = venv.slots
+    for k in range(2):
+        env = make(max_cycles=3, **SMALL)
+        env.reset_arrays(seed=5 + k * P)
+        second = env.reset_arrays()  # None continues the generator, as the auto-reset does
+        x = venv.core.snapshot.x[k * P:(k + 1) * P]
+        if k == 0:
+            np.testing.assert_array_equal(out.observations[:P], second)
+        # swarm 1 sits offset in the space: its start is the same to rounding (and ties in a
+        # lattice start may then sort its neighbour slots differently)
+        np.testing.assert_allclose(x, env.positions, rtol=0, atol=1e-13)
+
+
+def test_leaving_and_joining_robots_inside_a_batch():
+    events = [{"time": 0.01, "kind": "leave", "robot": 3}, {"time": 0.02, "kind": "join", "position": [0.0, 0.0]}]
+    venv = make_vector(num_swarms=2, events=events, **SMALL)
+    env = make(events=events, **SMALL)
+    venv.reset_arrays(seed=1)
+    env.reset_arrays(seed=1)
+    P = venv.slots
+    assert P == 21 and venv.active.tolist() == ([True] * 20 + [False]) * 2
+    left = joined = None
+    for step in range(12):
+        out = venv.step_arrays(np.zeros((venv.num_rows, 2)))
+        res = env.step_arrays(np.zeros((len(env.agents), 2)))
+        if out.terminated.any():
+            left = step
+            assert np.flatnonzero(out.terminated).tolist() == [3, P + 3] and res.terminated.sum() == 1
+            assert np.any(out.final_observations[3] != 0) and np.all(out.observations[3] == 0)
+        if joined is None and out.active[20]:
+            joined = step
+        np.testing.assert_array_equal(out.observations[:P][out.active[:P]], res.observations[~res.terminated])
+    assert left == 4 and joined == 9  # 0.01 s and 0.02 s at the 2 ms control period
+    assert not out.active[3] and out.active[20] and out.active[P + 20]
+
+
+def test_bad_input_is_refused_and_leaves_the_state():
+    venv = make_vector(num_swarms=2, **SMALL)
+    venv.reset_arrays(seed=0)
+    x0 = venv.core.snapshot.x.copy()
+    with pytest.raises(ValueError, match=r"actions: expected shape \(40, 2\)"):
+        venv.step_arrays(np.zeros((20, 2)))
+    bad = np.zeros((venv.num_rows, 2))
+    bad[25, 0] = np.nan
+    with pytest.raises(ValueError, match=r"non-finite value .* for swarm 1 robot_5"):
+        venv.step_arrays(bad)
+    with pytest.raises(ValueError, match="numeric"):
+        venv.step_arrays(np.zeros((venv.num_rows, 2), dtype=object))
+    np.testing.assert_array_equal(venv.core.snapshot.x, x0)
+    assert venv.core.steps.tolist() == [0, 0]
+    with pytest.raises(ValueError, match="num_swarms"):
+        make_vector(num_swarms=0)
+    with pytest.raises(ConfigError, match="unknown key"):
+        make_vector(num_swarms=2, num_robot=3)
+
+
+def test_inactive_rows_actions_are_ignored():
+    events = [{"time": 0.01, "kind": "join", "position": [0.0, 0.0]}]
+    venv = make_vector(num_swarms=2, events=events, **SMALL)
+    venv.reset_arrays(seed=0)
+    a = np.zeros((venv.num_rows, 2))
+    a[~venv.active] = np.nan  # the joiners' rows are empty until they join
+    venv.step_arrays(a)
