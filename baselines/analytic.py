@@ -141,13 +141,17 @@ class AnalyticController(Policy):
         self.last: ControlTerms | None = None
 
     def reset(self, env, seed: int | None = None) -> None:
+        if env.config.interface != "paper":
+            raise ValueError("the analytic controller reads the paper interface's observation: run it with "
+                             f"interface='paper' (got {env.config.interface!r}), or feed it "
+                             "env.core.paper_observations() yourself")
         self.configure(env.config, len(env.possible_agents))
 
     def configure(self, cfg: SwarmConfig, num_agents: int) -> None:
         """Set up from a published scenario for ``num_agents`` possible robots (slots)."""
-        if cfg.interface != "paper" or cfg.action.kind != "force":
-            raise ValueError("the analytic controller reads the paper interface and commands forces: "
-                             f"got interface={cfg.interface!r}, action.kind={cfg.action.kind!r}")
+        if cfg.action.kind != "force":
+            raise ValueError(f"the analytic controller commands forces: action.kind must be 'force', "
+                             f"got {cfg.action.kind!r}")
         self.cfg = cfg
         self.gains = self._gains_override or cfg.controller
         self.region = cfg.region.build()

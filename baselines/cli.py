@@ -1,230 +1,286 @@
-"""The ``swarm-region`` command line: every job of the project without writing Python.
+"""The ``swarm-region`` command line: parses, checks every option, then calls one library function.
 
-    swarm-region scenarios
-    swarm-region show --scenario door_circle --out docs/scenarios
-    swarm-region run --scenario door_circle --policy analytic --seed 0 --out runs/circle [--set num_robots=300] [--gif]
-    swarm-region reproduce --scenario all --out runs/paper
-    swarm-region train --scenario door_circle --timesteps 200000 --seed 0 --out runs/ppo [--config train.yaml]
-    swarm-region evaluate --model runs/ppo/model.zip --scenario door_circle --episodes 5 --out runs/eval
-    swarm-region bench --out runs/bench
-
-Errors print one line and exit with status 2.
+Every mistake is one line on stderr naming the option, with exit status 2, before any simulation.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
+import os
 import sys
 from pathlib import Path
+from typing import Any
 
-from swarm_region_env import list_scenarios, load_config
-from swarm_region_env.config import parse_set
+from swarm_region_env.config import ConfigError, list_scenarios, load_config, parse_set, scenario_names
 
-POLICIES = ("analytic", "zero", "random")
+EXAMPLES = """examples:
+  swarm-region scenarios
+  swarm-region run --scenario door_circle --seed 0 --out runs/circle --figures
+  swarm-region reproduce --scenario all --seeds 20 --out runs/paper
+  swarm-region train --config configs/train/smoke.yaml --seed 0 --out runs/smoke
+  swarm-region evaluate --model runs/smoke/model.zip --episodes 20 --seed 1000 --out runs/smoke/eval
+  swarm-region leaderboard --runs runs/leaderboard --out runs/leaderboard/board
+  swarm-region bench --sizes 10 100 --out runs/bench
+"""
 
 
 class UsageError(Exception):
     """A bad command line; printed as one line."""
 
 
-def _check_scenario(name: str, allow_all: bool = False) -> list[str]:
-    names = list_scenarios()
-    if allow_all and name == "all":
-        return names
-    if name not in names:
-        allowed = (["all"] if allow_all else []) + names
-        raise UsageError(f"--scenario: unknown scenario {name!r}; allowed: {', '.join(allowed)}")
-    return [name]
+class Parser(argparse.ArgumentParser):
+    """argparse, with its errors as one line (no usage block) and exit status 2."""
 
+    def error(self, message: str):
+        raise UsageError(message)
+
+
+def _int_at_least(low: int, name: str):
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        if value < low:
+            raise argparse.ArgumentTypeError(f"expected {name}, got {value}")
+        return value
+    return parse
+
+
+SEED = _int_at_least(0, "a non-negative integer")
+POSITIVE = _int_at_least(1, "a positive integer")
+
+
+def _free_folder(path: Path, option: str = "--out") -> Path:
+    """``path`` as an output folder: refused if a file stands there."""
+    if path.exists() and not path.is_dir():
+        raise UsageError(f"{option}: {str(path)!r} is a file, not a folder; give a folder to write into")
+    return path
+
+
+def _overrides(args: argparse.Namespace) -> dict[str, Any]:
+    try:
+        return parse_set(args.set)
+    except ConfigError as err:
+        raise UsageError(str(err)) from None
+
+
+# ----- commands ------------------------------------------------------------------------------
 
 def cmd_scenarios(args: argparse.Namespace) -> int:
     for name in list_scenarios():
         cfg = load_config(name)
-        print(f"{name:16s} {cfg.num_robots} robots, {cfg.duration:g} s: {cfg.description}")
+        print(f"{name:20s} {cfg.interface:7s} {cfg.num_robots:4d} robots, {cfg.duration:g} s: {cfg.description}")
     return 0
 
 
 def cmd_show(args: argparse.Namespace) -> int:
     from baselines.show import show
 
-    for name in _check_scenario(args.scenario, allow_all=True):
-        print(show(name, args.out, args.seed))
+    names = list_scenarios() if args.scenario == "all" else scenario_names(args.scenario)
+    for name in names:
+        print(show(name, _free_folder(args.out), args.seed))
     return 0
-
-
-def make_policy(name: str, env=None):
-    """A built-in policy by name, or a saved SB3 model (a path ending in .zip)."""
-    from baselines.analytic import AnalyticController
-    from baselines.policies import RandomPolicy, ZeroPolicy
-
-    builtin = {"analytic": AnalyticController, "zero": ZeroPolicy, "random": RandomPolicy}
-    if name in builtin:
-        return builtin[name]()
-    if name.endswith(".zip"):
-        from baselines.learned import LearnedPolicy
-
-        if not Path(name).is_file():
-            raise UsageError(f"--policy: model file {name!r} not found")
-        return LearnedPolicy.load(name)
-    raise UsageError(f"--policy: unknown policy {name!r}; allowed: {', '.join(POLICIES)} or a saved model .zip")
 
 
 def cmd_run(args: argparse.Namespace) -> int:
     from baselines.figures import snapshot_figure, timeseries_figure
+    from baselines.policies import make_policy
     from baselines.reproduce import format_table
-    from baselines.results import jsonable, write_gif
+    from baselines.results import write_gif, write_metrics
     from baselines.rollout import frame_stride, run_episode
     from swarm_region_env import make
 
-    _check_scenario(args.scenario)
-    overrides = parse_set(args.set)
+    out = _free_folder(args.out)
+    overrides = _overrides(args)
+    env = make(args.scenario, render_mode="rgb_array" if args.gif else None, **overrides)  # checks the config
     policy = make_policy(args.policy)
-    env = make(args.scenario, render_mode="rgb_array" if args.gif else None, **overrides)
-    gif_every = frame_stride(env) if args.gif else 0
-    roll = run_episode(env, policy, seed=args.seed, snapshot_times=env.config.snapshots, gif_every=gif_every,
-                       progress=not args.quiet)
-    args.out.mkdir(parents=True, exist_ok=True)
-    summary = {"scenario": args.scenario, "policy": args.policy, "seed": args.seed, **roll.summary}
-    metrics = {"final": jsonable(summary), "per_step": {"time": roll.times, **roll.series}}
-    (args.out / "metrics.json").write_text(json.dumps(metrics, indent=1))
+    roll = run_episode(env, policy, seed=args.seed, snapshot_times=env.config.snapshots,
+                       gif_every=frame_stride(env) if args.gif else 0, progress=not args.quiet)
+    out.mkdir(parents=True, exist_ok=True)
+    row = {"scenario": args.scenario, "policy": policy.name, "seed": args.seed, **roll.summary}
+    write_metrics(out / "metrics.json", "run", [row], [k for k in roll.summary if isinstance(roll.summary[k], float)],
+                  overrides, {"time": roll.times, **roll.series})
     written = ["metrics.json"]
     if args.figures:
-        snapshot_figure(roll, args.out / "snapshots.png", f"{args.scenario} · {args.policy}")
-        timeseries_figure(roll, args.out / "timeseries.png", f"{args.scenario} · {args.policy}")
+        snapshot_figure(roll, out / "snapshots.png", args.scenario)
+        timeseries_figure(roll, out / "timeseries.png", args.scenario)
         written += ["snapshots.png", "timeseries.png"]
     if args.gif:
-        write_gif(roll.frames, args.out / "episode.gif")
+        write_gif(roll.frames, out / "episode.gif")
         written.append("episode.gif")
     env.close()
-    print(format_table([summary]))
-    print(f"wrote {', '.join(str(args.out / w) for w in written)}")
+    print(format_table([row]))
+    print(f"wrote {', '.join(str(out / w) for w in written)}")
     return 0
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
     from baselines import reproduce
 
-    print(reproduce.run(args.scenario, args.out, args.seeds, args.gif, not args.quiet, parse_set(args.set)))
+    overrides = _overrides(args)
+    for name in scenario_names(args.scenario, allow_all=True):
+        load_config(name, **overrides)
+    print(reproduce.run(args.scenario, _free_folder(args.out), args.seeds, args.gif, not args.quiet, overrides))
     return 0
 
 
 def cmd_train(args: argparse.Namespace) -> int:
     from baselines.train import TrainConfig, train
 
-    _check_scenario(args.scenario)
-    cfg = TrainConfig.from_sources(args.config, scenario=args.scenario, total_timesteps=args.timesteps,
-                                   seed=args.seed, algo=args.algo, overrides=parse_set(args.set))
-    path = train(cfg, args.out, progress=not args.quiet)
-    print(f"wrote {path}")
+    cfg = TrainConfig.from_sources(args.config, overrides=_overrides(args), scenario=args.scenario,
+                                   total_timesteps=args.timesteps, seed=args.seed, algo=args.algo)
+    print(f"wrote {train(cfg, _free_folder(args.out), progress=not args.quiet)}")
     return 0
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from baselines.evaluate import evaluate
+    from baselines.evaluate import evaluate, format_table
 
-    _check_scenario(args.scenario)
-    entries = []
-    for model in args.model or []:
+    for model in args.model:
         if not Path(model).is_file():
             raise UsageError(f"--model: file {model!r} not found")
-        entries.append(model)
-    for name in args.policy or []:
-        make_policy(name)  # validates the name
-        entries.append(name)
-    if not entries:
-        raise UsageError("evaluate needs --model PATH and/or --policy NAME")
-    table = evaluate(entries, args.scenario, args.episodes, args.out, seed=args.seed, overrides=parse_set(args.set),
-                     gif=args.gif, progress=not args.quiet)
-    print(table)
-    print(f"wrote {args.out / 'metrics.json'}, {args.out / 'table.md'}")
+    if not args.model and args.scenario is None:
+        raise UsageError("evaluate needs --model PATH (the task is the model's) or --scenario NAME")
+    if args.scenario is not None:
+        scenario_names(args.scenario)
+    out = _free_folder(args.out)
+    rows = evaluate(args.model, args.policy, args.scenario, args.episodes, out, seed=args.seed,
+                    overrides=_overrides(args), gif=args.gif, workers=args.workers)
+    print(format_table(rows))
+    print(f"wrote {out / 'metrics.json'}, {out / 'table.md'}")
+    return 0
+
+
+def cmd_leaderboard(args: argparse.Namespace) -> int:
+    from baselines.leaderboard import build
+
+    if not args.runs.is_dir():
+        raise UsageError(f"--runs: {str(args.runs)!r} is not a folder")
+    print(build(args.runs, _free_folder(args.out)))
     return 0
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from benchmarks.bench_step import main as bench_main
+    from baselines.bench import run as bench_run
 
-    argv = ["--out", str(args.out), "--sizes", *[str(n) for n in args.sizes]]
-    return bench_main(argv)
+    bench_run(args.sizes, _free_folder(args.out), args.repeats, args.swarms, args.vmas, args.ppo)
+    return 0
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="swarm-region", description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+# ----- parser --------------------------------------------------------------------------------
 
-    def common(p: argparse.ArgumentParser, scenario_default: str = "door_circle", out: str | None = None) -> None:
-        p.add_argument("--scenario", default=scenario_default, help=f"scenario name (default {scenario_default}); "
-                       "see 'swarm-region scenarios'")
-        p.add_argument("--seed", type=int, default=0, help="seed of the start placement (default 0)")
-        if out:
-            p.add_argument("--out", type=Path, default=Path(out), help=f"output folder (default {out})")
+def build_parser() -> Parser:
+    parser = Parser(prog="swarm-region", description="Dynamic region following for robot swarms (Hou, Cheah, "
+                    "Slotine, ICRA 2009): run, reproduce, train, evaluate, rank, benchmark.",
+                    formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXAMPLES)
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
 
-    def overrides(p: argparse.ArgumentParser) -> None:
+    def scenario(p, default: str | None = "door_circle", allow_all: bool = False) -> None:
+        extra = ", or 'all' (the paper's four)" if allow_all else ""
+        p.add_argument("--scenario", default=default, metavar="NAME",
+                       help=f"scenario name (default {default}){extra}; see 'swarm-region scenarios'")
+
+    def overrides(p) -> None:
         p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                       help="override a config key, repeatable: --set num_robots=300 --set robot.radius=0.04")
+                       help="override a config key, repeatable; values are YAML: --set num_robots=300 "
+                       "--set robot.radius=0.04 --set 'motion.s1.knots=[[0, 0.5]]'")
+
+    def quiet(p) -> None:
+        p.add_argument("--quiet", action="store_true", help="no progress bar")
 
     p = sub.add_parser("scenarios", help="list the scenarios, one line each")
     p.set_defaults(func=cmd_scenarios)
 
-    p = sub.add_parser("show", help="render a scenario's start and region to PNG")
-    common(p, "all", "docs/scenarios")
+    p = sub.add_parser("show", help="render scenarios' start states to PNG")
+    scenario(p, "all")
+    p.add_argument("--seed", type=SEED, default=0, help="seed of the start placement (default 0)")
+    p.add_argument("--out", type=Path, default=Path("runs/scenarios"), help="output folder (default runs/scenarios)")
     p.set_defaults(func=cmd_show)
 
-    p = sub.add_parser("run", help="run a policy on a scenario, print and write its metrics")
-    common(p, out="runs/run")
+    p = sub.add_parser("run", help="run one policy for one episode; print and write its metrics")
+    scenario(p)
     p.add_argument("--policy", default="analytic", help="analytic, zero, random, or a saved model .zip")
+    p.add_argument("--seed", type=SEED, default=0, help="seed of the episode (default 0)")
+    p.add_argument("--out", type=Path, default=Path("runs/run"), help="output folder (default runs/run)")
     p.add_argument("--gif", action="store_true", help="also write episode.gif")
     p.add_argument("--figures", action="store_true", help="also write snapshots.png and timeseries.png")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
     overrides(p)
+    quiet(p)
     p.set_defaults(func=cmd_run)
 
-    p = sub.add_parser("reproduce", help="the paper's figures and metrics table (one scenario or all)")
-    common(p, "all", "runs/paper")
-    p.add_argument("--seeds", type=int, default=20, help="episodes with seeds 0..SEEDS−1 (default 20)")
-    p.add_argument("--gif", action="store_true", help="also write episode.gif per scenario")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p = sub.add_parser("reproduce", help="the paper's figures and metrics table over many seeds")
+    scenario(p, "all", allow_all=True)
+    p.add_argument("--seeds", type=POSITIVE, default=20, help="episodes with seeds 0..SEEDS−1 (default 20)")
+    p.add_argument("--out", type=Path, default=Path("runs/paper"), help="output folder (default runs/paper)")
+    p.add_argument("--gif", action="store_true", help="also write episode.gif of seed 0 per scenario")
     overrides(p)
+    quiet(p)
     p.set_defaults(func=cmd_reproduce)
 
-    p = sub.add_parser("train", help="train a policy with Stable-Baselines3 (needs the 'rl' extra)")
-    common(p, out="runs/train")
-    p.add_argument("--timesteps", type=int, default=None, help="total agent-steps (overrides the config)")
-    p.add_argument("--algo", choices=("ppo", "sac", "td3"), default=None, help="algorithm (default ppo)")
-    p.add_argument("--config", type=Path, default=None, help="training YAML (see configs/train/)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p = sub.add_parser("train", help="train a shared policy with Stable-Baselines3 (the 'rl' extra)")
+    p.add_argument("--config", type=Path, default=None, help="training YAML (configs/train/)")
+    scenario(p, None)
+    p.add_argument("--timesteps", type=POSITIVE, default=None, help="total agent-steps (overrides the config)")
+    p.add_argument("--seed", type=SEED, default=None, help="seed of the run (overrides the config)")
+    p.add_argument("--algo", choices=("ppo", "sac", "td3"), default=None, help="algorithm (default: the config's)")
+    p.add_argument("--out", type=Path, default=Path("runs/train"), help="output folder (default runs/train)")
     overrides(p)
+    quiet(p)
     p.set_defaults(func=cmd_train)
 
-    p = sub.add_parser("evaluate", help="compare a saved model and built-in policies on the same seeds")
-    common(p, out="runs/eval")
-    p.add_argument("--model", action="append", help="a saved model .zip (from 'train'), repeatable")
-    p.add_argument("--policy", action="append", choices=POLICIES, help="also evaluate a built-in policy (repeatable)")
-    p.add_argument("--episodes", type=int, default=5, help="episodes, seeds seed..seed+episodes-1 (default 5)")
-    p.add_argument("--gif", action="store_true", help="GIF of the first episode of each entry")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p = sub.add_parser("evaluate", help="saved models and reference policies on the same held-out seeds")
+    p.add_argument("--model", action="append", default=[], metavar="PATH", help="a saved model .zip, repeatable")
+    p.add_argument("--policy", action="append", default=[], choices=("zero", "random"),
+                   help="also a reference policy, repeatable (the analytic rows are always there)")
+    scenario(p, None)
+    p.add_argument("--episodes", type=POSITIVE, default=20, help="episodes, seeds seed..seed+episodes−1 (default 20)")
+    p.add_argument("--seed", type=SEED, default=1000, help="first seed (default 1000, held out from training)")
+    p.add_argument("--out", type=Path, default=Path("runs/eval"), help="output folder (default runs/eval)")
+    p.add_argument("--gif", action="store_true", help="GIF of the first episode of each row")
+    p.add_argument("--workers", type=POSITIVE, default=1, help="processes running episodes (default 1)")
     overrides(p)
     p.set_defaults(func=cmd_evaluate)
 
-    p = sub.add_parser("bench", help="performance benchmark (benchmarks/bench_step.py)")
-    p.add_argument("--out", type=Path, default=Path("runs/bench"))
-    p.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000, 10000])
+    p = sub.add_parser("leaderboard", help="IQM and 95 %% CIs over training runs, with learning curves")
+    p.add_argument("--runs", type=Path, default=Path("runs/leaderboard"), help="folder of runs (evaluate output)")
+    p.add_argument("--out", type=Path, default=Path("runs/leaderboard/board"), help="output folder")
+    p.set_defaults(func=cmd_leaderboard)
+
+    p = sub.add_parser("bench", help="performance benchmark: steps/s against N and swarms, VMAS, PPO")
+    p.add_argument("--out", type=Path, default=Path("runs/bench"), help="output folder (default runs/bench)")
+    p.add_argument("--sizes", type=POSITIVE, nargs="+", default=[10, 100, 1000, 10000], help="robots N")
+    p.add_argument("--swarms", type=POSITIVE, nargs="+", default=[1, 16, 64, 256],
+                   help="swarms K of make_vector (at N = 10 and 100)")
+    p.add_argument("--repeats", type=POSITIVE, default=5, help="repeats per timing; the median is reported")
+    p.add_argument("--vmas", action=argparse.BooleanOptionalAction, default=True,
+                   help="also time VMAS navigation where installed (default on)")
+    p.add_argument("--ppo", action=argparse.BooleanOptionalAction, default=True,
+                   help="also time SB3 PPO end to end at K = 32 × N = 10 (default on)")
     p.set_defaults(func=cmd_bench)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    command = (argv if argv is not None else sys.argv[1:])[:1]
+    prefix = f"swarm-region {command[0]}" if command and not command[0].startswith("-") else "swarm-region"
     try:
+        args = parser.parse_args(argv)
         return args.func(args)
-    except (UsageError, ValueError, FileNotFoundError, FloatingPointError) as err:
-        print(f"swarm-region {args.command}: error: {err}".replace("\n", " "), file=sys.stderr)
+    except (UsageError, ConfigError, ValueError, FileNotFoundError, FloatingPointError) as err:
+        print(f"{prefix}: error: {err}".replace("\n", " "), file=sys.stderr)
         return 2
     except ImportError as err:
-        print(f"swarm-region {args.command}: error: {err}; install the extra: pip install -e '.[rl]'",
-              file=sys.stderr)
+        print(f"{prefix}: error: {err}; install the extra: pip install 'swarm-region-env[rl]'", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # `swarm-region scenarios | head -2`: the reader went away, which is fine
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
+    except KeyboardInterrupt:
+        print(f"{prefix}: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

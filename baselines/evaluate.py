@@ -1,84 +1,115 @@
-"""Evaluate saved models and built-in policies on the same scenario and seeds.
+"""Evaluate saved models and the reference policies on one task and the same held-out seeds.
 
-    swarm-region evaluate --model runs/ppo/model.zip --scenario door_circle --episodes 5 --out runs/eval
-    python -m baselines.evaluate --model runs/ppo/model.zip --policy zero --policy random --out runs/eval
+    swarm-region evaluate --model runs/l1/ppo/seed0/model.zip --episodes 20 --seed 1000 --out runs/l1/ppo/seed0/eval
+    swarm-region evaluate --scenario door_circle --policy zero --episodes 5 --out runs/eval
 
-The analytic baseline is always the reference row. Writes ``metrics.json`` (per-episode and
-mean values under the metrics module's names), ``table.md`` and, with ``--gif``, one GIF per entry.
+The task (scenario and the overrides that define it) comes from the models' saved configs, or from
+``--scenario``. Rows, one per (policy, episode), all on seeds seed..seed+episodes−1: ``analytic`` (the
+paper's controller on the paper's interface at its 2 ms period), ``analytic@<period>`` (the same at
+the task's control period, when that differs), the ``--policy`` names (zero, random) and each model.
+Writes ``metrics.json`` (:mod:`baselines.results`' schema; a ``policy`` name per row) and ``table.md``.
 """
 
 from __future__ import annotations
 
-import json
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
-from baselines.results import jsonable, markdown_table, write_gif
+from baselines.policies import make_policy
+from baselines.results import markdown_table, statistics, write_gif, write_metrics
 from baselines.rollout import frame_stride, run_episode
-from swarm_region_env import make
+from swarm_region_env import SwarmRegionEnv
+from swarm_region_env.config import ConfigError, SwarmConfig, load_config
 
 COLUMNS = [
-    ("return_per_robot", "return/robot", "{:.3f}"),
-    ("final_fraction_inside", "within 2 cm", "{:.0%}"),
-    ("final_fraction_strictly_inside", "strictly inside", "{:.0%}"),
-    ("final_min_pair_distance_over_rs", "min dist/(r·s)", "{:.2f}"),
-    ("final_max_outside_distance", "max outside (m)", "{:.3f}"),
-    ("collisions", "collisions", "{:.1f}"),
+    ("time_avg_fraction_inside", "time-avg within 2 cm", "{:.3f}"),
+    ("final_fraction_inside", "within 2 cm at end", "{:.0%}"),
+    ("min_pair_distance_over_rs", "min dist/(r·s)", "{:.2f}"),
+    ("collisions_per_robot", "collisions/robot", "{:.2f}"),
+    ("lost_per_robot", "lost/robot", "{:.2f}"),
     ("wall_contacts", "wall contacts", "{:.1f}"),
-    ("effort_integral", "∫‖u‖² dt", "{:.0f}"),
-    ("time_to_convergence", "converged (s)", "{:.2f}"),
+    ("paper_return_per_robot", "paper return/robot", "{:.4g}"),
+    ("return_per_robot", "own return/robot", "{:.4g}"),
 ]
+KEYS = [k for k, _, _ in COLUMNS]
+PAPER_PERIOD = {"physics_dt": 0.002, "substeps": 1}
 
 
-def _policy(entry: str):
-    from baselines.cli import make_policy
+def analytic_config(task: SwarmConfig, period: dict[str, Any] | None) -> SwarmConfig:
+    """The task for the analytic controller: the paper's interface and force actions, at ``period``
+    (physics_dt, substeps) or the task's own."""
+    data = task.model_dump()
+    data.update(interface="paper", action={**data["action"], "kind": "force"}, **(period or {}))
+    return load_config(None, config=data)
 
-    return make_policy(entry)
+
+def entries(task: SwarmConfig, models: list[str], policies: list[str], analytic: bool = True
+            ) -> list[tuple[str, str, SwarmConfig]]:
+    """(row name, policy spec, config) for every row of the evaluation, the analytic ones first."""
+    rows = []
+    if analytic:
+        paper = analytic_config(task, PAPER_PERIOD)
+        rows.append(("analytic", "analytic", paper))
+        if task.control_dt != paper.control_dt or task.physics_dt != paper.physics_dt:
+            rows.append((f"analytic@{task.control_dt * 1000:g}ms", "analytic", analytic_config(task, None)))
+    for name in policies:
+        if name != "analytic":
+            rows.append((name, name, task))
+    for path in models:
+        rows.append((Path(path).parent.name, path, task))
+    return rows
 
 
-def evaluate(entries: list[str], scenario: str, episodes: int, out: Path, seed: int = 0,
-             overrides: dict[str, Any] | None = None, gif: bool = False, progress: bool = True) -> str:
-    """Run every entry (model path or built-in name; 'analytic' added first) on seeds seed..seed+episodes-1."""
+def episode(job: tuple[str, str, dict[str, Any], int, str | None]) -> dict[str, Any]:
+    """One evaluation episode; ``job`` = (row name, policy spec, config dump, seed, GIF path or None)."""
+    name, spec, config, seed, gif = job
+    env = SwarmRegionEnv(None, config=config, render_mode="rgb_array" if gif else None)
+    policy = make_policy(spec)
+    roll = run_episode(env, policy, seed=seed, gif_every=frame_stride(env) if gif else 0)
+    if gif:
+        write_gif(roll.frames, Path(gif))
+    env.close()
+    cfg = env.config
+    return {"scenario": cfg.name, "policy": name, "seed": seed, "num_robots": cfg.num_robots,
+            "control_dt": cfg.control_dt, "interface": cfg.interface, "action": cfg.action.kind, **roll.summary}
+
+
+def evaluate(models: list[str], policies: list[str], scenario: str | None, episodes: int, out: Path,
+             seed: int = 1000, overrides: dict[str, Any] | None = None, gif: bool = False, workers: int = 1,
+             analytic: bool = True) -> list[dict[str, Any]]:
+    """Run every row on seeds seed..seed+episodes−1; write ``metrics.json`` and ``table.md``; the episode rows.
+    ``analytic=False`` leaves the analytic rows out (a batch that evaluated them once already)."""
+    if episodes < 1:
+        raise ConfigError(f"--episodes: expected at least 1 episode, got {episodes}")
+    overrides = overrides or {}
+    if models:
+        from baselines.learned import LearnedPolicy
+
+        tasks = [LearnedPolicy.load(m).train_config for m in models]
+        names = {t.get("scenario") for t in tasks}
+        if scenario is None and len(names) > 1:
+            raise ConfigError(f"--model: the models were trained on different scenarios {sorted(names)}; "
+                              "evaluate them separately or give --scenario")
+        task = load_config(scenario or tasks[0].get("scenario"), **{**tasks[0].get("env", {}), **overrides})
+    else:
+        task = load_config(scenario or "door_circle", **overrides)
     out.mkdir(parents=True, exist_ok=True)
-    entries = ["analytic", *[e for e in entries if e != "analytic"]]
-    results: dict[str, Any] = {}
-    for entry in entries:
-        episodes_out = []
-        for k in range(episodes):
-            env = make(scenario, render_mode="rgb_array" if gif and k == 0 else None, **(overrides or {}))
-            policy = _policy(entry)
-            roll = run_episode(env, policy, seed=seed + k, gif_every=frame_stride(env) if gif and k == 0 else 0,
-                               progress=progress)
-            row = dict(roll.summary)
-            row["return_per_robot"] = float(np.mean(env.episode_returns()))
-            row["seed"] = seed + k
-            episodes_out.append(jsonable(row))
-            if gif and k == 0:
-                write_gif(roll.frames, out / f"{_slug(entry)}.gif")
-            env.close()
-        results[entry] = {"episodes": episodes_out, "mean": _mean(episodes_out)}
-    (out / "metrics.json").write_text(json.dumps({"scenario": scenario, "seeds": list(range(seed, seed + episodes)),
-                                                  "overrides": overrides or {}, "results": results}, indent=1))
-    table = format_table(results)
-    (out / "table.md").write_text(table + "\n")
-    return table
+    jobs = [(name, spec, cfg.model_dump(), seed + k, str(out / f"{name}.gif") if gif and k == 0 else None)
+            for name, spec, cfg in entries(task, models, policies, analytic) for k in range(episodes)]
+    if workers > 1:
+        with ProcessPoolExecutor(workers) as pool:
+            rows = list(pool.map(episode, jobs))
+    else:
+        rows = [episode(job) for job in jobs]
+    write_metrics(out / "metrics.json", "evaluate", rows, KEYS, overrides)
+    (out / "table.md").write_text(format_table(rows) + "\n")
+    return rows
 
 
-def _slug(entry: str) -> str:
-    return Path(entry).parent.name if entry.endswith(".zip") else entry
-
-
-def _mean(rows: list[dict[str, Any]]) -> dict[str, float]:
-    keys = [k for k, _, _ in COLUMNS]
-    out = {}
-    for k in keys:
-        vals = [r[k] for r in rows if isinstance(r.get(k), (int, float))]
-        out[k] = float(np.mean(vals)) if vals else float("nan")
-    return out
-
-
-def format_table(results: dict[str, Any]) -> str:
-    """Markdown: one row per policy, means over the episodes."""
-    return markdown_table("policy", [(_slug(entry), res["mean"]) for entry, res in results.items()], COLUMNS)
+def format_table(rows: list[dict[str, Any]]) -> str:
+    """Markdown: one row per policy, the median over its episodes."""
+    policies = list(dict.fromkeys(r["policy"] for r in rows))
+    values = [(p, {k: statistics(r.get(k) for r in rows if r["policy"] == p)["median"] for k in KEYS})
+              for p in policies]
+    return markdown_table("policy (median of episodes)", values, COLUMNS)

@@ -1,25 +1,28 @@
-"""A saved SB3 model as a policy on the array path (same interface as the analytic controller)."""
+"""A saved SB3 model as a policy on the array path (the :class:`~baselines.policies.Policy` interface)."""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
 
+from baselines.algorithms import algorithm
 from baselines.analytic import AnalyticController, residual_action
 from baselines.policies import Policy
-from swarm_region_env.env import SwarmRegionEnv
+from swarm_region_env.config import SwarmConfig, load_config
 
 
 class LearnedPolicy(Policy):
     """Loads ``model.zip`` with its ``train_config.yaml`` and ``obs_rms.npz`` from the same folder.
 
-    Actions are deterministic; in residual mode the analytic controller's action is added,
+    Actions are deterministic, from one forward pass of the policy network for all robots per step
+    (no gradients, one torch thread); in residual mode the analytic controller's action is added,
     exactly as during training.
     """
 
-    def __init__(self, model, train_config: dict, obs_rms: dict | None, name: str = "learned") -> None:
+    def __init__(self, model, train_config: dict[str, Any], obs_rms: dict | None, name: str = "learned") -> None:
         self.model = model
         self.train_config = train_config
         self.obs_rms = obs_rms
@@ -29,23 +32,29 @@ class LearnedPolicy(Policy):
 
     @classmethod
     def load(cls, path: str | Path) -> LearnedPolicy:
-        from stable_baselines3 import PPO, SAC, TD3
+        import torch
 
+        torch.set_num_threads(1)
         path = Path(path)
         folder = path.parent
         cfg_path = folder / "train_config.yaml"
         cfg = yaml.safe_load(cfg_path.read_text()) if cfg_path.is_file() else {}
-        algo = {"ppo": PPO, "sac": SAC, "td3": TD3}[cfg.get("algo", "ppo")]
-        model = algo.load(path, device="cpu")
+        model = algorithm(cfg.get("algo", "ppo")).load(path, device="cpu")
         rms_path = folder / "obs_rms.npz"
         rms = dict(np.load(rms_path)) if rms_path.is_file() else None
-        return cls(model, cfg, rms, name=f"learned:{folder.name}")
+        return cls(model, cfg, rms, name=folder.name)
 
-    def reset(self, env: SwarmRegionEnv, seed: int | None = None) -> None:
+    def task_config(self, **overrides: Any) -> SwarmConfig:
+        """The task the model was trained for (its scenario and ``env``), without the training-only keys."""
+        tc = self.train_config
+        return load_config(tc.get("scenario", "door_circle"), **{**tc.get("env", {}), **overrides})
+
+    def reset(self, env, seed: int | None = None) -> None:
         space = env.action_space(env.possible_agents[0])
         self._low, self._high = space.low.astype(float), space.high.astype(float)
+        self._env = env
         if self.residual is not None:
-            self.residual.reset(env)
+            self.residual.configure(env.config, len(env.possible_agents))
 
     def normalize(self, obs: np.ndarray) -> np.ndarray:
         if self.obs_rms is None:
@@ -54,11 +63,16 @@ class LearnedPolicy(Policy):
         return np.clip(o, -self.obs_rms["clip"], self.obs_rms["clip"]).astype(np.float32)
 
     def act(self, obs: np.ndarray, agent_indices: np.ndarray) -> np.ndarray:
+        import torch
+
         # The adapter hands SB3 float32 observations; cast the same way before normalising.
         obs32 = obs.astype(np.float32).astype(np.float64)
-        action, _ = self.model.predict(self.normalize(obs32), deterministic=True)
-        action = np.clip(np.asarray(action, dtype=float), self._low, self._high)
+        with torch.no_grad():
+            tensor = torch.as_tensor(self.normalize(obs32))
+            action = self.model.policy._predict(tensor, deterministic=True).numpy()
+        action = np.clip(np.asarray(action, dtype=float).reshape(len(obs), -1), self._low, self._high)
         if self.residual is not None:
-            action = residual_action(self.residual, obs, agent_indices, action, self.residual_scale, self._low,
+            paper = self._env.core.paper_observations()
+            action = residual_action(self.residual, paper, agent_indices, action, self.residual_scale, self._low,
                                      self._high)
         return action

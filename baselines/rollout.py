@@ -95,7 +95,7 @@ def run_episode(
     out.times = list(episode.times)
     for key in STEP_SERIES:
         out.series[key] = episode.series(key).tolist()
-    out.summary = episode.summary()
+    out.summary = env.summary()
     if "max_s" in out.series:
         out.summary["final_max_s"] = out.series["max_s"][-1]
         out.summary["final_max_delta_eps"] = out.series["max_delta_eps"][-1]

@@ -59,7 +59,7 @@ class SwarmRunner:
         obs = self.env.reset_arrays(seed=seed)
         if self.residual is not None:
             self.residual.configure(self.env.config, self.slots)
-        self._obs = obs
+        self._obs = self.env.paper_observations() if self.residual is not None else obs
         self._returns, self._lengths = np.zeros(self.slots), np.zeros(self.slots, dtype=int)
         return obs.astype(np.float32)
 
@@ -81,21 +81,26 @@ class SwarmRunner:
             infos: list[dict[str, Any]] = [{key: v[k] for key, v in columns} for k in range(self.slots)]
         else:
             infos = [{} for _ in range(self.slots)]
+        P = venv.slots
+        # the first done row of each swarm that ended carries the flag loggers count episodes by
+        first_done = {int(j) * P + int(np.flatnonzero(dones[j * P:(j + 1) * P])[0]) for j in np.flatnonzero(res.ended)}
         for k in np.flatnonzero(dones):
             info = infos[k]
             info["terminal_observation"] = res.final_observations[k].astype(np.float32)
             info["TimeLimit.truncated"] = bool(res.truncated[k] and not res.terminated[k])
             info["episode"] = {"r": float(self._returns[k]), "l": int(self._lengths[k]),
-                               "t": float(venv.core.time[k // venv.slots])}
-            summary = res.summaries.get(int(k // venv.slots))
+                               "t": float(self._lengths[k] * venv.config.control_dt)}
+            summary = res.summaries.get(int(k // P))
             if summary is not None:
                 info["swarm"] = dict(summary)
+                if k in first_done:
+                    info["swarm_episode_end"] = True
             self._returns[k], self._lengths[k] = 0.0, 0
         if self.residual is not None and res.ended.any():  # θ̂ starts again with the swarm's new episode
             for k in np.flatnonzero(res.ended):
                 rows = slice(k * venv.slots, (k + 1) * venv.slots)
                 self.residual.theta_hat[rows] = np.asarray(self.residual.gains.theta_hat0)
-        self._obs = res.observations
+        self._obs = venv.paper_observations() if self.residual is not None else res.observations
         return res.observations.astype(np.float32), res.rewards.astype(np.float32), dones, infos
 
     def call(self, name: str, *args: Any, **kwargs: Any) -> Any:

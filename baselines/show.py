@@ -1,6 +1,6 @@
 """Render each scenario's start and region to PNG (pygame-ce, the environment's own renderer).
 
-    python -m baselines.show --out docs/scenarios [--scenario door_circle] [--seed 0]
+    python -m baselines.show --out runs/scenarios [--scenario door_circle] [--seed 0]
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ def show(scenario: str, out: Path, seed: int = 0) -> Path:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description="Render scenarios' start states to PNG.")
     parser.add_argument("--scenario", default="all", help="a scenario name or 'all' (default)")
-    parser.add_argument("--out", type=Path, default=Path("docs/scenarios"))
+    parser.add_argument("--out", type=Path, default=Path("runs/scenarios"))
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
     names = list_scenarios() if args.scenario == "all" else [args.scenario]

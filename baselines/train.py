@@ -1,16 +1,21 @@
 """Train a shared policy for all robots with Stable-Baselines3 (PPO by default; SAC, TD3).
 
-    swarm-region train --scenario door_circle --timesteps 200000 --seed 0 --out runs/ppo [--config train.yaml]
-    python -m baselines.train --config configs/train/door_circle_ppo.yaml --out runs/ppo
+    swarm-region train --config configs/train/smoke.yaml --seed 0 --out runs/smoke
+    python -m baselines.train --config configs/train/level1_ppo.yaml --seed 3 --out runs/l1/ppo/seed3
 
-Writes ``model.zip``, ``train_config.yaml`` (the config it was trained on), ``obs_rms.npz`` (the
-VecNormalize statistics, when normalising), ``checkpoints/`` and ``tb/`` (tensorboard).
-Timesteps count agent-steps: one env step of N robots is N timesteps.
+Writes ``model.zip``, ``train_config.yaml`` (the config it was trained on, with the seed),
+``obs_rms.npz`` (the VecNormalize statistics, when normalising), ``curve.csv`` (one row per swarm
+episode: the agent-steps so far and the episode's metrics), ``checkpoints/`` and ``tb/`` (tensorboard).
+Timesteps count agent-steps: one step of K swarms of N robots is K·N timesteps. ``env`` holds the
+overrides that define the task (kept when the model is evaluated); ``train_env`` those for training
+only, such as a random start phase and short episodes.
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
+import math
 import sys
 from pathlib import Path
 from typing import Any, Literal
@@ -19,11 +24,15 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from swarm_region_env import ConfigError, load_config
+from baselines.algorithms import ALGORITHMS, algorithm
+from swarm_region_env.config import ConfigError, load_config, scenario_names
+
+CURVE_KEYS = ("time_avg_fraction_inside", "return_per_robot", "paper_return_per_robot", "collisions_per_robot",
+              "lost_per_robot", "min_pair_distance_over_rs")
 
 
 class Stage(BaseModel):
-    """One curriculum stage: environment overrides for a share of the timesteps."""
+    """One curriculum stage: training-only environment overrides for a share of the timesteps."""
 
     model_config = ConfigDict(extra="forbid")
     fraction: float = Field(gt=0, le=1, description="share of total_timesteps")
@@ -31,22 +40,23 @@ class Stage(BaseModel):
 
 
 class TrainConfig(BaseModel):
-    """A training run. ``env`` holds environment overrides (any SwarmConfig key)."""
+    """A training run; every key is documented by its description (``swarm-region train --help``)."""
 
     model_config = ConfigDict(extra="forbid")
-    scenario: str = "door_circle"
+    scenario: str = Field("level0_static", description="a scenario name (swarm-region scenarios)")
     algo: Literal["ppo", "sac", "td3"] = "ppo"
-    total_timesteps: int = Field(200_000, ge=1)
-    seed: int = 0
-    n_envs: int = Field(1, ge=1, description="environments (each with all its robots)")
-    subprocess: bool = False
-    env: dict[str, Any] = Field(default_factory=dict)
+    total_timesteps: int = Field(200_000, ge=1, description="agent-steps, met to within one rollout")
+    seed: int = Field(0, ge=0)
+    num_swarms: int = Field(16, ge=1, description="swarms stepped together (each robot a sample)")
+    workers: int = Field(1, ge=1, description="processes sharing the swarms (1: in this process)")
+    env: dict[str, Any] = Field(default_factory=dict, description="task overrides, kept at evaluation")
+    train_env: dict[str, Any] = Field(default_factory=dict, description="overrides for training only")
     curriculum: list[Stage] = Field(default_factory=list)
-    normalize: bool = True
-    residual: bool = False
-    residual_scale: float = Field(0.25, gt=0)
-    hyperparams: dict[str, Any] = Field(default_factory=dict)
-    checkpoint_every: int = Field(50_000, ge=1, description="agent-steps between checkpoints")
+    normalize: bool = Field(True, description="VecNormalize observations and rewards")
+    residual: bool = Field(False, description="learn a correction added to the analytic controller's force")
+    residual_scale: float = Field(0.25, gt=0, description="the learned action's share of the force bound")
+    hyperparams: dict[str, Any] = Field(default_factory=dict, description="SB3 keyword arguments")
+    checkpoint_every: int = Field(1_000_000, ge=1, description="agent-steps between checkpoints")
     policy_net: list[int] = Field(default_factory=lambda: [64, 64])
 
     @classmethod
@@ -57,7 +67,10 @@ class TrainConfig(BaseModel):
         if path is not None:
             if not Path(path).is_file():
                 raise ConfigError(f"--config: file {str(path)!r} not found")
-            data = yaml.safe_load(Path(path).read_text()) or {}
+            try:
+                data = yaml.safe_load(Path(path).read_text()) or {}
+            except yaml.YAMLError as err:
+                raise ConfigError(f"--config: {path} is not valid YAML: {str(err).splitlines()[0]}") from None
         data.update({k: v for k, v in fields.items() if v is not None})
         if overrides:
             data["env"] = {**data.get("env", {}), **overrides}
@@ -66,61 +79,93 @@ class TrainConfig(BaseModel):
         except ValidationError as err:
             msgs = "; ".join(f"{'.'.join(map(str, e['loc']))}: {e['msg']}" for e in err.errors())
             raise ConfigError(f"invalid training config: {msgs}") from None
-        load_config(cfg.scenario, **cfg.env)  # fail now, not after the first stage
-        for stage in cfg.curriculum:
-            load_config(cfg.scenario, **{**cfg.env, **stage.overrides})
+        scenario_names(cfg.scenario)
+        for stage in cfg.curriculum or [Stage(fraction=1.0)]:
+            load_config(cfg.scenario, **cfg.stage_env(stage))  # fail now, not after the first stage
+        if cfg.workers > cfg.num_swarms:
+            raise ConfigError(f"workers: {cfg.workers} workers need at least as many swarms (num_swarms = "
+                              f"{cfg.num_swarms})")
         return cfg
+
+    def stage_env(self, stage: Stage | None = None) -> dict[str, Any]:
+        """The environment overrides a stage trains on: task, then training-only, then the stage's."""
+        return {**self.env, **self.train_env, **(stage.overrides if stage else {})}
+
+
+def plan_rollout(total: int, slots: int, n_steps: int, batch_size: int) -> tuple[int, int, int]:
+    """(n_steps, batch_size, timesteps) so that the run is whole rollouts of ``slots`` robots each
+    within one rollout of ``total``, and the mini-batch divides the rollout."""
+    n_steps = max(1, min(n_steps, math.ceil(total / slots)))
+    rollout = n_steps * slots
+    updates = max(1, round(total / rollout))
+    batch = max(d for d in range(1, min(batch_size, rollout) + 1) if rollout % d == 0)
+    return n_steps, batch, updates * rollout
 
 
 def make_vec_env(cfg: TrainConfig, env_overrides: dict[str, Any]):
-    from baselines.sb3_vec_env import SwarmVecEnv
+    from baselines.sb3_vec_env import make_sb3_env
 
-    kw = {**cfg.env, **env_overrides}
-    fns = [_EnvFactory(cfg.scenario, kw) for _ in range(cfg.n_envs)]
-    return SwarmVecEnv(fns, subprocess=cfg.subprocess, residual=cfg.residual, residual_scale=cfg.residual_scale)
-
-
-class _EnvFactory:
-    """A picklable env builder (for worker processes)."""
-
-    def __init__(self, scenario: str, overrides: dict[str, Any]) -> None:
-        self.scenario, self.overrides = scenario, overrides
-
-    def __call__(self):
-        from swarm_region_env import make
-
-        return make(self.scenario, **self.overrides)
+    return make_sb3_env(cfg.scenario, cfg.num_swarms, cfg.workers, cfg.residual, cfg.residual_scale,
+                        **env_overrides)
 
 
-def build_model(cfg: TrainConfig, venv, tb_dir: Path | None):
-    from stable_baselines3 import PPO, SAC, TD3
+def curve_callback(path: Path):
+    """An SB3 callback appending one row per finished swarm episode to ``path`` (CSV)."""
+    from stable_baselines3.common.callbacks import BaseCallback
 
-    algo = {"ppo": PPO, "sac": SAC, "td3": TD3}[cfg.algo]
+    class Curve(BaseCallback):
+        def _on_training_start(self) -> None:
+            self._file = open(path, "a", newline="")
+            self._writer = csv.writer(self._file)
+            if path.stat().st_size == 0:
+                self._writer.writerow(["timesteps", *CURVE_KEYS])
+
+        def _on_step(self) -> bool:
+            for info in self.locals.get("infos", ()):
+                if info.get("swarm_episode_end"):
+                    s = info["swarm"]
+                    self._writer.writerow([self.num_timesteps, *(f"{s.get(k, float('nan')):.6g}" for k in CURVE_KEYS)])
+            return True
+
+        def _on_training_end(self) -> None:
+            self._file.close()
+
+    return Curve()
+
+
+def build_model(cfg: TrainConfig, venv, tb_dir: Path | None, timesteps: int):
     params = dict(cfg.hyperparams)
-    params.setdefault("policy_kwargs", {"net_arch": list(cfg.policy_net)})
+    policy_kwargs = dict(params.pop("policy_kwargs", {}))
+    policy_kwargs.setdefault("net_arch", list(cfg.policy_net))
+    planned = timesteps
     if cfg.algo == "ppo":
-        params.setdefault("n_steps", 64)
-        params.setdefault("batch_size", 2048)
-    return algo("MlpPolicy", venv, seed=cfg.seed, tensorboard_log=str(tb_dir) if tb_dir else None, verbose=0,
-                device="cpu", **params)
+        n_steps, batch, planned = plan_rollout(timesteps, venv.num_envs, params.pop("n_steps", 64),
+                                               params.pop("batch_size", 2048))
+        params.update(n_steps=n_steps, batch_size=batch)
+    model = algorithm(cfg.algo)("MlpPolicy", venv, seed=cfg.seed, tensorboard_log=str(tb_dir) if tb_dir else None,
+                                verbose=0, device="cpu", policy_kwargs=policy_kwargs, **params)
+    return model, planned
 
 
 def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
     """Train and save; returns the path of ``model.zip``."""
-    from stable_baselines3.common.callbacks import CheckpointCallback
+    import torch
+    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
     from stable_baselines3.common.vec_env import VecNormalize
 
+    torch.set_num_threads(1)  # small MLPs: threads cost more than they give, and workers need the cores
     out.mkdir(parents=True, exist_ok=True)
+    (out / "train_config.yaml").write_text(yaml.safe_dump(cfg.model_dump(), sort_keys=False))
+    curve = out / "curve.csv"
+    curve.unlink(missing_ok=True)
     stages = cfg.curriculum or [Stage(fraction=1.0)]
-    venv = make_vec_env(cfg, stages[0].overrides)
+    venv = make_vec_env(cfg, cfg.stage_env(stages[0]))
     if cfg.normalize:
         venv = VecNormalize(venv, norm_obs=True, norm_reward=True, gamma=cfg.hyperparams.get("gamma", 0.99))
-    model = build_model(cfg, venv, out / "tb")
-    checkpoint = CheckpointCallback(max(1, cfg.checkpoint_every // venv.num_envs), str(out / "checkpoints"),
-                                    name_prefix="model")
+    model = None
     for i, stage in enumerate(stages):
         if i > 0:
-            new = make_vec_env(cfg, stage.overrides)
+            new = make_vec_env(cfg, cfg.stage_env(stage))
             if cfg.normalize:
                 stats = venv
                 new = VecNormalize(new, norm_obs=True, norm_reward=True, gamma=stats.gamma)
@@ -129,11 +174,16 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
             venv = new
             model.set_env(venv)
         steps = max(1, round(stage.fraction * cfg.total_timesteps))
-        model.learn(steps, callback=checkpoint, progress_bar=progress, reset_num_timesteps=(i == 0),
-                    tb_log_name=f"{cfg.algo}")
+        if model is None:
+            model, steps = build_model(cfg, venv, out / "tb", steps)
+        elif cfg.algo == "ppo":
+            steps = plan_rollout(steps, venv.num_envs, model.n_steps, model.batch_size)[2]
+        checkpoint = CheckpointCallback(max(1, cfg.checkpoint_every // venv.num_envs), str(out / "checkpoints"),
+                                        name_prefix="model")
+        model.learn(steps, callback=CallbackList([checkpoint, curve_callback(curve)]), progress_bar=progress,
+                    reset_num_timesteps=(i == 0), tb_log_name=cfg.algo)
     path = out / "model.zip"
     model.save(path)
-    (out / "train_config.yaml").write_text(yaml.safe_dump(cfg.model_dump(), sort_keys=False))
     if cfg.normalize:
         np.savez(out / "obs_rms.npz", mean=venv.obs_rms.mean, var=venv.obs_rms.var, clip=venv.clip_obs,
                  epsilon=venv.epsilon)
@@ -141,19 +191,27 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
     return path
 
 
+def build_parser(parser: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
+    p = parser or argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--config", type=Path, default=None, help="training YAML (configs/train/); keys as TrainConfig")
+    p.add_argument("--scenario", default=None, help="scenario to train on (overrides the config's)")
+    p.add_argument("--timesteps", type=int, default=None, help="total agent-steps (overrides the config's)")
+    p.add_argument("--seed", type=int, default=None, help="seed of the run (overrides the config's)")
+    p.add_argument("--algo", choices=ALGORITHMS, default=None, help="algorithm (default ppo)")
+    p.add_argument("--out", type=Path, default=Path("runs/train"), help="output folder (default runs/train)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="task override merged into the config's env, repeatable")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    return p
+
+
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--config", type=Path, default=None)
-    p.add_argument("--scenario", default=None)
-    p.add_argument("--timesteps", type=int, default=None)
-    p.add_argument("--seed", type=int, default=None)
-    p.add_argument("--algo", choices=("ppo", "sac", "td3"), default=None)
-    p.add_argument("--out", type=Path, default=Path("runs/train"))
-    p.add_argument("--quiet", action="store_true")
-    args = p.parse_args(argv)
+    from swarm_region_env.config import parse_set
+
+    args = build_parser().parse_args(argv)
     try:
-        cfg = TrainConfig.from_sources(args.config, scenario=args.scenario, total_timesteps=args.timesteps,
-                                       seed=args.seed, algo=args.algo)
+        cfg = TrainConfig.from_sources(args.config, overrides=parse_set(args.set), scenario=args.scenario,
+                                       total_timesteps=args.timesteps, seed=args.seed, algo=args.algo)
     except ConfigError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

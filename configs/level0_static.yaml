@@ -1,4 +1,4 @@
-# Learning level 0: hold 10 robots inside a static circle (no walls). The learner's interface:
+# Learning level 0: gather 10 robots into a static circle and hold them there (no walls). The learner's interface:
 # region-frame observations, a bounded reward, commanded velocities relative to the region's flow,
 # a 20 ms control period over 1 ms physics. The circle is the paper's, scaled to 10 robots at the
 # paper's density (radius 1.5·√(10/100) m); set num_robots to 20 or 100 for the larger swarms.
@@ -12,7 +12,7 @@ physics_dt: 0.001
 substeps: 20                     # 20 ms control period
 duration: 8.0
 snapshots: [0.0, 2.0, 4.0, 8.0]
-start: {velocity: flow}
+start: {kind: scatter, enlarge: 1.5, velocity: flow}   # about 56 % start outside: gather, then hold
 motion:
   velocity: [0.0, 0.0]
   s1: {knots: [[0.0, 1.0]]}

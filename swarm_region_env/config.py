@@ -180,7 +180,9 @@ class StartConfig(_Strict):
     paper's robots), or ``flow``, each robot moving as the region point it starts on.
     """
 
-    kind: Literal["hex", "grid"] = "hex"
+    kind: Literal["hex", "grid", "scatter"] = "hex"
+    enlarge: float = Field(1.5, ge=1.0, description="scatter: draw in the region enlarged this many times, "
+                           "so 1 − 1/enlarge² of the robots start outside (56 % at 1.5)")
     velocity: Literal["rest", "flow"] = Field(
         "rest", description="robots start at rest, or moving with the region (its velocity field at each robot)")
     jitter: float = Field(0.1, ge=0, le=0.3)

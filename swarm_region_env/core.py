@@ -108,6 +108,7 @@ class SwarmBatch:
         self._join_params: list[list[tuple[float, float]]] = [[] for _ in range(K)]
         self._joined = np.zeros(K, dtype=np.int64)
         self._contacts = self._no_contacts(0)
+        self._paper = None
 
     # ----- resets -----------------------------------------------------------------------
 
@@ -154,6 +155,14 @@ class SwarmBatch:
             return rng.uniform(spec[0], spec[1], size=n)
         return np.full(n, float(spec))
 
+    def _clear_of_walls(self, x: np.ndarray) -> np.ndarray:
+        """(N,) world positions at least a body radius (and 1 cm) from every wall."""
+        if not self.walls:
+            return np.ones(len(x), dtype=bool)
+        lo, hi = self.world.wall_boxes
+        _, dist = self.backend.walls(x, lo, hi, 1.0)
+        return dist > self.config.robot.radius + 0.01
+
     def _populate(self, k: int, seed: int | None, positions: np.ndarray | None, rows: np.ndarray | None = None
                   ) -> None:
         """Place swarm k's robots for a new episode: as new bodies, or moving the bodies at ``rows``."""
@@ -171,7 +180,7 @@ class SwarmBatch:
         x0 = start_positions(self.region, cfg.start, n, lambda y: to_world(state, y), rng,
                              spacing=cfg.spacing_radius,
                              min_spacing=2.0 * cfg.robot.radius / float(np.min(state.s)) * 1.02,
-                             target=cfg.capacity_spacing * cfg.spacing_radius)
+                             target=cfg.capacity_spacing * cfg.spacing_radius, clear=self._clear_of_walls)
         if positions is not None:
             x0 = np.asarray(positions, dtype=float)
             if x0.shape != (n, 2) or not np.all(np.isfinite(x0)):
@@ -348,6 +357,26 @@ class SwarmBatch:
     def episode(self, k: int) -> EpisodeMetrics:
         """Swarm k's episode so far (its final full metrics once it ended)."""
         return self.record.episode(k, self.final[k])
+
+    def summary(self, k: int) -> dict:
+        """Swarm k's episode summary (:meth:`EpisodeMetrics.summary`) with its returns per robot (own and
+        the paper's) and collisions per robot, per robot that took part."""
+        out = self.episode(k).summary()
+        took_part = self.config.num_robots + int(self._joined[k])
+        out["return_per_robot"] = float(self.returns[k].sum() / took_part)
+        out["paper_return_per_robot"] = float(self.paper_returns[k].sum() / took_part)
+        out["collisions_per_robot"] = out.get("collisions", 0) / took_part
+        out["lost_per_robot"] = out.get("lost", 0) / took_part
+        return out
+
+    def paper_observations(self) -> np.ndarray:
+        """(R, D) the paper interface's observation of the current state (what the analytic
+        controller reads), whatever interface the agents use."""
+        if self._paper is None:
+            from swarm_region_env.interfaces.paper import PaperInterface
+
+            self._paper = PaperInterface(self.config, self.backend)
+        return self._paper.observe(self.snapshot)
 
     def metrics(self, k: int = 0) -> dict[str, float]:
         """Swarm k's metrics of the current state (see :mod:`swarm_region_env.metrics`)."""

@@ -142,7 +142,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         trunc = dict(zip(names, res.truncated.tolist(), strict=True))
         infos = _info_dicts(names, res.infos)
         if res.truncated.any() or res.terminated.all():
-            summary = self.episode_metrics.summary()
+            summary = self.summary()
             for a in names:
                 infos[a]["swarm"] = dict(summary)
         return obs, rew, term, trunc, infos
@@ -320,6 +320,11 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         """This episode's per-step record and summary (:mod:`swarm_region_env.metrics`)."""
         self._require_reset("episode_metrics")
         return self.core.episode(0)
+
+    def summary(self) -> dict:
+        """This episode's summary so far: :meth:`EpisodeMetrics.summary` with returns and collisions per robot."""
+        self._require_reset("summary()")
+        return self.core.summary(0)
 
     def episode_returns(self) -> np.ndarray:
         """Sum of rewards of each robot that took part in the episode so far, (P,) by agent index."""

@@ -170,3 +170,29 @@ def min_pair_distance(pts: np.ndarray) -> float:
         return float("inf")
     d, _ = cKDTree(pts).query(pts, k=2)
     return float(d[:, 1].min())
+
+
+def scatter(region: Region, n: int, rng: np.random.Generator, enlarge: float, min_spacing: float,
+            allowed=None, attempts: int = 200) -> np.ndarray:
+    """n points (n, 2) drawn uniformly in the region enlarged ``enlarge`` times (y/enlarge inside it),
+    every pair at least ``min_spacing`` apart; ``allowed(y) -> (N,) bool`` can exclude more (walls).
+
+    A fraction 1 − 1/enlarge² of them lands outside the region, whatever its shape.
+
+    Raises:
+        ValueError: if n points do not fit after ``attempts`` rounds of draws.
+    """
+    extent = max(float(np.abs(np.concatenate(region.boundaries)).max()), 1e-6) * enlarge
+    chosen: list[np.ndarray] = []
+    for _ in range(attempts):
+        cand = rng.uniform(-extent, extent, size=(4 * n + 16, 2))
+        keep = region.contains(cand / enlarge)
+        if allowed is not None:
+            keep &= allowed(cand)
+        for y in cand[keep]:
+            if not chosen or np.min(np.sum((np.asarray(chosen) - y) ** 2, axis=1)) >= min_spacing**2:
+                chosen.append(y)
+                if len(chosen) == n:
+                    return np.asarray(chosen)
+    raise ValueError(f"num_robots = {n} do not fit {min_spacing:.3f} m apart in the {region.shape} region "
+                     f"enlarged {enlarge:g} times; use fewer robots or a smaller start.spacing")

@@ -133,7 +133,7 @@ class SwarmVectorEnv:
         final = np.zeros_like(obs)
         final[rows[done_rows]] = res.observations[done_rows]
         obs[rows[res.terminated]] = 0.0  # robots that left hold no row from now on
-        summaries = {int(k): core.episode(int(k)).summary() for k in np.flatnonzero(res.ended)}
+        summaries = {int(k): core.summary(int(k)) for k in np.flatnonzero(res.ended)}
         infos = {key: self._scatter(v, rows) for key, v in res.infos.items()}
         if self.auto_reset and res.ended.any():
             obs = self.reset_swarms(np.flatnonzero(res.ended))
@@ -144,6 +144,10 @@ class SwarmVectorEnv:
             obs[~self._active] = 0.0
         return VectorStep(obs, self._scatter(res.rewards, rows), self._scatter(res.terminated, rows),
                           self._scatter(res.truncated, rows), self._active.copy(), final, res.ended, summaries, infos)
+
+    def paper_observations(self) -> np.ndarray:
+        """(K·P, D) the paper interface's observation of every row (for the analytic controller)."""
+        return self._scatter(self.core.paper_observations(), self._rows())
 
     def episode_returns(self) -> np.ndarray:
         """(K·P,) each row's return in its swarm's current episode."""

@@ -146,7 +146,8 @@ def test_console_script_runs_and_reports_errors_in_one_line(tmp_path):
                           "--set", "duration=0.2", "--quiet", "--gif"], capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     metrics = json.loads((tmp_path / "r" / "metrics.json").read_text())
-    assert {"final_fraction_inside", "collisions", "final_max_s"} <= set(metrics["final"])
+    assert metrics["schema"] == "swarm-region-metrics/1" and metrics["command"] == "run"
+    assert {"final_fraction_inside", "collisions", "final_max_s", "policy", "seed"} <= set(metrics["episodes"][0])
     assert len(metrics["per_step"]["time"]) == 100
     assert (tmp_path / "r" / "episode.gif").stat().st_size > 0
     for bad, fragment in [(["run", "--scenario", "nope"], "unknown scenario 'nope'"),

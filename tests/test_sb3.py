@@ -107,8 +107,8 @@ def test_train_save_load_gives_identical_actions_and_evaluation_table(tmp_path):
     from baselines.learned import LearnedPolicy
     from baselines.train import TrainConfig, train
 
-    cfg = TrainConfig(total_timesteps=600, env=KW, hyperparams={"n_steps": 16, "batch_size": 48},
-                      checkpoint_every=300, policy_net=[16])
+    cfg = TrainConfig(scenario="door_circle", total_timesteps=600, num_swarms=2, env=KW,
+                      hyperparams={"n_steps": 16, "batch_size": 48}, checkpoint_every=300, policy_net=[16])
     path = train(cfg, tmp_path / "run", progress=False)
     assert (tmp_path / "run" / "obs_rms.npz").is_file() and (tmp_path / "run" / "train_config.yaml").is_file()
     assert any((tmp_path / "run" / "checkpoints").iterdir()) and any((tmp_path / "run" / "tb").iterdir())
@@ -118,11 +118,10 @@ def test_train_save_load_gives_identical_actions_and_evaluation_table(tmp_path):
     p1.reset(env)
     p2.reset(env)
     np.testing.assert_array_equal(p1.act(obs, env.agent_indices), p2.act(obs, env.agent_indices))
-    table = evaluate([str(path), "zero", "random"], "door_circle", 2, tmp_path / "eval", overrides=KW,
-                     progress=False)
-    rows = table.splitlines()[2:]
-    assert [r.split("|")[1].strip() for r in rows] == ["analytic", "run", "zero", "random"]
-    assert (tmp_path / "eval" / "metrics.json").is_file()
+    rows = evaluate([str(path)], ["zero", "random"], None, 2, tmp_path / "eval", overrides=KW)
+    assert list(dict.fromkeys(r["policy"] for r in rows)) == ["analytic", "zero", "random", "run"]
+    assert [r["seed"] for r in rows if r["policy"] == "run"] == [1000, 1001]
+    assert (tmp_path / "eval" / "metrics.json").is_file() and (tmp_path / "eval" / "table.md").is_file()
 
 
 def test_residual_mode_with_zero_learned_action_is_the_analytic_controller():
@@ -172,15 +171,14 @@ def test_console_train_and_evaluate(tmp_path):
     script = str(Path(sys.executable).parent / "swarm-region")
     cfg = tmp_path / "train.yaml"
     cfg.write_text("hyperparams: {n_steps: 16, batch_size: 48}\npolicy_net: [8]\ncheckpoint_every: 1000\n"
-                   "env: {num_robots: 6, region: {radius: 0.5}, duration: 0.04}\n")
+                   "num_swarms: 2\nenv: {num_robots: 6, region: {radius: 0.5}, duration: 0.04}\n")
     res = subprocess.run([script, "train", "--scenario", "door_circle", "--timesteps", "200", "--seed", "0",
                           "--out", str(tmp_path / "ppo"), "--config", str(cfg), "--quiet"], capture_output=True,
                          text=True)
     assert res.returncode == 0, res.stderr
     model = tmp_path / "ppo" / "model.zip"
-    res = subprocess.run([script, "evaluate", "--model", str(model), "--scenario", "door_circle", "--episodes", "2",
-                          "--out", str(tmp_path / "eval"), "--set", "num_robots=6", "--set", "region.radius=0.5",
-                          "--set", "duration=0.04", "--policy", "zero", "--quiet"], capture_output=True, text=True)
+    res = subprocess.run([script, "evaluate", "--model", str(model), "--episodes", "2",
+                          "--out", str(tmp_path / "eval"), "--policy", "zero"], capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     assert "| analytic |" in res.stdout and "| ppo |" in res.stdout and "| zero |" in res.stdout
     res = subprocess.run([script, "evaluate", "--model", str(tmp_path / "missing.zip")], capture_output=True,
@@ -193,8 +191,8 @@ def test_off_policy_algorithms_train_save_and_load(tmp_path, algo):
     from baselines.learned import LearnedPolicy
     from baselines.train import TrainConfig, train
 
-    cfg = TrainConfig(algo=algo, total_timesteps=240, env=KW, policy_net=[8], checkpoint_every=1000,
-                      hyperparams={"learning_starts": 60, "batch_size": 32, "buffer_size": 1000})
+    cfg = TrainConfig(scenario="door_circle", algo=algo, total_timesteps=240, num_swarms=1, env=KW, policy_net=[8],
+                      checkpoint_every=1000, hyperparams={"learning_starts": 60, "batch_size": 32, "buffer_size": 1000})
     path = train(cfg, tmp_path / algo, progress=False)
     env = make(**KW)
     obs = env.reset_arrays(seed=0)

@@ -1,0 +1,19 @@
+"""The Stable-Baselines3 algorithms training and loading use, in one table."""
+
+from __future__ import annotations
+
+ALGORITHMS = ("ppo", "sac", "td3")
+
+
+def algorithm(name: str):
+    """The SB3 class of an algorithm name (``ppo``, ``sac``, ``td3``).
+
+    Raises:
+        ValueError: naming the algorithms there are.
+    """
+    from stable_baselines3 import PPO, SAC, TD3
+
+    classes = {"ppo": PPO, "sac": SAC, "td3": TD3}
+    if name not in classes:
+        raise ValueError(f"algo: unknown algorithm {name!r}; allowed: {', '.join(ALGORITHMS)}")
+    return classes[name]
