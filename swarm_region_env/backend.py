@@ -13,8 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from swarm_region_env import kernels, neighbors, rewards
-from swarm_region_env.metrics import outside_distances
+from swarm_region_env import kernels, metrics, neighbors, rewards
+from swarm_region_env.metrics import STEP_KEYS, outside_distances
+from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import build_observations, layout_offsets, observation_size
 from swarm_region_env.physics import wall_vectors
 from swarm_region_env.regions import Region
@@ -62,6 +63,16 @@ class NumpyBackend:
         """The paper observation (N, D) float64; ``published`` (K, 13)."""
         return build_observations(rel, v, published, swarm, index, wall_vec, wall_dist)
 
+    def region_states(self, motion: RegionMotion, t: np.ndarray) -> RegionStates:
+        """The K regions at times t (K,), s."""
+        return motion.states(t)
+
+    def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
+                     lost) -> np.ndarray:
+        """One step's metrics of K swarms, (K, len(STEP_KEYS)) (:func:`metrics.step_metrics`)."""
+        return metrics.step_metrics(snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions,
+                                    new_wall_hits, lost)
+
 
 class NumbaBackend(NumpyBackend):
     """The compiled kernels (the ``fast`` extra); the numpy path where a kernel gives way."""
@@ -93,6 +104,29 @@ class NumbaBackend(NumpyBackend):
         k = index.shape[1]
         return kernels.observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout_offsets(k),
                                     observation_size(k))
+
+    def region_states(self, motion, t):
+        sch = motion.compiled_schedules
+        xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv = kernels.region_states(
+            np.ascontiguousarray(t, dtype=float), motion.start, motion.velocity, sch)
+        return RegionStates(np.asarray(t, dtype=float), xo, xo_dot, np.zeros_like(xo), ang[:, 0], ang[:, 1],
+                            ang[:, 2], s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv)
+
+    def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
+                     lost):
+        K = len(snap.region)
+        out = np.empty((K, len(STEP_KEYS)))
+        pairs = snap.spacing_pairs
+        first = np.ascontiguousarray(pairs[:, 0], dtype=np.int64) if len(pairs) else np.empty(0, np.int64)
+        nearest = snap.neighbor_distance[:, 0] if snap.neighbor_distance.shape[1] else np.full(snap.num_rows, np.inf)
+        kernels._step_metrics(np.ascontiguousarray(snap.swarm, dtype=np.int64), snap.outside,
+                              np.ascontiguousarray(snap.f.max(axis=1, initial=-np.inf)), np.ascontiguousarray(nearest),
+                              first, snap.spacing_d2, snap.wall_distance, np.ascontiguousarray(snap.x[:, 0]),
+                              np.ascontiguousarray(snap.region.xo[:, 0]), np.ascontiguousarray(forces, dtype=float),
+                              snap.region.t, float(dt), float(r), float(tolerance), bool(walls), float(wall_far_side),
+                              np.asarray(new_collisions, dtype=float), np.asarray(new_wall_hits, dtype=float),
+                              np.asarray(lost, dtype=float), out)
+        return out
 
 
 def make_backend(choice: str = "auto") -> NumpyBackend:

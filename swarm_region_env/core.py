@@ -24,7 +24,7 @@ from swarm_region_env import actions as act
 from swarm_region_env.backend import make_backend
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.interfaces import make_interface
-from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics, step_metrics
+from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics
 from swarm_region_env.motion import RegionMotion, flow_velocity, to_world
 from swarm_region_env.physics import Contacts, World
 from swarm_region_env.placement import start_positions
@@ -105,6 +105,8 @@ class SwarmBatch:
         self.final: list[dict[str, float] | None] = [None] * K
         self.last_forces = np.zeros((0, 2))
         self._pending: list[list] = [[] for _ in range(K)]
+        self._next_event = np.full(K, np.inf)  # each swarm's earliest pending event time, s
+        self._shaping = bool(getattr(self.interface, "shaping", 0.0))
         self._join_params: list[list[tuple[float, float]]] = [[] for _ in range(K)]
         self._joined = np.zeros(K, dtype=np.int64)
         self._contacts = self._no_contacts(0)
@@ -174,7 +176,7 @@ class SwarmBatch:
         st0 = cfg.start_time
         self.t0[k] = rng.uniform(st0[0], st0[1]) if isinstance(st0, tuple) else float(st0)
         self.steps[k] = 0
-        state = self.motion.states(self.t0[k : k + 1]).state(0)
+        state = self.backend.region_states(self.motion, self.t0[k : k + 1]).state(0)
         masses = self._draw(rng, cfg.robot.mass, n)
         damping = self._draw(rng, cfg.robot.damping, n)
         x0 = start_positions(self.region, cfg.start, n, lambda y: to_world(state, y), rng,
@@ -200,6 +202,7 @@ class SwarmBatch:
         if cfg.start.velocity == "flow":
             world.set_velocities(flow_velocity(state, x0), rows)
         self._pending[k] = sorted(cfg.events, key=lambda e: e.time)
+        self._next_event[k] = self._pending[k][0].time if self._pending[k] else np.inf
         self._joined[k] = 0
         self.lost[k] = 0.0
         self.returns[k] = 0.0
@@ -235,54 +238,69 @@ class SwarmBatch:
         cfg = self.config
         world = self.world
         command = self.command(actions)
-        prev_potential = self.interface.potential(self.snapshot)
-        prev_keys = world.swarm * self.slots + self.slot
+        shaping = self._shaping
+        prev_potential = self.interface.potential(self.snapshot) if shaping else None
         contacts = world.step(command, cfg.substeps)
         live = ~self.done
         self.steps[live] += 1
         x, v = world.read()
         self._check_finite(x, v)
         forces = contacts.mean_force
-        joined = self._apply_joins()
-        keys = world.swarm * self.slots + self.slot
-        acted = np.isin(keys, prev_keys) if joined else np.ones(len(keys), dtype=bool)
-        if joined:
-            forces = _spread(forces, acted)
-            contacts = Contacts(_spread(contacts.robot, acted), _spread(contacts.wall, acted),
-                                contacts.new_robot_pairs, contacts.new_wall_hits, forces)
-            prev_potential = _spread(prev_potential, acted)
-            x, v = world.read()
+        events = live & (self.time + 1e-9 >= self._next_event)  # swarms with a leave or join due now
+        acted = None
+        if self.joins and events.any():
+            prev_keys = world.swarm * self.slots + self.slot
+            if self._apply_joins(np.flatnonzero(events)):
+                acted = np.isin(world.swarm * self.slots + self.slot, prev_keys)
+                forces = _spread(forces, acted)
+                contacts = Contacts(_spread(contacts.robot, acted), _spread(contacts.wall, acted),
+                                    contacts.new_robot_pairs, contacts.new_wall_hits, forces)
+                if shaping:
+                    prev_potential = _spread(prev_potential, acted)
+                x, v = world.read()
         self.last_forces = forces
         self._contacts = contacts
         snap = self._observe(x, v)
         rewards = self.interface.reward(snap, prev_potential, forces)
-        paper = paper_reward(snap.region_penalty, snap.spacing_penalty, forces,
-                             snap.contacts_robot + snap.contacts_wall, cfg.reward, cfg.control_dt)
-        rewards[~acted] = 0.0
-        paper[~acted] = 0.0
+        if self.interface.name == "paper":
+            paper = rewards.copy()
+        else:
+            paper = paper_reward(snap.region_penalty, snap.spacing_penalty, forces,
+                                 snap.contacts_robot + snap.contacts_wall, cfg.reward, cfg.control_dt)
+        if acted is not None:
+            rewards[~acted] = 0.0
+            paper[~acted] = 0.0
         swarm, slot = world.swarm.copy(), self.slot.copy()
         lost = self.interface.lost(snap)
-        rewards[lost] -= self.interface.lost_penalty
-        leaving = self._due_leaves(swarm, slot) | lost
+        leaving = self._due_leaves(np.flatnonzero(events), swarm, slot) if events.any() else lost
+        if lost.any():
+            rewards[lost] -= self.interface.lost_penalty
+            leaving = leaving | lost
+            self.lost += np.bincount(swarm[lost], minlength=self.num_swarms)
         self.returns[swarm, slot] += rewards
         self.paper_returns[swarm, slot] += paper
-        if lost.any():
-            self.lost += np.bincount(swarm[lost], minlength=self.num_swarms)
         time_up = self.steps >= self.max_steps
-        truncated = time_up[swarm] & ~leaving & live[swarm]
-        row = step_metrics(snap, forces, cfg.control_dt, cfg.spacing_radius, cfg.inside_tolerance, bool(self.walls),
-                           self.wall_far_side, contacts.new_robot_pairs, contacts.new_wall_hits, self.lost)
+        truncated = time_up[swarm] & live[swarm]
+        row = self.backend.step_metrics(snap, forces, cfg.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
+                                        bool(self.walls), self.wall_far_side, contacts.new_robot_pairs,
+                                        contacts.new_wall_hits, self.lost)
         self.record.add(row)
-        stays = np.bincount(swarm[~leaving], minlength=self.num_swarms)
-        ended = live & (time_up | (stays == 0))
-        for k in np.flatnonzero(ended):
-            self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])
-        self.done |= ended
+        any_leaving = leaving.any()
+        if any_leaving:
+            truncated &= ~leaving
+            stays = np.bincount(swarm[~leaving], minlength=self.num_swarms)
+            ended = live & (time_up | (stays == 0))
+        else:
+            ended = live & time_up
+        if ended.any():
+            for k in np.flatnonzero(ended):
+                self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])
+            self.done |= ended
         obs = self.interface.observe(snap)
         infos = dict(zip(INFO_KEYS, (snap.region_penalty, snap.spacing_penalty,
                                      snap.contacts_robot + snap.contacts_wall, snap.contacts_wall,
                                      snap.outside <= cfg.inside_tolerance, snap.outside, paper), strict=True))
-        if leaving.any():
+        if any_leaving:
             self._remove(leaving)
             # Those who stay see the swarm without the robots that left, from this step on.
             obs = obs.copy()
@@ -303,13 +321,12 @@ class SwarmBatch:
         due = [e for e in self._pending[k] if e.kind == kind and e.time <= t]
         if due:
             self._pending[k] = [e for e in self._pending[k] if e not in due]
+            self._next_event[k] = min((e.time for e in self._pending[k]), default=np.inf)
         return due
 
-    def _apply_joins(self) -> int:
+    def _apply_joins(self, swarms: np.ndarray) -> int:
         joined = 0
-        if not self.joins:
-            return 0
-        for k in np.flatnonzero(~self.done):
+        for k in swarms:
             for ev in self._due(int(k), "join"):
                 mass, beta = self._join_params[k][self._joined[k]]
                 self.world.add(int(k), np.asarray(ev.position), mass, beta)
@@ -319,13 +336,12 @@ class SwarmBatch:
                 joined += 1
         return joined
 
-    def _due_leaves(self, swarm: np.ndarray, slot: np.ndarray) -> np.ndarray:
+    def _due_leaves(self, swarms: np.ndarray, swarm: np.ndarray, slot: np.ndarray) -> np.ndarray:
         leaving = np.zeros(len(swarm), dtype=bool)
-        for k in np.flatnonzero(~self.done):
-            if self._pending[k]:
-                robots = [e.robot for e in self._due(int(k), "leave")]
-                if robots:
-                    leaving |= (swarm == k) & np.isin(slot, robots)
+        for k in swarms:
+            robots = [e.robot for e in self._due(int(k), "leave")]
+            if robots:
+                leaving |= (swarm == k) & np.isin(slot, robots)
         return leaving
 
     def _remove(self, rows: np.ndarray) -> None:
@@ -346,7 +362,7 @@ class SwarmBatch:
         """Take the snapshot of the current state (reading the bodies unless given)."""
         if x is None:
             x, v = self.world.read()
-        states = self.motion.states(self.time)
+        states = self.backend.region_states(self.motion, self.time)
         c = self._contacts
         self.snapshot = take(self.config, self.region, self.backend, states, self.world.swarm, self.slot, x, v,
                              self.world.wall_boxes, c.robot, c.wall)

@@ -239,12 +239,14 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             raise RuntimeError("step before reset(): call reset() or reset_arrays() first")
         if not self.agents:
             raise RuntimeError("the episode is over (no live agents): call reset()")
+        before = self.agents
         res = self.core.step(actions)
-        names = [self.possible_agents[i] for i in res.slot]
+        rows_changed = len(res.slot) != len(before) or res.terminated.any()
+        names = [self.possible_agents[i] for i in res.slot] if rows_changed else list(before)
         result = StepResult(res.observations, res.rewards, res.terminated, res.truncated, names, res.slot, res.infos)
         if res.ended[0]:
             self.agents, self._row_of = [], {}
-        else:
+        elif rows_changed:
             self._sync_agents()
         return result
 

@@ -346,3 +346,117 @@ def outside_distances(y: np.ndarray, f: np.ndarray, C_inv: np.ndarray, swarm: np
     _outside_distances(np.ascontiguousarray(y), np.ascontiguousarray(f), np.ascontiguousarray(C_inv),
                        np.ascontiguousarray(swarm, dtype=np.int64), 0 if shape == "circle" else 1, float(size), out)
     return out
+
+
+@jit
+def _schedule(t, times, values, linear, two, three):
+    """(v, dv/dt, d²v/dt²) of a knot schedule at time t: :meth:`schedules.Schedule.at` (the same
+    operations, powers through pow as Python's ``**``, so the values agree bit for bit). The
+    exponents come in as arguments: compiled as constants, LLVM turns pow(x, 2) into x·x, which
+    rounds differently from Python's pow in about one case in a thousand."""
+    n = times.shape[0]
+    if n == 1 or t < times[0]:
+        return values[0], 0.0, 0.0
+    if t >= times[n - 1]:
+        return values[n - 1], 0.0, 0.0
+    k = 0
+    while k + 1 < n and times[k + 1] <= t:
+        k += 1
+    width = times[k + 1] - times[k]
+    jump = values[k + 1] - values[k]
+    tau = (t - times[k]) / width
+    if linear:
+        p, dp, ddp = tau, 1.0, 0.0
+    else:
+        p = math.pow(tau, three) * (10.0 - 15.0 * tau + 6.0 * math.pow(tau, two))
+        dp = 30.0 * math.pow(tau, two) * math.pow(1.0 - tau, two)
+        ddp = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau)
+    return values[k] + jump * p, jump * dp / width, jump * ddp / math.pow(width, two)
+
+
+@jit
+def _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
+                   xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, two, three):
+    for i in range(t.shape[0]):
+        ti = t[i]
+        for d in range(2):
+            xo[i, d] = start[d] + velocity[d] * ti
+            xo_dot[i, d] = velocity[d]
+        th, wd, wdd = _schedule(ti, th_t, th_v, th_lin, two, three)
+        ang[i, 0], ang[i, 1], ang[i, 2] = th, wd, wdd
+        a = _schedule(ti, s1_t, s1_v, s1_lin, two, three)
+        b = _schedule(ti, s2_t, s2_v, s2_lin, two, three)
+        s[i, 0], s_dot[i, 0], s_ddot[i, 0] = a[0], a[1], a[2]
+        s[i, 1], s_dot[i, 1], s_ddot[i, 1] = b[0], b[1], b[2]
+        # motion.frame_matrices, operation by operation
+        c, sn = math.cos(th), math.sin(th)
+        for j in range(2):
+            sj, sdj, sddj = s[i, j], s_dot[i, j], s_ddot[i, j]
+            sigma = 1.0 / sj
+            sigma_dot = -sdj / math.pow(sj, two)
+            sigma_ddot = -sddj / math.pow(sj, two) + 2.0 * math.pow(sdj, two) / math.pow(sj, three)
+            for k in range(2):
+                if k == 0:
+                    r, dr = (c, -sn) if j == 0 else (sn, c)
+                else:
+                    r, dr = (-sn, -c) if j == 0 else (c, -sn)
+                r_dot = wd * dr
+                r_ddot = wdd * dr - math.pow(wd, two) * r
+                C[i, k, j] = r * sigma
+                C_dot[i, k, j] = r_dot * sigma + r * sigma_dot
+                C_ddot[i, k, j] = r_ddot * sigma + 2.0 * r_dot * sigma_dot + r * sigma_ddot
+        det = C[i, 0, 0] * C[i, 1, 1] - C[i, 0, 1] * C[i, 1, 0]
+        C_inv[i, 0, 0], C_inv[i, 0, 1] = C[i, 1, 1] / det, -C[i, 0, 1] / det
+        C_inv[i, 1, 0], C_inv[i, 1, 1] = -C[i, 1, 0] / det, C[i, 0, 0] / det
+
+
+def region_states(t: np.ndarray, start: np.ndarray, velocity: np.ndarray, schedules: tuple) -> tuple:
+    """As :meth:`motion.RegionMotion.states`, in one pass: (xo, xo_dot, (θ, θ̇, θ̈) (K, 3), s, ṡ, s̈, C, Ċ, C̈,
+    C⁻¹); ``schedules`` = ((times, values, linear) of θ, s1, s2)."""
+    K = t.shape[0]
+    xo, xo_dot, ang = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 3))
+    s, s_dot, s_ddot = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 2))
+    C, C_dot, C_ddot, C_inv = (np.empty((K, 2, 2)) for _ in range(4))
+    (a, b, c), (d, e, f), (g, h, i) = schedules
+    _region_states(t, start, velocity, a, b, c, d, e, f, g, h, i, xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot,
+                   C_ddot, C_inv, 2.0, 3.0)
+    return xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv
+
+
+@jit
+def _step_metrics(swarm, outside, fmax, nearest, pair_first, d2, wall_dist, x0, xo0, forces, t, dt, r, tol,
+                  walls, far_side, new_pairs, new_walls, lost, out):
+    """:func:`metrics.step_metrics` in one pass (columns in STEP_KEYS order; sums run in row order)."""
+    K = out.shape[0]
+    robots, inside, strict, sum_x = np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K)
+    max_out, min_near, min_d2 = np.zeros(K), np.full(K, np.inf), np.full(K, np.inf)
+    in_walls, before, max_f, sum_f, sum_f2 = np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K)
+    for i in range(swarm.shape[0]):
+        k = swarm[i]
+        robots[k] += 1.0
+        inside[k] += 1.0 if outside[i] <= tol else 0.0
+        strict[k] += 1.0 if fmax[i] <= 0.0 else 0.0
+        max_out[k] = max(max_out[k], outside[i])
+        min_near[k] = min(min_near[k], nearest[i])
+        sum_x[k] += x0[i]
+        if walls:
+            in_walls[k] += 1.0 if wall_dist[i] <= 0.0 else 0.0
+            before[k] += 1.0 if x0[i] < far_side else 0.0
+        f2 = forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]
+        f = math.sqrt(f2)
+        max_f[k] = max(max_f[k], f)
+        sum_f[k] += f
+        sum_f2[k] += f2
+    for p in range(pair_first.shape[0]):
+        k = swarm[pair_first[p]]
+        min_d2[k] = min(min_d2[k], d2[p])
+    for k in range(K):
+        denom = max(robots[k] + lost[k], 1.0)
+        n = max(robots[k], 1.0)
+        out[k, 0], out[k, 1], out[k, 2] = t[k], robots[k], lost[k]
+        out[k, 3], out[k, 4], out[k, 5] = inside[k] / denom, strict[k] / denom, max_out[k]
+        out[k, 6], out[k, 7] = min_near[k], min(math.sqrt(min_d2[k]) / r, 1.0)
+        out[k, 8] = in_walls[k]
+        out[k, 9] = xo0[k] - sum_x[k] / n if robots[k] > 0 else 0.0
+        out[k, 10], out[k, 11], out[k, 12] = before[k], max_f[k], sum_f[k] / n
+        out[k, 13], out[k, 14], out[k, 15] = sum_f2[k] * dt, new_pairs[k], new_walls[k]

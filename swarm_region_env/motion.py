@@ -181,6 +181,9 @@ class RegionMotion:
         self.theta = motion.theta.build()
         self.s1 = motion.s1.build()
         self.s2 = motion.s2.build()
+        # (times, values, linear) of θ, s1, s2, as the compiled kernel takes them
+        self.compiled_schedules = tuple((np.asarray(x.times, dtype=float), np.asarray(x.values, dtype=float),
+                                         x.ramp == "linear") for x in (self.theta, self.s1, self.s2))
 
     def __call__(self, t: float) -> RegionState:
         th, dth, ddth = self.theta.at(float(t))

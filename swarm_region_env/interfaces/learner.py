@@ -69,6 +69,7 @@ class LearnerInterface:
     def __init__(self, cfg: SwarmConfig, backend: NumpyBackend) -> None:
         self.cfg, self.backend = cfg, backend
         self.settings = cfg.learner
+        self.shaping = cfg.learner.reward.shaping
         k = cfg.sensing.k_neighbors
         self.layout = learner_layout(k)
         self.size = max(sl.stop for sl, _ in self.layout.values())

@@ -78,6 +78,7 @@ class PaperInterface:
         return obs
 
     lost_penalty = 0.0
+    shaping = 0.0
 
     def potential(self, snap: Snapshot) -> np.ndarray:
         """(R,) zeros: the paper's reward has no shaping."""
