@@ -207,6 +207,9 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
                              [0.0]])
         hi = np.concatenate([pos_hi, vel, np.ones(p), path.max(axis=0), rh, np.full(4, c_max), np.full(4, cd_max),
                              [t_end]])
+        fixed = lo == hi  # as the observation: normalising wrappers divide by high − low
+        lo[fixed] -= 1.0
+        hi[fixed] += 1.0
         return lo, hi
 
     # ----- array path -----------------------------------------------------------------

@@ -117,7 +117,7 @@ class SwarmTorchEnv(EnvBase):
         actions = tensordict.get((GROUP, "action")).detach().cpu().numpy().reshape(K * P, 2)
         out = self.vector.step_arrays(actions.astype(np.float64))
         term, trunc = out.terminated.reshape(K, P, 1), out.truncated.reshape(K, P, 1)
-        done_swarm = self.vector.core.done.reshape(K, 1)
+        done_swarm = self.vector.core.done.reshape(K, 1).copy()  # torch.as_tensor would share the live array
         # a swarm is over when its time is up or every robot left; the robots that left are done too
         trunc_swarm = done_swarm & trunc.any(axis=1)
         data = self._observation_td(out.observations)

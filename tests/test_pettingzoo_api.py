@@ -77,14 +77,24 @@ def test_parallel_seed():
     parallel_seed_test(lambda: swarm_region_v0.parallel_env(**SMALL), num_cycles=50)
 
 
-def test_spaces_are_cached_and_documented():
+def test_spaces_are_cached_and_the_layout_says_what_each_field_holds():
     env = make(**SMALL)
     a = env.possible_agents[0]
     assert env.observation_space(a) is env.observation_space(a)
     assert env.action_space(a) is env.action_space(a)
-    size = max(s.stop for s, _ in env.observation_layout.values())
-    assert env.observation_space(a).shape == (size,)
     assert env.metadata["name"] == "swarm_region_v0" and env.metadata["is_parallelizable"]
+    obs = env.reset_arrays(seed=0)
+    env.step_arrays(np.full((12, 2), 0.3))
+    obs = env.step_arrays(np.full((12, 2), 0.3)).observations
+    field = {name: obs[:, sl].reshape(len(obs), *shape) for name, (sl, shape) in env.observation_layout.items()}
+    st = env.region_state
+    np.testing.assert_allclose(field["rel_position"], env.positions - st.xo, rtol=1e-12)
+    np.testing.assert_allclose(field["velocity"], env.velocities, rtol=1e-12)
+    np.testing.assert_array_equal(field["region"][0], st.published())
+    nearest = field["neighbor_rel_position"][:, 0]
+    d = np.linalg.norm(env.positions[:, None] - env.positions[None], axis=2) + np.eye(12) * 1e9
+    np.testing.assert_allclose(np.linalg.norm(nearest, axis=1), d.min(axis=1), rtol=1e-12)
+    assert field["neighbor_mask"].sum(axis=1).tolist() == np.minimum((d <= 0.45).sum(axis=1), 12).tolist()
 
 
 def _rollout(seed, steps=200, **kw):

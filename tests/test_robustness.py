@@ -35,7 +35,7 @@ def test_any_config_validates_or_is_rejected_clearly(overrides):
         text = str(err)
         assert text.startswith("invalid swarm config") or "scenario" in text or "mapping" in text
         return
-    assert cfg.num_robots >= 1 and cfg.physics_dt > 0
+    assert load_config(None, config=cfg.model_dump()) == cfg  # what validates, round-trips
 
 
 ACTIONS = st.one_of(
@@ -112,14 +112,15 @@ def test_reset_close_cycles_do_not_grow_memory():
                 env.render()
             env.close()
 
-    cycle(100)  # warm caches (pygame, fonts, numpy)
+    cycle(60)  # warm caches (pygame, fonts, numpy, the numba dispatchers)
     tracemalloc.start()
     base = tracemalloc.take_snapshot()
-    cycle(1000)
+    cycle(300)
     after = tracemalloc.take_snapshot()
     tracemalloc.stop()
     growth = sum(s.size_diff for s in after.compare_to(base, "filename"))
-    assert growth < 2_000_000, f"memory grew by {growth} bytes over 1000 reset/close cycles"
+    # a leak of 2 kB or more per cycle (one swarm's snapshot is about 10 kB) would exceed this
+    assert growth < 300 * 2_000, f"memory grew by {growth} bytes over 300 reset/close cycles"
     import pygame
 
     assert not pygame.display.get_init() or pygame.display.get_surface() is None

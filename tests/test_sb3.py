@@ -141,26 +141,40 @@ def test_residual_mode_with_zero_learned_action_is_the_analytic_controller():
     venv.close()
 
 
-def test_supersuit_route_runs_with_its_caveats():
-    """SuperSuit's own conversion trains, but cannot be seeded and hides truncation (see README)."""
+def _supersuit_venv():
     ss = pytest.importorskip("supersuit")
     from swarm_region_env import swarm_region_v0
 
     env = swarm_region_v0.parallel_env(**KW)
-    venv = ss.concat_vec_envs_v1(ss.pettingzoo_env_to_vec_env_v1(env), 2, num_cpus=0, base_class="stable_baselines3")
+    return ss.concat_vec_envs_v1(ss.pettingzoo_env_to_vec_env_v1(env), 2, num_cpus=0, base_class="stable_baselines3")
+
+
+def test_supersuit_route_trains():
+    venv = _supersuit_venv()
     assert venv.num_envs == 12
     model = PPO("MlpPolicy", venv, n_steps=16, batch_size=64, n_epochs=1, device="cpu")
     model.learn(16 * 12)
     venv.reset()
     for _ in range(20):
-        _, _, dones, infos = venv.step(np.zeros((12, 2)))
+        _, _, dones, _ = venv.step(np.zeros((12, 2)))
     assert dones.all()
-    # caveat 1: the time limit arrives as a plain done, without TimeLimit.truncated
-    assert all("TimeLimit.truncated" not in i for i in infos)
-    # caveat 2: PPO(seed=...) fails on its ConcatVecEnv
-    with pytest.raises(AttributeError, match="seed"):
-        PPO("MlpPolicy", venv, seed=0, n_steps=16, device="cpu")
     venv.close()
+
+
+@pytest.mark.xfail(strict=True, reason="SuperSuit 3.11: the time limit arrives as a plain done without "
+                   "TimeLimit.truncated, so SB3 treats truncation as termination (SwarmVecEnv does not)")
+def test_supersuit_reports_the_time_limit_as_truncation():
+    venv = _supersuit_venv()
+    venv.reset()
+    for _ in range(20):
+        _, _, dones, infos = venv.step(np.zeros((12, 2)))
+    assert dones.all() and all(i.get("TimeLimit.truncated") for i in infos)
+
+
+@pytest.mark.xfail(strict=True, raises=AttributeError, reason="SuperSuit 3.11: PPO(seed=...) fails, its "
+                   "ConcatVecEnv has no seed() (SwarmVecEnv seeds)")
+def test_supersuit_vec_env_takes_a_seed():
+    PPO("MlpPolicy", _supersuit_venv(), seed=0, n_steps=16, device="cpu")
 
 
 def test_console_train_and_evaluate(tmp_path):

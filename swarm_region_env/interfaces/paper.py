@@ -51,7 +51,8 @@ class PaperInterface:
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Low and high (D,) of each observation component: finite wherever the field has a bound
-        (the sensing radius, the wall range, the mask, the schedules), ± the clip or ±inf elsewhere."""
+        (the sensing radius, the wall range, the mask, the schedules), ± the clip or ±inf elsewhere;
+        a constant value v gets [v − 1, v + 1]."""
         cfg = self.cfg
         lo, hi = np.full(self.size, -np.inf), np.full(self.size, np.inf)
         if self.clip is not None:
@@ -65,6 +66,11 @@ class PaperInterface:
         for name, (low, high) in parts.items():
             sl = self.layout[name][0]
             lo[sl], hi[sl] = low, high
+        # a value that never changes (ẋ_o of a steady path, θ of a region that does not turn) gets
+        # [v − 1, v + 1]: normalising wrappers divide by high − low
+        fixed = lo == hi
+        lo[fixed] -= 1.0
+        hi[fixed] += 1.0
         return lo, hi
 
     def observe(self, snap: Snapshot) -> np.ndarray:

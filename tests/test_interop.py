@@ -1,0 +1,119 @@
+"""The env where users plug it in: PettingZoo's own tests at the time limit with robots leaving and
+joining, SuperSuit (its defects pinned as strict xfails), TorchRL's PettingZoo wrapper through a
+departure, the TorchRL env over make_vector; each skipped with a reason where its library is absent."""
+
+import math
+
+import numpy as np
+import pytest
+
+from swarm_region_env import make, swarm_region_v0
+from tests.conftest import SMALL
+
+EVENTS = {"events": [{"time": 0.004, "kind": "leave", "robot": 3}, {"time": 0.008, "kind": "join",
+                                                                     "position": [0.0, 0.0]}]}
+
+
+def _no_nan(value) -> bool:
+    if isinstance(value, dict):
+        return all(_no_nan(v) for v in value.values())
+    return not (isinstance(value, float) and math.isnan(value))
+
+
+def test_parallel_seed_test_over_episodes_that_reach_the_time_limit_with_leaving_and_joining():
+    from pettingzoo.test import parallel_seed_test
+
+    parallel_seed_test(lambda: swarm_region_v0.parallel_env(**SMALL, **EVENTS, max_cycles=12), num_cycles=30)
+    env = swarm_region_v0.parallel_env(**SMALL, **EVENTS, max_cycles=12)
+    env.reset(seed=0)
+    while env.agents:
+        *_, infos = env.step({a: np.zeros(2) for a in env.agents})
+    swarm = infos["robot_0"]["swarm"]
+    assert all(_no_nan(i) for i in infos.values())
+    assert swarm["converged"] in (True, False) and (swarm["converged"] or swarm["time_to_convergence"] == math.inf)
+
+
+def test_learner_level_passes_pettingzoo_api_tests():
+    from pettingzoo.test import api_test, parallel_api_test
+
+    parallel_api_test(swarm_region_v0.parallel_env(scenario="level3_door", max_cycles=20), num_cycles=40)
+    api_test(swarm_region_v0.env(scenario="level1_translating", max_cycles=10), num_cycles=20)
+
+
+def test_every_observation_bound_is_finite_with_a_clip_and_normalizing_wrappers_work():
+    ss = pytest.importorskip("supersuit", reason="SuperSuit is in the 'rl' extra")
+    env = swarm_region_v0.parallel_env(**SMALL, observation_clip=50.0)
+    space = env.observation_space("robot_0")
+    assert np.isfinite(space.low).all() and np.isfinite(space.high).all()
+    assert np.isfinite(env.state_space.low).all() and np.isfinite(env.state_space.high).all()
+    learner = swarm_region_v0.parallel_env(scenario="level0_static")  # the learner's are finite always
+    assert np.isfinite(learner.observation_space("robot_0").high).all()
+    wrapped = ss.normalize_obs_v0(ss.dtype_v0(env, np.float32), env_min=-1.0, env_max=1.0)
+    obs, _ = wrapped.reset(seed=0)
+    for _ in range(5):
+        assert all(np.isfinite(o).all() and np.all(np.abs(o) <= 1.0 + 1e-5) for o in obs.values())
+        obs, *_ = wrapped.step({a: np.zeros(2) for a in wrapped.agents})
+    raw, _ = env.reset(seed=0)
+    assert all(env.observation_space(a).contains(o) for a, o in raw.items())
+
+
+@pytest.mark.xfail(strict=True, reason="SuperSuit 3.11 black_death_v3 tests terminations & truncations, so an "
+                   "episode never ends at the time limit; this xfail reports when SuperSuit is fixed")
+def test_supersuit_black_death_ends_the_episode_at_the_time_limit():
+    ss = pytest.importorskip("supersuit", reason="SuperSuit is in the 'rl' extra")
+    env = ss.black_death_v3(swarm_region_v0.parallel_env(**SMALL, max_cycles=3))
+    env.reset(seed=0)
+    for _ in range(3):
+        _, _, term, trunc, _ = env.step({a: np.zeros(2) for a in env.agents})
+    assert all(trunc.values()) and not env.agents
+
+
+def test_torchrl_pettingzoo_wrapper_rolls_out_through_a_departure():
+    pytest.importorskip("torchrl", reason="TorchRL is in the 'torchrl' extra")
+    from torchrl.envs import PettingZooWrapper
+
+    base = swarm_region_v0.parallel_env(**SMALL, events=[{"time": 0.006, "kind": "leave", "robot": 3}],
+                                        max_cycles=8)
+    env = PettingZooWrapper(env=base, use_mask=True, done_on_any=False, categorical_actions=False, seed=0)
+    td = env.rollout(8, break_when_any_done=False)
+    group = next(iter(env.group_map))
+    mask = td["next", group, "mask"]
+    assert mask.shape[-1] == 12
+    assert mask[0].sum() == 12 and mask[-2].sum() == 11  # robot_3 left at the third step; all done at the end
+    assert not bool(mask[-1].any())
+    assert not bool(td["next", "done"][:-1].any()) and bool(td["next", "done"][-1].all())
+
+
+def test_torchrl_env_over_make_vector():
+    pytest.importorskip("torchrl", reason="TorchRL is in the 'torchrl' extra")
+    import torch
+    from torchrl.envs.utils import check_env_specs
+
+    from swarm_region_env.torchrl_env import SwarmTorchEnv
+
+    env = SwarmTorchEnv("level1_translating", num_swarms=3, max_cycles=6,
+                        events=[{"time": 0.04, "kind": "leave", "robot": 2}])
+    check_env_specs(env)
+    env.set_seed(0)
+    td = env.rollout(6, break_when_any_done=False)
+    mask = td["next", "robots", "mask"]
+    assert mask.shape == (3, 6, 10) and mask[:, 0].sum() == 30 and mask[:, -2].sum() == 27
+    assert not bool(mask[:, -1].any())  # the swarms' episodes are over: they wait for a reset
+    assert bool(td["next", "robots", "terminated"][:, 1:, 2].all())
+    assert bool(td["next", "done"][:, -1].all()) and not bool(td["next", "done"][:, :-1].any())
+    partial = env.reset(env.reset().set("_reset", torch.tensor([[True], [False], [False]])))
+    assert partial["robots", "observation"].shape == (3, 10, env.vector.obs_dim)
+
+
+def test_human_rendering_shows_simulated_time():
+    """At the 2 ms control period one frame in 17 is drawn, so 1 s simulated is about 1 s shown at 30 fps."""
+    env = make(**SMALL, render_mode="human")
+    env.reset(seed=0)
+    drawn = []
+    for _ in range(100):
+        env.step({a: np.zeros(2) for a in env.agents})
+        before = env._drawn_at
+        env.render()
+        drawn.append(env._drawn_at != before)
+    env.close()
+    assert 5 <= sum(drawn) <= 7  # 0.2 s simulated at 30 frames per second
