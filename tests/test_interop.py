@@ -64,7 +64,7 @@ def test_supersuit_black_death_ends_the_episode_at_the_time_limit():
     env = ss.black_death_v3(swarm_region_v0.parallel_env(**SMALL, max_cycles=3))
     env.reset(seed=0)
     for _ in range(3):
-        _, _, term, trunc, _ = env.step({a: np.zeros(2) for a in env.agents})
+        *_, trunc, _ = env.step({a: np.zeros(2) for a in env.agents})
     assert all(trunc.values()) and not env.agents
 
 
