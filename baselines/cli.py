@@ -243,8 +243,10 @@ def build_parser() -> Parser:
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("leaderboard", help="IQM and 95 %% CIs over training runs, with learning curves")
-    p.add_argument("--runs", type=Path, default=Path("runs/leaderboard"), help="folder of runs (evaluate output)")
-    p.add_argument("--out", type=Path, default=Path("runs/leaderboard/board"), help="output folder")
+    p.add_argument("--runs", type=Path, default=Path("runs/leaderboard"),
+                   help="folder holding the runs' evaluate output (default runs/leaderboard)")
+    p.add_argument("--out", type=Path, default=Path("runs/leaderboard/board"),
+                   help="output folder (default runs/leaderboard/board)")
     p.set_defaults(func=cmd_leaderboard)
 
     p = sub.add_parser("bench", help="performance benchmark: steps/s against N and swarms, VMAS, PPO")
