@@ -123,7 +123,10 @@ def curves(runs: Path) -> dict[tuple[str, str], list[tuple[np.ndarray, np.ndarra
         cfg = yaml.safe_load(cfg_path.read_text()) if cfg_path.is_file() else {}
         t = np.array([float(r["timesteps"]) for r in rows])
         v = np.array([float(r[CURVE_METRIC]) for r in rows])
-        found[(cfg.get("scenario", "?"), path.parent.parent.name)].append((t, v))
+        if not np.isfinite(v).any():  # a log without the metric (BenchMARL's has returns only)
+            continue
+        scenario = cfg.get("scenario") or path.parent.parent.parent.name
+        found[(scenario, path.parent.parent.name)].append((t, v))
     return found
 
 

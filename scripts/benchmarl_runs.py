@@ -1,0 +1,123 @@
+"""MAPPO and IPPO (BenchMARL) on the learning levels, evaluated with the leaderboard's protocol.
+
+Runs in the BenchMARL environment (torchrl < 0.12; see examples/benchmarl_mappo.py):
+
+    python scripts/benchmarl_runs.py --levels level0_static --algos mappo ippo --seeds 5 --out runs/leaderboard
+
+Per (level, algorithm, seed): BenchMARL trains for ``--frames`` robot-steps on K swarms stepped as
+one array program (MAPPO's critic reads the swarm's state, IPPO's the robot's own observation),
+then the deterministic policy runs the level's full episodes on the held-out seeds
+1000..1000+episodes−1, one swarm each, and ``OUT/<level>/<algo>/seed<S>/eval/metrics.json`` gets
+the rows in the schema of :mod:`baselines.results`, so ``swarm-region leaderboard`` ranks them with
+the SB3 runs. A ``curve.csv`` like SB3's holds the training episodes' metrics per iteration.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from benchmarl.algorithms import IppoConfig, MappoConfig
+from benchmarl.experiment import Experiment, ExperimentConfig
+from benchmarl.models.mlp import MlpConfig
+from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from baselines.evaluate import KEYS
+from baselines.results import write_metrics
+from baselines.train import CURVE_KEYS
+from swarm_region_env.benchmarl_task import SwarmRegionTask
+from swarm_region_env.torchrl_env import SwarmTorchEnv
+
+
+def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path) -> Experiment:
+    task = getattr(SwarmRegionTask, level.upper()).get_task(
+        {"scenario": level, "duration": 4.0, "start_time": [0.0, 12.0] if level in ("level2_scaling", "level3_door")
+         else [0.0, 8.0] if level == "level4_tunnel" else 0.0})
+    cfg = ExperimentConfig.get_from_yaml()
+    cfg.sampling_device = cfg.train_device = "cpu"
+    cfg.max_n_frames = frames
+    cfg.on_policy_collected_frames_per_batch = swarms * 200  # one 4 s episode of every swarm per iteration
+    cfg.on_policy_n_envs_per_worker = swarms
+    cfg.on_policy_n_minibatch_iters = 10
+    cfg.on_policy_minibatch_size = 1600
+    cfg.lr = 3e-4
+    cfg.gamma = 0.98
+    cfg.evaluation = False
+    cfg.loggers = ["csv"]
+    cfg.checkpoint_interval = 0
+    out.mkdir(parents=True, exist_ok=True)
+    cfg.save_folder = str(out)
+    algorithm = (MappoConfig if algo == "mappo" else IppoConfig).get_from_yaml()
+    experiment = Experiment(task=task, algorithm_config=algorithm, model_config=MlpConfig.get_from_yaml(),
+                            critic_model_config=MlpConfig.get_from_yaml(), seed=seed, config=cfg)
+    experiment.run()
+    return experiment
+
+
+def evaluate(policy, level: str, algo: str, episodes: int, out: Path, seed: int = 1000) -> list[dict]:
+    rows = []
+    for k in range(episodes):
+        env = SwarmTorchEnv(level, num_swarms=1)
+        env.set_seed(seed + k)
+        with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
+            env.rollout(env.vector.config.num_steps + 1, policy=policy, break_when_any_done=True)
+        cfg = env.vector.config
+        rows.append({"scenario": cfg.name, "policy": algo, "seed": seed + k, "num_robots": cfg.num_robots,
+                     "control_dt": cfg.control_dt, "interface": cfg.interface, "action": cfg.action.kind,
+                     **env.vector.core.summary(0)})
+    (out / "eval").mkdir(parents=True, exist_ok=True)
+    write_metrics(out / "eval" / "metrics.json", "evaluate", rows, KEYS)
+    return rows
+
+
+def write_curve(experiment_folder: Path, out: Path, agent_steps_per_iteration: int) -> None:
+    """BenchMARL's csv log of training episode returns (one row per iteration) as curve.csv, in agent-steps."""
+    logs = list(experiment_folder.rglob("collection_*_reward_episode_reward_mean.csv")) or \
+        list(experiment_folder.rglob("*episode_reward_mean.csv"))
+    if not logs:
+        return
+    with open(logs[0]) as fh:
+        steps = [row for row in csv.reader(fh) if row]
+    with open(out / "curve.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["timesteps", *CURVE_KEYS])
+        for step, value in steps:
+            w.writerow([(int(float(step)) + 1) * agent_steps_per_iteration, "nan", value, "nan", "nan", "nan", "nan"])
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--levels", nargs="+", default=["level0_static", "level1_translating"])
+    p.add_argument("--algos", nargs="+", default=["mappo", "ippo"], choices=("mappo", "ippo"))
+    p.add_argument("--seeds", type=int, default=5)
+    p.add_argument("--frames", type=int, default=96_000, help="swarm-steps per run (× 10 robots = agent-steps)")
+    p.add_argument("--swarms", type=int, default=32)
+    p.add_argument("--episodes", type=int, default=20)
+    p.add_argument("--out", type=Path, default=Path("runs/leaderboard"))
+    args = p.parse_args(argv)
+    torch.set_num_threads(1)
+    for seed in range(args.seeds):
+        for level in args.levels:
+            for algo in args.algos:
+                out = args.out / level / algo / f"seed{seed}"
+                if (out / "eval" / "metrics.json").is_file():
+                    continue
+                start = time.perf_counter()
+                experiment = train(level, algo, seed, args.frames, args.swarms, out)
+                rows = evaluate(experiment.policy, level, algo, args.episodes, out)
+                write_curve(Path(experiment.folder_name), out, args.swarms * 200 * rows[0]["num_robots"])
+                print(f"{level} {algo} seed {seed}: {experiment.total_frames} frames, "
+                      f"time-avg inside {np.mean([r['time_avg_fraction_inside'] for r in rows]):.3f}, "
+                      f"{time.perf_counter() - start:.0f} s", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
