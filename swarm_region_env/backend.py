@@ -17,6 +17,7 @@ from swarm_region_env import kernels, metrics, neighbors, rewards
 from swarm_region_env.metrics import STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import build_observations, layout_offsets, observation_size
+from swarm_region_env.physics import _velocity_update as physics_velocity_update
 from swarm_region_env.physics import wall_vectors
 from swarm_region_env.regions import Region
 
@@ -67,6 +68,9 @@ class NumpyBackend:
         """The K regions at times t (K,), s."""
         return motion.states(t)
 
+    # out = v + dt/M (u − β v): the semi-implicit velocity step (rows (P, 2); β, dt/M (P, 1))
+    velocity_update = staticmethod(physics_velocity_update)
+
     def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
                      lost) -> np.ndarray:
         """One step's metrics of K swarms, (K, len(STEP_KEYS)) (:func:`metrics.step_metrics`)."""
@@ -105,12 +109,20 @@ class NumbaBackend(NumpyBackend):
         return kernels.observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout_offsets(k),
                                     observation_size(k))
 
+    velocity_update = staticmethod(kernels.semi_implicit_velocity)
+
     def region_states(self, motion, t):
         sch = motion.compiled_schedules
         xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv = kernels.region_states(
             np.ascontiguousarray(t, dtype=float), motion.start, motion.velocity, sch)
-        return RegionStates(np.asarray(t, dtype=float), xo, xo_dot, np.zeros_like(xo), ang[:, 0], ang[:, 1],
-                            ang[:, 2], s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv)
+        states = RegionStates(np.asarray(t, dtype=float), xo, xo_dot, np.zeros_like(xo), ang[:, 0], ang[:, 1],
+                              ang[:, 2], s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv)
+        # the published block, in PUBLISHED_FIELDS order, without numpy's column_stack
+        pub = np.empty((len(t), 13))
+        pub[:, 0:2], pub[:, 2:4], pub[:, 4:7], pub[:, 7:9], pub[:, 9:11], pub[:, 11:13] = (
+            xo_dot, 0.0, ang, s, s_dot, s_ddot)
+        object.__setattr__(states, "_published", pub)
+        return states
 
     def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
                      lost):
@@ -119,10 +131,8 @@ class NumbaBackend(NumpyBackend):
         pairs = snap.spacing_pairs
         first = np.ascontiguousarray(pairs[:, 0], dtype=np.int64) if len(pairs) else np.empty(0, np.int64)
         nearest = snap.neighbor_distance[:, 0] if snap.neighbor_distance.shape[1] else np.full(snap.num_rows, np.inf)
-        kernels._step_metrics(np.ascontiguousarray(snap.swarm, dtype=np.int64), snap.outside,
-                              np.ascontiguousarray(snap.f.max(axis=1, initial=-np.inf)), np.ascontiguousarray(nearest),
-                              first, snap.spacing_d2, snap.wall_distance, np.ascontiguousarray(snap.x[:, 0]),
-                              np.ascontiguousarray(snap.region.xo[:, 0]), np.ascontiguousarray(forces, dtype=float),
+        kernels._step_metrics(snap.swarm, snap.outside, snap.f, np.ascontiguousarray(nearest), first, snap.spacing_d2,
+                              snap.wall_distance, snap.x, snap.region.xo, np.ascontiguousarray(forces, dtype=float),
                               snap.region.t, float(dt), float(r), float(tolerance), bool(walls), float(wall_far_side),
                               np.asarray(new_collisions, dtype=float), np.asarray(new_wall_hits, dtype=float),
                               np.asarray(lost, dtype=float), out)

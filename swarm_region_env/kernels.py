@@ -424,7 +424,7 @@ def region_states(t: np.ndarray, start: np.ndarray, velocity: np.ndarray, schedu
 
 
 @jit
-def _step_metrics(swarm, outside, fmax, nearest, pair_first, d2, wall_dist, x0, xo0, forces, t, dt, r, tol,
+def _step_metrics(swarm, outside, f, nearest, pair_first, d2, wall_dist, x, xo, forces, t, dt, r, tol,
                   walls, far_side, new_pairs, new_walls, lost, out):
     """:func:`metrics.step_metrics` in one pass (columns in STEP_KEYS order; sums run in row order)."""
     K = out.shape[0]
@@ -435,18 +435,21 @@ def _step_metrics(swarm, outside, fmax, nearest, pair_first, d2, wall_dist, x0, 
         k = swarm[i]
         robots[k] += 1.0
         inside[k] += 1.0 if outside[i] <= tol else 0.0
-        strict[k] += 1.0 if fmax[i] <= 0.0 else 0.0
+        fmax = -np.inf
+        for c in range(f.shape[1]):
+            fmax = max(fmax, f[i, c])
+        strict[k] += 1.0 if fmax <= 0.0 else 0.0
         max_out[k] = max(max_out[k], outside[i])
         min_near[k] = min(min_near[k], nearest[i])
-        sum_x[k] += x0[i]
+        sum_x[k] += x[i, 0]
         if walls:
             in_walls[k] += 1.0 if wall_dist[i] <= 0.0 else 0.0
-            before[k] += 1.0 if x0[i] < far_side else 0.0
-        f2 = forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]
-        f = math.sqrt(f2)
-        max_f[k] = max(max_f[k], f)
-        sum_f[k] += f
-        sum_f2[k] += f2
+            before[k] += 1.0 if x[i, 0] < far_side else 0.0
+        u2 = forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]
+        u = math.sqrt(u2)
+        max_f[k] = max(max_f[k], u)
+        sum_f[k] += u
+        sum_f2[k] += u2
     for p in range(pair_first.shape[0]):
         k = swarm[pair_first[p]]
         min_d2[k] = min(min_d2[k], d2[p])
@@ -457,6 +460,14 @@ def _step_metrics(swarm, outside, fmax, nearest, pair_first, d2, wall_dist, x0, 
         out[k, 3], out[k, 4], out[k, 5] = inside[k] / denom, strict[k] / denom, max_out[k]
         out[k, 6], out[k, 7] = min_near[k], min(math.sqrt(min_d2[k]) / r, 1.0)
         out[k, 8] = in_walls[k]
-        out[k, 9] = xo0[k] - sum_x[k] / n if robots[k] > 0 else 0.0
+        out[k, 9] = xo[k, 0] - sum_x[k] / n if robots[k] > 0 else 0.0
         out[k, 10], out[k, 11], out[k, 12] = before[k], max_f[k], sum_f[k] / n
         out[k, 13], out[k, 14], out[k, 15] = sum_f2[k] * dt, new_pairs[k], new_walls[k]
+
+
+@jit
+def semi_implicit_velocity(v, u, beta, dt_m, out):
+    """out = v + dt/M · (u − β v), row by row (physics.World.step's update, the same operations)."""
+    for i in range(v.shape[0]):
+        for d in range(2):
+            out[i, d] = v[i, d] + (u[i, d] - beta[i, 0] * v[i, d]) * dt_m[i, 0]

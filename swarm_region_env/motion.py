@@ -130,9 +130,13 @@ class RegionStates:
         return len(self.t)
 
     def published(self) -> np.ndarray:
-        """(K, 13): each region's published values in :data:`PUBLISHED_FIELDS` order."""
-        return np.column_stack([self.xo_dot, self.xo_ddot, self.theta, self.theta_dot, self.theta_ddot,
-                                self.s, self.s_dot, self.s_ddot])
+        """(K, 13): each region's published values in :data:`PUBLISHED_FIELDS` order (computed once)."""
+        cached = self.__dict__.get("_published")
+        if cached is None:
+            cached = np.column_stack([self.xo_dot, self.xo_ddot, self.theta, self.theta_dot, self.theta_ddot,
+                                      self.s, self.s_dot, self.s_ddot])
+            object.__setattr__(self, "_published", cached)
+        return cached
 
     def state(self, k: int) -> RegionState:
         """Region k as a :class:`RegionState` (its frame matrices already computed)."""

@@ -73,6 +73,7 @@ class World:
         dt: physics step, s. iterations, collision_slop, spatial_hash: pymunk settings.
         overlap_correction: fraction of a contact's overlap removed per physics step.
         offsets: (K, 2) where each swarm's frame sits in the space, m (default: one swarm at 0).
+        velocity_update: ``f(v, u, β, dt/M, out)`` computing v + dt/M (u − β v) (the backend's; numpy by default).
     """
 
     def __init__(
@@ -85,8 +86,10 @@ class World:
         spatial_hash: bool = False,
         overlap_correction: float = 0.3,
         offsets: np.ndarray | None = None,
+        velocity_update=None,
     ) -> None:
         self.dt = float(dt)
+        self._update = velocity_update or _velocity_update
         self.radius = float(radius)
         self.offsets = np.zeros((1, 2)) if offsets is None else np.asarray(offsets, dtype=float).reshape(-1, 2)
         self.num_swarms = len(self.offsets)
@@ -215,7 +218,6 @@ class World:
         self._velocity_buf = pb.Buffer()
         self._velocity_buf.set_float_buf(self._velocity)
         self._native_u = np.zeros_like(self._velocity)
-        self._accel = np.zeros_like(self._velocity)
         self._refresh_parameters()
 
     def _refresh_parameters(self) -> None:
@@ -292,7 +294,7 @@ class World:
         """
         n = self.num_robots
         native_u, beta = self._native_u, self._native_beta
-        accel, vel, dt_m = self._accel, self._velocity, self._native_dt_m
+        vel, dt_m = self._velocity, self._native_dt_m
         track = isinstance(command, VelocityCommand)
         if track:
             target = np.zeros_like(native_u)
@@ -315,10 +317,7 @@ class World:
                     native_u[over] *= (command.u_max / norm[over])[:, None]
                 force_sum += native_u
             # v ← v + dt (u − β v) / M, then pymunk moves x with it and resolves contacts
-            np.multiply(beta, v, out=accel)
-            np.subtract(native_u, accel, out=accel)
-            np.multiply(accel, dt_m, out=accel)
-            np.add(v, accel, out=vel)
+            self._update(v, native_u, beta, dt_m, vel)
             pb.set_space_bodies(self.space, pb.BodyFields.VELOCITY, self._velocity_buf)
             self.space.step(self.dt)
             self._collect_contacts(robot, wall, new_pairs, new_walls)
@@ -395,3 +394,11 @@ def wall_vectors(positions: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_rang
     far = dist >= max_range
     vec[far], dist[far] = 0.0, max_range
     return vec, dist
+
+
+def _velocity_update(v: np.ndarray, u: np.ndarray, beta: np.ndarray, dt_m: np.ndarray, out: np.ndarray) -> None:
+    """out = v + dt/M (u − β v), in numpy (the same operations as the backend's compiled one)."""
+    np.multiply(beta, v, out=out)
+    np.subtract(u, out, out=out)
+    np.multiply(out, dt_m, out=out)
+    np.add(v, out, out=out)
