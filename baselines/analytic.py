@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from baselines.analytic_kernel import control_arrays
-from baselines.policies import Policy
+from baselines.policy import Policy
 from swarm_region_env.actions import force_to_action
 from swarm_region_env.backend import make_backend
 from swarm_region_env.config import ControllerConfig, SwarmConfig

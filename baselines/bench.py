@@ -24,6 +24,7 @@ import numpy as np
 import pymunk
 from scipy.spatial import cKDTree
 
+from baselines.analytic import AnalyticController
 from swarm_region_env import make, make_vector
 
 SCALED = {"scale_geometry": True, "physics_dt": 0.002, "substeps": 1}
@@ -61,8 +62,6 @@ def bare_pymunk(env) -> pymunk.Space:
 
 def single_swarm(n: int, repeats: int, min_time: float) -> dict[str, float]:
     """Seconds per step of each single-swarm case at N robots."""
-    from baselines.analytic import AnalyticController
-
     env = make("door_circle", num_robots=n, **SCALED)
     obs = env.reset_arrays(seed=0)
     space = bare_pymunk(env)

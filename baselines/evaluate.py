@@ -16,6 +16,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
+from baselines.learned import LearnedPolicy
 from baselines.policies import make_policy
 from baselines.results import markdown_table, statistics, write_gif, write_metrics
 from baselines.rollout import frame_stride, run_episode
@@ -84,8 +85,6 @@ def evaluate(models: list[str], policies: list[str], scenario: str | None, episo
         raise ConfigError(f"--episodes: expected at least 1 episode, got {episodes}")
     overrides = overrides or {}
     if models:
-        from baselines.learned import LearnedPolicy
-
         tasks = [LearnedPolicy.load(m).train_config for m in models]
         names = {t.get("scenario") for t in tasks}
         if scenario is None and len(names) > 1:

@@ -10,7 +10,7 @@ import yaml
 
 from baselines.algorithms import algorithm
 from baselines.analytic import AnalyticController, residual_action
-from baselines.policies import Policy
+from baselines.policy import Policy
 from swarm_region_env.config import SwarmConfig, load_config
 
 

@@ -8,26 +8,13 @@ V and θ̂; none for the others).
 
 from __future__ import annotations
 
-from typing import Any
+from pathlib import Path
 
 import numpy as np
 
-
-class Policy:
-    """Interface shared by the analytic controller, the reference policies and learned ones."""
-
-    name = "policy"
-
-    def reset(self, env, seed: int | None = None) -> None:
-        """Prepare for an episode of ``env`` (called after ``env.reset``)."""
-
-    def act(self, obs: np.ndarray, agent_indices: np.ndarray) -> np.ndarray:
-        """Actions (N, 2) in the env's action units for observations (N, D) of robots ``agent_indices`` (N,)."""
-        raise TypeError(f"{type(self).__name__} must define act()")
-
-    def diagnostics(self, env) -> dict[str, Any]:
-        """Per-step values to record, computed by the last :meth:`act` (scalars, or arrays for θ̂)."""
-        return {}
+from baselines.analytic import AnalyticController
+from baselines.learned import LearnedPolicy
+from baselines.policy import Policy
 
 
 class ZeroPolicy(Policy):
@@ -62,11 +49,7 @@ def make_policy(name: str) -> Policy:
     Raises:
         ValueError: an unknown name or a missing model file.
     """
-    from pathlib import Path
-
     if name == "analytic":
-        from baselines.analytic import AnalyticController
-
         return AnalyticController()
     if name == "zero":
         return ZeroPolicy()
@@ -75,7 +58,5 @@ def make_policy(name: str) -> Policy:
     if name.endswith(".zip"):
         if not Path(name).is_file():
             raise ValueError(f"model file {name!r} not found")
-        from baselines.learned import LearnedPolicy
-
         return LearnedPolicy.load(name)
     raise ValueError(f"unknown policy {name!r}; allowed: {', '.join(POLICIES)} or a saved model .zip")

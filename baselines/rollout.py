@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 from tqdm.auto import tqdm
 
-from baselines.policies import Policy
+from baselines.policy import Policy
 from swarm_region_env.env import SwarmRegionEnv
 
 

@@ -1,5 +1,5 @@
 # Paper, section III, third simulation: an ellipse region passes a tunnel by rotating.
-# Values not in the paper are marked (chosen); see ../shared/paper/RECONSTRUCTION.md.
+# Values not in the paper are marked (chosen).
 name: tunnel_ellipse
 description: ellipse (1 × 2.25 m) turns by π/2 to pass a tunnel at x1 = 5.5..6 m
 duration: 12.0

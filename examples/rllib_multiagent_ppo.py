@@ -41,18 +41,20 @@ def main() -> None:
         PPOConfig()
         .environment("swarm_region_v0", env_config=env_config)
         .multi_agent(policies={"shared"}, policy_mapping_fn=lambda agent_id, *a, **k: "shared")
-        .env_runners(num_env_runners=args.env_runners)
-        .training(train_batch_size_per_learner=4000, minibatch_size=1000, num_epochs=2)
+        # RLlib drops a sample that takes longer than sample_timeout_s (60 s by default): on a busy
+        # 2-core machine the runners need more
+        .env_runners(num_env_runners=args.env_runners, sample_timeout_s=900)
+        .training(train_batch_size_per_learner=2000, minibatch_size=500, num_epochs=2)
     )
     algo = config.build_algo()
     for i in range(args.iterations):
         t = time.perf_counter()
         result = algo.train()
         runners = result.get("env_runners", {})
-        sampled = runners.get("num_agent_steps_sampled_lifetime", {})
+        sampled = runners.get("num_agent_steps_sampled_lifetime", result.get("num_env_steps_sampled_lifetime", 0))
         total = sum(sampled.values()) if isinstance(sampled, dict) else sampled
         mean = runners.get("episode_return_mean")
-        print(f"iteration {i + 1}: {time.perf_counter() - t:.1f} s, {total:.0f} agent-steps sampled so far by "
+        print(f"iteration {i + 1}: {time.perf_counter() - t:.1f} s, {total:.0f} steps sampled so far by "
               f"{args.env_runners} env runners, {runners.get('num_episodes_lifetime', 0)} episodes, episode return "
               f"mean {'–' if mean is None else f'{mean:.4g}'}", flush=True)
     algo.stop()

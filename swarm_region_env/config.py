@@ -21,10 +21,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from swarm_region_env import packing, regions
-from swarm_region_env.schedules import RAMPS, Schedule
-
-REGION_SHAPES = ("circle", "ellipse", "square", "ring", "superellipse")
-OBSTACLE_KINDS = ("none", "door", "tunnel")
+from swarm_region_env.schedules import RAMPS, RampKind, Schedule
 
 
 class ConfigError(ValueError):
@@ -102,7 +99,7 @@ class ScheduleConfig(_Strict):
     """Knots [[t, value], ...] (t in s, strictly increasing); held outside, ramped between."""
 
     knots: tuple[tuple[float, float], ...] = Field(min_length=1)
-    ramp: Literal["quintic", "linear"] = "quintic"
+    ramp: RampKind = "quintic"
 
     def build(self) -> Schedule:
         return Schedule.from_knots(list(self.knots), self.ramp)
@@ -424,7 +421,6 @@ def _region_capacity(region: RegionConfig, spacing: float) -> int:
     return packing.capacity(region.build(), spacing)
 
 
-CONFIG_KEYS = tuple(SwarmConfig.model_fields)
 
 
 def configs_dir() -> Path:
@@ -589,10 +585,7 @@ def load_config(
 
 
 __all__ = [
-    "CONFIG_KEYS",
-    "OBSTACLE_KINDS",
     "RAMPS",
-    "REGION_SHAPES",
     "ConfigError",
     "SwarmConfig",
     "configs_dir",

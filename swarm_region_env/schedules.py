@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import bisect
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 
 RampKind = Literal["quintic", "linear"]
-RAMPS: tuple[str, ...] = ("quintic", "linear")
+RAMPS: tuple[str, ...] = get_args(RampKind)
 
 
 def _ramp(tau, kind: str):

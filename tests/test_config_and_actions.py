@@ -192,3 +192,14 @@ def test_unknown_key_inside_a_list_item_lists_that_items_keys():
     expected = r"events\.0\.when: unknown key; allowed keys here: time, kind, robot, position"
     with pytest.raises(ConfigError, match=expected):
         load_config("door_circle", events=[{"time": 1.0, "kind": "leave", "robot": 0, "when": 2}])
+
+
+def test_use_before_reset_is_one_clear_error():
+    env = make(**SMALL)
+    for name, call in [("env.time", lambda: env.time), ("positions", lambda: env.positions),
+                       ("velocities", lambda: env.velocities), ("metrics()", env.metrics), ("frame()", env.frame),
+                       ("state()", env.state), ("summary()", env.summary)]:
+        with pytest.raises(RuntimeError, match=r"before reset\(\): call reset\(\) or reset_arrays\(\) first"):
+            call()
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step_arrays(np.zeros((12, 2)))
