@@ -199,7 +199,8 @@ def test_use_before_reset_is_one_clear_error():
     for name, call in [("env.time", lambda: env.time), ("positions", lambda: env.positions),
                        ("velocities", lambda: env.velocities), ("metrics()", env.metrics), ("frame()", env.frame),
                        ("state()", env.state), ("summary()", env.summary)]:
-        with pytest.raises(RuntimeError, match=r"before reset\(\): call reset\(\) or reset_arrays\(\) first"):
+        with pytest.raises(RuntimeError, match=r"before reset\(\): call reset\(\) or reset_arrays\(\) first") as err:
             call()
+        assert str(err.value).startswith(name)
     with pytest.raises(RuntimeError, match="reset"):
         env.step_arrays(np.zeros((12, 2)))
