@@ -56,6 +56,16 @@ class LearnedPolicy(Policy):
         if self.residual is not None:
             self.residual.configure(env.config, len(env.possible_agents))
 
+    def _forward(self, obs):
+        """The deterministic action of every row in one forward pass. For PPO's Gaussian policy that is
+        the actor network's mean (SB3's predict builds a distribution object per call, which costs
+        more than the network at these sizes); other algorithms go through their ``_predict``."""
+        policy = self.model.policy
+        if self.train_config.get("algo", "ppo") == "ppo" and hasattr(policy, "mlp_extractor"):
+            features = policy.extract_features(obs, policy.pi_features_extractor)
+            return policy.action_net(policy.mlp_extractor.forward_actor(features))
+        return policy._predict(obs, deterministic=True)
+
     def normalize(self, obs: np.ndarray) -> np.ndarray:
         if self.obs_rms is None:
             return obs.astype(np.float32)
@@ -69,7 +79,7 @@ class LearnedPolicy(Policy):
         obs32 = obs.astype(np.float32).astype(np.float64)
         with torch.no_grad():
             tensor = torch.as_tensor(self.normalize(obs32))
-            action = self.model.policy._predict(tensor, deterministic=True).numpy()
+            action = self._forward(tensor).numpy()
         action = np.clip(np.asarray(action, dtype=float).reshape(len(obs), -1), self._low, self._high)
         if self.residual is not None:
             paper = self._env.core.paper_observations()

@@ -17,6 +17,7 @@ from swarm_region_env import kernels, metrics, neighbors, rewards
 from swarm_region_env.metrics import STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import build_observations, layout_offsets, observation_size
+from swarm_region_env.physics import _track_velocity as physics_track_velocity
 from swarm_region_env.physics import _velocity_update as physics_velocity_update
 from swarm_region_env.physics import wall_vectors
 from swarm_region_env.regions import Region
@@ -70,6 +71,8 @@ class NumpyBackend:
 
     # out = v + dt/M (u − β v): the semi-implicit velocity step (rows (P, 2); β, dt/M (P, 1))
     velocity_update = staticmethod(physics_velocity_update)
+    # the same after a velocity command's P loop u = gain (v_cmd − v), ‖u‖ ≤ u_max
+    track_velocity = staticmethod(physics_track_velocity)
 
     def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
                      lost) -> np.ndarray:
@@ -110,6 +113,7 @@ class NumbaBackend(NumpyBackend):
                                     observation_size(k))
 
     velocity_update = staticmethod(kernels.semi_implicit_velocity)
+    track_velocity = staticmethod(kernels.track_velocity)
 
     def region_states(self, motion, t):
         sch = motion.compiled_schedules

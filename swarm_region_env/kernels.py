@@ -471,3 +471,21 @@ def semi_implicit_velocity(v, u, beta, dt_m, out):
     for i in range(v.shape[0]):
         for d in range(2):
             out[i, d] = v[i, d] + (u[i, d] - beta[i, 0] * v[i, d]) * dt_m[i, 0]
+
+
+@jit
+def track_velocity(v, target, gain, u_max, beta, dt_m, out, force_sum):
+    """One physics step of velocity commands: u = gain (v_cmd − v) saturated to ‖u‖ ≤ u_max (added to
+    force_sum), then out = v + dt/M (u − β v); as physics._track_velocity, operation by operation."""
+    for i in range(v.shape[0]):
+        u0 = (target[i, 0] - v[i, 0]) * gain
+        u1 = (target[i, 1] - v[i, 1]) * gain
+        norm = math.hypot(u0, u1)
+        if norm > u_max:
+            scale = u_max / norm
+            u0 *= scale
+            u1 *= scale
+        force_sum[i, 0] += u0
+        force_sum[i, 1] += u1
+        out[i, 0] = v[i, 0] + (u0 - beta[i, 0] * v[i, 0]) * dt_m[i, 0]
+        out[i, 1] = v[i, 1] + (u1 - beta[i, 0] * v[i, 1]) * dt_m[i, 0]

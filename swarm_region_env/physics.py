@@ -74,6 +74,8 @@ class World:
         overlap_correction: fraction of a contact's overlap removed per physics step.
         offsets: (K, 2) where each swarm's frame sits in the space, m (default: one swarm at 0).
         velocity_update: ``f(v, u, β, dt/M, out)`` computing v + dt/M (u − β v) (the backend's; numpy by default).
+        track_velocity: ``f(v, v_cmd, gain, u_max, β, dt/M, out, force_sum)``, the same after a velocity
+            command's P loop (the backend's; numpy by default).
     """
 
     def __init__(
@@ -87,9 +89,11 @@ class World:
         overlap_correction: float = 0.3,
         offsets: np.ndarray | None = None,
         velocity_update=None,
+        track_velocity=None,
     ) -> None:
         self.dt = float(dt)
         self._update = velocity_update or _velocity_update
+        self._track = track_velocity or _track_velocity
         self.radius = float(radius)
         self.offsets = np.zeros((1, 2)) if offsets is None else np.asarray(offsets, dtype=float).reshape(-1, 2)
         self.num_swarms = len(self.offsets)
@@ -302,52 +306,61 @@ class World:
             force_sum = np.zeros_like(native_u)
         else:
             native_u[self._native_robot] = command[self._robot_native]
-        robot = np.zeros(n, dtype=np.int64)
-        wall = np.zeros(n, dtype=np.int64)
-        new_pairs = np.zeros(self.num_swarms, dtype=np.int64)
-        new_walls = np.zeros(self.num_swarms, dtype=np.int64)
+        records = []
         for _ in range(substeps):
             v = self._velocities()
+            # v ← v + dt (u − β v) / M (u from the P loop of a velocity command), then pymunk moves x
+            # with it and resolves contacts
             if track:
-                np.subtract(target, v, out=native_u)
-                native_u *= command.gain
-                norm = np.hypot(native_u[:, 0], native_u[:, 1])
-                over = norm > command.u_max
-                if np.any(over):
-                    native_u[over] *= (command.u_max / norm[over])[:, None]
-                force_sum += native_u
-            # v ← v + dt (u − β v) / M, then pymunk moves x with it and resolves contacts
-            self._update(v, native_u, beta, dt_m, vel)
+                self._track(v, target, float(command.gain), float(command.u_max), beta, dt_m, vel, force_sum)
+            else:
+                self._update(v, native_u, beta, dt_m, vel)
             pb.set_space_bodies(self.space, pb.BodyFields.VELOCITY, self._velocity_buf)
             self.space.step(self.dt)
-            self._collect_contacts(robot, wall, new_pairs, new_walls)
+            records.append(self._arbiters())
+        robot, wall, new_pairs, new_walls = self._contacts(records, n)
         if track:
             mean = (force_sum / substeps)[self._row_native]
         else:
             mean = np.asarray(command, dtype=float)
         return Contacts(robot, wall, new_pairs, new_walls, mean)
 
-    def _collect_contacts(self, robot: np.ndarray, wall: np.ndarray, new_pairs: np.ndarray,
-                          new_walls: np.ndarray) -> None:
+    def _arbiters(self) -> np.ndarray:
+        """(A, 4) int64 of this physics step's arbiters with contacts: body ids a, b, first contact, count."""
         buf = self._arb_buf
         buf.clear()
         pb.get_space_arbiters(self.space, _ARB, buf)
         ints = np.frombuffer(buf.int_buf(), dtype=np.int64)
         if ints.size == 0:
-            return
+            return np.empty((0, 4), dtype=np.int64)
         ints = ints.reshape(-1, 4)
-        ints = ints[ints[:, 3] > 0]
+        return ints[ints[:, 3] > 0]
+
+    def _contacts(self, records: list[np.ndarray], n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """From each physics step's arbiters: per robot the most robot–robot and robot–wall contacts at any
+        step (R,), and per swarm the contacts that began (K,) (processed once per env step)."""
+        K = self.num_swarms
+        robot, wall = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        new_pairs, new_walls = np.zeros(K, dtype=np.int64), np.zeros(K, dtype=np.int64)
+        sizes = [len(r) for r in records]
+        if not any(sizes):
+            return robot, wall, new_pairs, new_walls
+        ints = np.concatenate(records)
+        step = np.repeat(np.arange(len(records)), sizes)
         a, b, first = self._rows_of(ints[:, 0]), self._rows_of(ints[:, 1]), ints[:, 2].astype(bool)
         pair = (a >= 0) & (b >= 0)
         walled = (a >= 0) ^ (b >= 0)
-        robot_count = np.bincount(np.concatenate([a[pair], b[pair]]), minlength=self.num_robots)
+        per_step = np.zeros((len(records), n), dtype=np.int64)
+        np.add.at(per_step, (np.concatenate([step[pair], step[pair]]), np.concatenate([a[pair], b[pair]])), 1)
+        robot = per_step.max(axis=0)
         wall_rows = np.where(a >= 0, a, b)[walled]
-        wall_count = np.bincount(wall_rows, minlength=self.num_robots)
-        np.maximum(robot, robot_count, out=robot)
-        np.maximum(wall, wall_count, out=wall)
+        per_step[:] = 0
+        np.add.at(per_step, (step[walled], wall_rows), 1)
+        wall = per_step.max(axis=0)
         if first.any():
-            new_pairs += np.bincount(self.swarm[a[first & pair]], minlength=self.num_swarms)
-            new_walls += np.bincount(self.swarm[wall_rows[first[walled]]], minlength=self.num_swarms)
+            new_pairs += np.bincount(self.swarm[a[first & pair]], minlength=K)
+            new_walls += np.bincount(self.swarm[wall_rows[first[walled]]], minlength=K)
+        return robot, wall, new_pairs, new_walls
 
     def _rows_of(self, ids: np.ndarray) -> np.ndarray:
         if len(self._sorted_ids) == 0:
@@ -402,3 +415,16 @@ def _velocity_update(v: np.ndarray, u: np.ndarray, beta: np.ndarray, dt_m: np.nd
     np.subtract(u, out, out=out)
     np.multiply(out, dt_m, out=out)
     np.add(v, out, out=out)
+
+
+def _track_velocity(v: np.ndarray, target: np.ndarray, gain: float, u_max: float, beta: np.ndarray,
+                    dt_m: np.ndarray, out: np.ndarray, force_sum: np.ndarray) -> None:
+    """A velocity command's physics step in numpy: u = gain (v_cmd − v), ‖u‖ ≤ u_max, into force_sum;
+    then out = v + dt/M (u − β v)."""
+    u = (target - v) * gain
+    norm = np.hypot(u[:, 0], u[:, 1])
+    over = norm > u_max
+    if np.any(over):
+        u[over] *= (u_max / norm[over])[:, None]
+    force_sum += u
+    _velocity_update(v, u, beta, dt_m, out)

@@ -199,3 +199,17 @@ def test_outside_distances_agree(shape):
     ref2, fast2 = outside_distances(region, C_inv, two, y, f), NUMBA.outside(region, C_inv, two, y, f)
     np.testing.assert_allclose(fast2, ref2, rtol=1e-13, atol=1e-15)
     np.testing.assert_allclose(ref2[two == 0], ref[two == 0], rtol=1e-13)
+
+
+def test_velocity_commands_are_bit_identical_between_the_backends():
+    """The learner's path: flow-velocity actions tracked by the P loop at every 1 ms physics step."""
+    out = []
+    for choice in ("numba", "numpy"):
+        env = make("level3_door", kernels=choice)
+        obs = env.reset_arrays(seed=3)
+        rng = np.random.default_rng(0)
+        for _ in range(150):
+            obs = env.step_arrays(rng.uniform(-1, 1, (len(env.agents), 2))).observations
+        out.append((env.positions, env.velocities, obs))
+    for a, b in zip(*out, strict=True):
+        np.testing.assert_array_equal(a, b)
