@@ -94,10 +94,15 @@ def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return out
 
 
-def table(entries: list[dict[str, Any]]) -> str:
+def table(entries: list[dict[str, Any]], num_robots: int | None = None, policies: tuple[str, ...] | None = None
+          ) -> str:
+    """Markdown of the entries (those with ``num_robots`` robots and ``policies`` only, if given):
+    IQM [95 % CI] per metric."""
     head = "| scenario | N | policy | runs × episodes | " + " | ".join(h for _, h, _ in METRICS) + " |"
     lines = [head, "|" + "---|" * (len(METRICS) + 4)]
     for e in entries:
+        if (num_robots is not None and e["num_robots"] != num_robots) or (policies and e["algo"] not in policies):
+            continue
         cells = []
         for key, _, spec in METRICS:
             v = e[key]
@@ -176,6 +181,12 @@ def build(runs: Path, out: Path) -> str:
     out.mkdir(parents=True, exist_ok=True)
     text = table(entries)
     (out / "leaderboard.md").write_text(text + "\n")
+    sizes = sorted({e["num_robots"] for e in entries})
+    if sizes:
+        (out / f"leaderboard_n{sizes[0]}.md").write_text(table(entries, sizes[0]) + "\n")
+        if len(sizes) > 1:  # zero-shot transfer: the models trained at the smallest size, against the controller
+            transfer = "\n\n".join(table(entries, n, ("analytic", "zero", "ppo")) for n in sizes[1:])
+            (out / "transfer.md").write_text(transfer + "\n")
     (out / "leaderboard.json").write_text(json.dumps(jsonable(entries), indent=1))
     found = curves(runs)
     if found:
