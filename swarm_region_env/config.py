@@ -24,6 +24,16 @@ from swarm_region_env import packing, regions
 from swarm_region_env.schedules import RAMPS, RampKind, Schedule
 
 
+def _value_or_range(v: float | tuple[float, float], strict: bool) -> float | tuple[float, float]:
+    """A value, or a range [lo, hi] drawn from per episode, above zero (``strict``) or at least zero."""
+    values = v if isinstance(v, tuple) else (v,)
+    positive = all(x > 0 if strict else x >= 0 for x in values)
+    if not positive or (isinstance(v, tuple) and v[0] > v[1]):
+        sign = ">" if strict else "≥"
+        raise ValueError(f"must be {sign} 0, or a range [lo, hi] with 0 {'<' if strict else '≤'} lo ≤ hi")
+    return v
+
+
 class ConfigError(ValueError):
     """A config that does not validate; the message names the field and what is allowed."""
 
@@ -48,18 +58,12 @@ class RobotConfig(_Strict):
     @field_validator("mass")
     @classmethod
     def _mass_positive_or_range(cls, v: float | tuple[float, float]) -> float | tuple[float, float]:
-        values = v if isinstance(v, tuple) else (v,)
-        if any(not x > 0 for x in values) or (isinstance(v, tuple) and v[0] > v[1]):
-            raise ValueError("must be > 0, or a range [lo, hi] with 0 < lo ≤ hi")
-        return v
+        return _value_or_range(v, strict=True)
 
     @field_validator("damping")
     @classmethod
     def _damping_nonnegative_or_range(cls, v: float | tuple[float, float]) -> float | tuple[float, float]:
-        values = v if isinstance(v, tuple) else (v,)
-        if any(not x >= 0 for x in values) or (isinstance(v, tuple) and v[0] > v[1]):
-            raise ValueError("must be ≥ 0, or a range [lo, hi] with 0 ≤ lo ≤ hi")
-        return v
+        return _value_or_range(v, strict=False)
 
 
 class RegionConfig(_Strict):
@@ -351,10 +355,7 @@ class SwarmConfig(_Strict):
     @field_validator("start_time")
     @classmethod
     def _start_range(cls, v: float | tuple[float, float]) -> float | tuple[float, float]:
-        values = v if isinstance(v, tuple) else (v,)
-        if any(not x >= 0 for x in values) or (isinstance(v, tuple) and v[0] > v[1]):
-            raise ValueError("must be ≥ 0, or a range [lo, hi] with 0 ≤ lo ≤ hi")
-        return v
+        return _value_or_range(v, strict=False)
 
     @property
     def smallest_scale(self) -> float:

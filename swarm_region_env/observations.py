@@ -21,6 +21,16 @@ import numpy as np
 from swarm_region_env.motion import PUBLISHED_FIELDS
 
 
+def layout_from_sizes(sizes: list[tuple[str, tuple[int, ...]]]) -> dict[str, tuple[slice, tuple[int, ...]]]:
+    """Consecutive named fields → name → (slice into the flat vector, shape of the field)."""
+    layout, start = {}, 0
+    for name, shape in sizes:
+        n = int(np.prod(shape))
+        layout[name] = (slice(start, start + n), shape)
+        start += n
+    return layout
+
+
 @cache
 def observation_layout(k: int) -> dict[str, tuple[slice, tuple[int, ...]]]:
     """Name → (slice into the flat vector, shape of the field) for K neighbour slots."""
@@ -34,12 +44,7 @@ def observation_layout(k: int) -> dict[str, tuple[slice, tuple[int, ...]]]:
         ("wall_vector", (2,)),
         ("wall_distance", (1,)),
     ]
-    layout, start = {}, 0
-    for name, shape in sizes:
-        n = int(np.prod(shape))
-        layout[name] = (slice(start, start + n), shape)
-        start += n
-    return layout
+    return layout_from_sizes(sizes)
 
 
 @cache

@@ -39,6 +39,7 @@ import numpy as np
 
 from swarm_region_env.backend import NumpyBackend
 from swarm_region_env.config import SwarmConfig
+from swarm_region_env.observations import layout_from_sizes
 from swarm_region_env.snapshot import Snapshot
 
 
@@ -48,12 +49,7 @@ def learner_layout(k: int) -> dict[str, tuple[slice, tuple[int, ...]]]:
     sizes = [("position", (2,)), ("velocity", (2,)), ("outside", (1,)), ("phase", (5,)),
              ("neighbor_position", (k, 2)), ("neighbor_velocity", (k, 2)), ("neighbor_mask", (k,)),
              ("wall_vector", (2,)), ("wall_distance", (1,))]
-    layout, start = {}, 0
-    for name, shape in sizes:
-        n = int(np.prod(shape))
-        layout[name] = (slice(start, start + n), shape)
-        start += n
-    return layout
+    return layout_from_sizes(sizes)
 
 
 def saturate(z: np.ndarray) -> np.ndarray:
