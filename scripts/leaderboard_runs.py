@@ -8,7 +8,8 @@ OUT/<level>/<algo>/seed<S>``, then ``swarm-region evaluate`` of its model on the
 1000..1000+episodes−1 (``eval/``) and, for PPO from scratch, zero-shot at the transfer sizes
 (``eval_n<N>/``). The reference rows (analytic at 2 ms and at the level's period, zero, random) are
 evaluated once per level and size (``OUT/<level>/reference/``). Finally ``swarm-region leaderboard
---runs OUT --out OUT/board``. Jobs run ``--parallel`` at a time; each job is one process.
+--runs OUT --out OUT/board``. Jobs run ``--parallel`` at a time; each job is one process. A model or an
+evaluation already in place is kept, so an interrupted batch resumes where it stopped.
 """
 
 from __future__ import annotations
@@ -36,14 +37,17 @@ def run_job(job: tuple) -> str:
     start = time.perf_counter()
     if kind == "reference":
         for n in sizes:
-            evaluate([], ["zero", "random"], level, episodes, out / _eval_dir(n, sizes[0]), seed=1000,
-                     overrides={"num_robots": n})
+            if not (out / _eval_dir(n, sizes[0]) / "metrics.json").is_file():
+                evaluate([], ["zero", "random"], level, episodes, out / _eval_dir(n, sizes[0]), seed=1000,
+                         overrides={"num_robots": n})
     else:
         cfg = TrainConfig.from_sources(Path(f"configs/train/{level}_{algo}.yaml"), seed=seed)
         model = out / "model.zip"
         if not model.is_file():
             train(cfg, out, progress=False)
         for n in sizes if algo == "ppo" else sizes[:1]:
+            if (out / _eval_dir(n, sizes[0]) / "metrics.json").is_file():
+                continue
             evaluate([str(model)], [], None, episodes, out / _eval_dir(n, sizes[0]), seed=1000,
                      overrides={"num_robots": n}, analytic=False)
     return f"{kind} {level} {algo} {seed}: {time.perf_counter() - start:.0f} s"

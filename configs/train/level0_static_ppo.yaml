@@ -3,7 +3,7 @@
 # of 32 swarms); evaluation runs the level's full episodes from t = 0 on held-out seeds.
 scenario: level0_static
 algo: ppo
-total_timesteps: 1000000             # agent-steps
+total_timesteps: 3000000             # agent-steps; at 1 M collisions are still 0.4–0.6 per robot (L2–L3 curves: 0.03 after 1 M)
 num_swarms: 32                    # 320 robots per step
 train_env: {duration: 4.0}
 normalize: true
