@@ -59,6 +59,8 @@ def main() -> None:
               f"mean {'–' if mean is None else f'{mean:.4g}'}", flush=True)
     algo.stop()
     ray.shutdown()
+    if not total:  # CI runs this script: a run that trained on nothing must not pass
+        raise SystemExit("RLlib sampled no steps: the env runners timed out or failed (see Ray's logs)")
 
 
 if __name__ == "__main__":

@@ -422,8 +422,6 @@ def _region_capacity(region: RegionConfig, spacing: float) -> int:
     return packing.capacity(region.build(), spacing)
 
 
-
-
 def configs_dir() -> Path:
     """Folder holding the scenario YAML files (inside the wheel, or the repository's ``configs/``)."""
     here = Path(__file__).resolve().parent
