@@ -54,6 +54,9 @@ def main() -> None:
     print(f"{args.algo} on {args.level}: {args.iterations} iterations, {experiment.total_frames} frames in "
           f"{time.perf_counter() - start:.1f} s; mean episode reward "
           f"{experiment.mean_return if hasattr(experiment, 'mean_return') else 'see the csv log'}")
+    expected = args.iterations * args.frames
+    if experiment.total_frames < expected:  # CI runs this script: it must have trained
+        raise SystemExit(f"BenchMARL collected {experiment.total_frames} frames, expected {expected}")
 
 
 if __name__ == "__main__":
