@@ -18,7 +18,7 @@ from typing import Any
 
 from baselines.learned import LearnedPolicy
 from baselines.policies import make_policy
-from baselines.results import markdown_table, statistics, write_gif, write_metrics
+from baselines.results import markdown_table, median, write_gif, write_metrics
 from baselines.rollout import frame_stride, run_episode
 from swarm_region_env import SwarmRegionEnv
 from swarm_region_env.config import ConfigError, SwarmConfig, load_config
@@ -109,6 +109,6 @@ def evaluate(models: list[str], policies: list[str], scenario: str | None, episo
 def format_table(rows: list[dict[str, Any]]) -> str:
     """Markdown: one row per policy, the median over its episodes."""
     policies = list(dict.fromkeys(r["policy"] for r in rows))
-    values = [(p, {k: statistics(r.get(k) for r in rows if r["policy"] == p)["median"] for k in KEYS})
+    values = [(p, {k: median(r.get(k) for r in rows if r["policy"] == p) for k in KEYS})
               for p in policies]
     return markdown_table("policy (median of episodes)", values, COLUMNS)

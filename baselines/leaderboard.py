@@ -159,7 +159,9 @@ def plot_curves(found: dict, path: Path, bins: int = 25) -> None:
                     est.append(e)
                     lo.append(low)
                     hi.append(high)
-            ax.plot(centres, est, label=f"{algo} ({len(per_run)} seeds)")
+            # marked points where a run logs few training episodes (a residual run of 1 M steps logs one batch)
+            ax.plot(centres, est, marker="o" if len(centres) < 5 else None, markersize=4,
+                    label=f"{algo} ({len(per_run)} seeds)")
             ax.fill_between(centres, lo, hi, alpha=0.25)
         ax.set_title(scenario, fontsize=9)
         ax.set_xlabel("agent-steps", fontsize=8)

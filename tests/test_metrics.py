@@ -100,3 +100,17 @@ def test_lyapunov_terms_and_rate():
     assert V == pytest.approx(kinetic + adaptation + 0.5 * 5 * 100 * 0.1 + 0.25 * 15 * 100 * 0.4)
     rate = lyapunov_rate(s, np.array([[0.1, 0.0], [0.0, 0.0]]), np.full(2, 0.5), K_s=1.0, k_p=100)
     assert rate == pytest.approx(-(1.5 * 1 + 1.5 * 4) - 100 * 0.01)
+
+
+def test_bootstrap_interval_is_the_per_resample_definition():
+    from scipy.stats import trim_mean
+
+    from baselines.results import median, statistics
+
+    v = np.random.default_rng(3).normal(size=7)
+    rng = np.random.default_rng(0)
+    boots = [trim_mean(rng.choice(v, v.size), 0.25) for _ in range(300)]
+    st = statistics([*v, float("nan"), None], bootstrap=300)
+    assert st["ci_low"] == np.percentile(boots, 2.5) and st["ci_high"] == np.percentile(boots, 97.5)
+    assert st["iqm"] == trim_mean(v, 0.25) and st["median"] == median([*v, None, float("inf")])
+    assert median([None, float("nan")]) is None and statistics([])["iqm"] is None
