@@ -44,8 +44,15 @@ def iqm_interval(scores: np.ndarray, reps: int = 2000, seed: int = 0) -> tuple[f
     if len(scores) == 1:
         v = float(scores[0, 0])
         return v, v, v
-    est, ci = rly.get_interval_estimates({"x": scores}, lambda s: np.array([metrics.aggregate_iqm(s)]), reps=reps,
-                                         random_state=np.random.RandomState(seed))
+    # rliable 1.2's StratifiedBootstrap draws its resamples from numpy's global generator whatever
+    # random_state says, so the interval depended on what ran before: seed it here, then restore it
+    saved = np.random.get_state()
+    np.random.seed(seed)
+    try:
+        est, ci = rly.get_interval_estimates({"x": scores}, lambda s: np.array([metrics.aggregate_iqm(s)]),
+                                             reps=reps, random_state=np.random.RandomState(seed))
+    finally:
+        np.random.set_state(saved)
     return float(est["x"][0]), float(ci["x"][0, 0]), float(ci["x"][1, 0])
 
 

@@ -2,14 +2,15 @@
 
 Runs in the BenchMARL environment (torchrl < 0.12; see examples/benchmarl_mappo.py):
 
-    python scripts/benchmarl_runs.py --levels level0_static --algos mappo ippo --seeds 5 --out runs/leaderboard
+    python scripts/benchmarl_runs.py [--levels LEVEL ...] [--algos mappo ippo] [--seeds 5] --out runs/leaderboard
 
 Per (level, algorithm, seed): BenchMARL trains for ``--frames`` robot-steps on K swarms stepped as
 one array program (MAPPO's critic reads the swarm's state, IPPO's the robot's own observation),
 then the deterministic policy runs the level's full episodes on the held-out seeds
 1000..1000+episodes−1, one swarm each, and ``OUT/<level>/<algo>/seed<S>/eval/metrics.json`` gets
 the rows in the schema of :mod:`baselines.results`, so ``swarm-region leaderboard`` ranks them with
-the SB3 runs. A ``curve.csv`` like SB3's holds the training episodes' metrics per iteration.
+the SB3 runs. ``curve.csv`` has SB3's columns with the mean training return per iteration (BenchMARL
+logs no other episode metric, so the leaderboard draws no curve for these runs).
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from baselines.evaluate import KEYS
 from baselines.results import write_metrics
 from baselines.train import CURVE_KEYS
+from swarm_region_env import list_scenarios
 from swarm_region_env.benchmarl_task import SwarmRegionTask
 from swarm_region_env.torchrl_env import SwarmTorchEnv
 
@@ -94,7 +96,7 @@ def write_curve(experiment_folder: Path, out: Path, agent_steps_per_iteration: i
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--levels", nargs="+", default=["level0_static", "level1_translating"])
+    p.add_argument("--levels", nargs="+", default=list_scenarios("learner"))
     p.add_argument("--algos", nargs="+", default=["mappo", "ippo"], choices=("mappo", "ippo"))
     p.add_argument("--seeds", type=int, default=5)
     p.add_argument("--frames", type=int, default=96_000, help="swarm-steps per run (× 10 robots = agent-steps)")

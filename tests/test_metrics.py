@@ -114,3 +114,17 @@ def test_bootstrap_interval_is_the_per_resample_definition():
     assert st["ci_low"] == np.percentile(boots, 2.5) and st["ci_high"] == np.percentile(boots, 97.5)
     assert st["iqm"] == trim_mean(v, 0.25) and st["median"] == median([*v, None, float("inf")])
     assert median([None, float("nan")]) is None and statistics([])["iqm"] is None
+
+
+def test_leaderboard_interval_does_not_depend_on_numpys_global_generator():
+    pytest.importorskip("rliable")
+    from baselines.leaderboard import iqm_interval
+
+    scores = np.array([-3.2, -2.3, -1.9, -2.5, -1.8, -2.0])
+    first = iqm_interval(scores, reps=300)
+    np.random.seed(5)
+    before = np.random.random()
+    np.random.seed(5)
+    assert iqm_interval(scores, reps=300) == first
+    assert np.random.random() == before  # the caller's generator is left where it was
+    assert first[1] <= first[0] <= first[2]
