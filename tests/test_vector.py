@@ -130,6 +130,17 @@ def test_inactive_rows_actions_are_ignored():
     events = [{"time": 0.01, "kind": "join", "position": [0.0, 0.0]}]
     venv = make_vector(num_swarms=2, events=events, **SMALL)
     venv.reset_arrays(seed=0)
-    a = np.zeros((venv.num_rows, 2))
-    a[~venv.active] = np.nan  # the joiners' rows are empty until they join
-    venv.step_arrays(a)
+    twin = make_vector(num_swarms=2, events=events, **SMALL)
+    twin.reset_arrays(seed=0)
+    rng = np.random.default_rng(0)
+    before = venv.active.sum()
+    for _ in range(8):  # the robots join at 0.01 s, the fifth 2 ms step
+        a = rng.uniform(-1, 1, (venv.num_rows, 2))
+        noisy = a.copy()
+        noisy[~venv.active] = np.nan  # the joiners' rows are empty until they join: whatever they hold is ignored
+        clean = a.copy()
+        clean[~twin.active] = 0.0
+        got, ref = venv.step_arrays(noisy), twin.step_arrays(clean)
+        assert np.array_equal(got.observations, ref.observations) and np.array_equal(got.rewards, ref.rewards)
+    assert venv.active.sum() == before + 2  # the joiners' rows are live now, and were steered like the twin's
+    assert np.array_equal(venv.core.world.read()[0], twin.core.world.read()[0])
