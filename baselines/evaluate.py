@@ -71,9 +71,14 @@ def episode(job: tuple[str, str, dict[str, Any], int, str | None]) -> dict[str, 
     if gif:
         write_gif(roll.frames, Path(gif))
     env.close()
-    cfg = env.config
-    return {"scenario": cfg.name, "policy": name, "seed": seed, "num_robots": cfg.num_robots,
-            "control_dt": cfg.control_dt, "interface": cfg.interface, "action": cfg.action.kind, **roll.summary}
+    return episode_row(env.config, name, seed, roll.summary)
+
+
+def episode_row(cfg: SwarmConfig, policy: str, seed: int, summary: dict[str, Any]) -> dict[str, Any]:
+    """One evaluation JSON row: what ran (scenario, policy, seed, size, period, interface, action) and
+    the episode's summary."""
+    return {"scenario": cfg.name, "policy": policy, "seed": seed, "num_robots": cfg.num_robots,
+            "control_dt": cfg.control_dt, "interface": cfg.interface, "action": cfg.action.kind, **summary}
 
 
 def evaluate(models: list[str], policies: list[str], scenario: str | None, episodes: int, out: Path,

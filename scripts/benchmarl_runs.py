@@ -30,7 +30,7 @@ from torchrl.envs.utils import ExplorationType, set_exploration_type
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from baselines.evaluate import KEYS
+from baselines.evaluate import KEYS, episode_row
 from baselines.results import write_metrics
 from baselines.train import CURVE_KEYS
 from swarm_region_env import list_scenarios
@@ -70,10 +70,7 @@ def evaluate(policy, level: str, algo: str, episodes: int, out: Path, seed: int 
         env.set_seed(seed + k)
         with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
             env.rollout(env.vector.config.num_steps + 1, policy=policy, break_when_any_done=True)
-        cfg = env.vector.config
-        rows.append({"scenario": cfg.name, "policy": algo, "seed": seed + k, "num_robots": cfg.num_robots,
-                     "control_dt": cfg.control_dt, "interface": cfg.interface, "action": cfg.action.kind,
-                     **env.vector.core.summary(0)})
+        rows.append(episode_row(env.vector.config, algo, seed + k, env.vector.core.summary(0)))
     (out / "eval").mkdir(parents=True, exist_ok=True)
     write_metrics(out / "eval" / "metrics.json", "evaluate", rows, KEYS)
     return rows
