@@ -84,9 +84,10 @@ class SwarmRunner:
         P = venv.slots
         # the first done row of each swarm that ended carries the flag loggers count episodes by
         first_done = {int(j) * P + int(np.flatnonzero(dones[j * P:(j + 1) * P])[0]) for j in np.flatnonzero(res.ended)}
+        final = res.final_observations if dones.any() else None
         for k in np.flatnonzero(dones):
             info = infos[k]
-            info["terminal_observation"] = res.final_observations[k].astype(np.float32)
+            info["terminal_observation"] = final[k].astype(np.float32)
             info["TimeLimit.truncated"] = bool(res.truncated[k] and not res.terminated[k])
             info["episode"] = {"r": float(self._returns[k]), "l": int(self._lengths[k]),
                                "t": float(self._lengths[k] * venv.config.control_dt)}

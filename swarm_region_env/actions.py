@@ -8,13 +8,16 @@ it (for a controller that computes forces). Units: N, m/s; see :class:`config.Ac
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import gymnasium
 import numpy as np
 
 from swarm_region_env.config import ActionConfig
 from swarm_region_env.physics import VelocityCommand
-from swarm_region_env.snapshot import Snapshot
+
+if TYPE_CHECKING:  # the snapshot's module imports the backend, which imports this one
+    from swarm_region_env.snapshot import Snapshot
 
 
 def bound(action: ActionConfig) -> float:
@@ -35,22 +38,55 @@ def space(action: ActionConfig) -> gymnasium.spaces.Box:
     return gymnasium.spaces.Box(-b, b, (2,), np.float32)
 
 
-def check(actions: np.ndarray, n: int, name: Callable[[int], str]) -> np.ndarray:
-    """Actions (n, 2) as float64, one row per live agent; ``name(row)`` labels a row in messages.
+def check_shape(actions: np.ndarray, n: int) -> np.ndarray:
+    """Actions (n, 2) as float64 (not yet checked for NaN/inf).
 
     Raises:
-        ValueError: naming ``actions``, for a non-numeric array, a wrong shape or a NaN/inf value.
+        ValueError: naming ``actions``, for a non-numeric array or a wrong shape.
     """
     a = np.asarray(actions)
     if a.dtype.kind not in "fiu":
         raise ValueError(f"actions: expected a numeric array of shape ({n}, 2), got dtype {a.dtype}")
     if a.shape != (n, 2):
         raise ValueError(f"actions: expected shape ({n}, 2) (one 2-D action per live agent), got {a.shape}")
-    a = a.astype(float)
-    if not np.all(np.isfinite(a)):
-        bad = name(int(np.flatnonzero(~np.all(np.isfinite(a), axis=1))[0]))
-        raise ValueError(f"actions: non-finite value (NaN or inf) for {bad}; actions must be finite")
+    return a.astype(float, copy=False)
+
+
+def non_finite(row: int, name: Callable[[int], str]) -> ValueError:
+    return ValueError(f"actions: non-finite value (NaN or inf) for {name(row)}; actions must be finite")
+
+
+def check(actions: np.ndarray, n: int, name: Callable[[int], str]) -> np.ndarray:
+    """Actions (n, 2) as float64, one row per live agent; ``name(row)`` labels a row in messages.
+
+    Raises:
+        ValueError: naming ``actions``, for a non-numeric array, a wrong shape or a NaN/inf value.
+    """
+    a = check_shape(actions, n)
+    finite = np.isfinite(a)
+    if not finite.all():
+        raise non_finite(int(np.flatnonzero(~finite.all(axis=1))[0]), name)
     return a
+
+
+def forces(actions: np.ndarray, action: ActionConfig, n: int, name: Callable[[int], str], force_command
+           ) -> np.ndarray:
+    """Force actions (n, 2), checked, → forces (n, 2), N, saturated to ‖u‖ ≤ u_max, in one pass of the
+    backend's ``force_command(a, factor, u_max) → (u, first non-finite row or −1)``."""
+    factor = physical_bound(action) if action.scale == "normalized" else 1.0
+    u, bad = force_command(check_shape(actions, n), float(factor), float(action.u_max))
+    if bad >= 0:
+        raise non_finite(bad, name)
+    return u
+
+
+def force_command(a: np.ndarray, factor: float, u_max: float) -> tuple[np.ndarray, int]:
+    """The numpy reference of the force pass: (a·factor, or a copy when factor is 1) saturated to
+    u_max, and the first row holding NaN/inf (−1 if none; the forces are then not computed)."""
+    finite = np.isfinite(a)
+    if not finite.all():
+        return a, int(np.flatnonzero(~finite.all(axis=1))[0])
+    return saturate(a * factor if factor != 1.0 else a.copy(), u_max), -1
 
 
 def saturate(u: np.ndarray, u_max: float) -> np.ndarray:

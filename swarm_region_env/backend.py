@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from swarm_region_env import actions as act
 from swarm_region_env import kernels, metrics, neighbors, rewards
 from swarm_region_env.metrics import STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
@@ -65,10 +66,17 @@ class NumpyBackend:
         """The paper observation (N, D) float64; ``published`` (K, 13)."""
         return build_observations(rel, v, published, swarm, index, wall_vec, wall_dist)
 
+    def paper_reward(self, region: np.ndarray, spacing: np.ndarray, forces: np.ndarray, contacts_robot: np.ndarray,
+                     contacts_wall: np.ndarray, weights, dt: float) -> np.ndarray:
+        """(R,) the paper's reward :func:`rewards.reward` of the penalties, forces (R, 2) and contacts."""
+        return rewards.reward(region, spacing, forces, contacts_robot + contacts_wall, weights, dt)
+
     def region_states(self, motion: RegionMotion, t: np.ndarray) -> RegionStates:
         """The K regions at times t (K,), s."""
         return motion.states(t)
 
+    # actions (R, 2) float64 → (forces saturated to u_max, first non-finite row or −1)
+    force_command = staticmethod(act.force_command)
     # out = v + dt/M (u − β v): the semi-implicit velocity step (rows (P, 2); β, dt/M (P, 1))
     velocity_update = staticmethod(physics_velocity_update)
     # the same after a velocity command's P loop u = gain (v_cmd − v), ‖u‖ ≤ u_max
@@ -86,6 +94,9 @@ class NumbaBackend(NumpyBackend):
 
     name = "numba"
     compiled = True
+
+    def __init__(self) -> None:
+        self._layouts: dict[int, tuple[np.ndarray, int]] = {}
 
     def sense(self, x, radius, k, swarm, num_swarms):
         found = kernels.sense(x, radius, k, swarm, num_swarms)
@@ -109,22 +120,44 @@ class NumbaBackend(NumpyBackend):
 
     def observations(self, rel, v, published, swarm, index, wall_vec, wall_dist):
         k = index.shape[1]
-        return kernels.observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout_offsets(k),
-                                    observation_size(k))
+        layout = self._layouts.get(k)
+        if layout is None:
+            layout = self._layouts[k] = (layout_offsets(k), observation_size(k))
+        obs = np.empty((index.shape[0], layout[1]))
+        kernels._observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout[0], obs)
+        return obs
+
+    def paper_reward(self, region, spacing, forces, contacts_robot, contacts_wall, weights, dt):
+        return kernels.paper_reward(region, spacing, forces, contacts_robot, contacts_wall, float(weights.w_region),
+                                    float(weights.w_spacing), float(weights.w_effort), float(weights.w_collision),
+                                    float(dt))
 
     velocity_update = staticmethod(kernels.semi_implicit_velocity)
     track_velocity = staticmethod(kernels.track_velocity)
+    force_command = staticmethod(kernels.force_command)
+
+    def take(self, cfg, region, motion, time, world):
+        """The regions' states at ``time`` and the observation pass in one compiled call
+        (:func:`kernels._take`), from the world's body records: (states, the pass's arrays and status,
+        whether the spacing pairs came from the sensed ones)."""
+        lo, hi = world.wall_boxes
+        closed = region.closed_form
+        kind, size = (-1, 0.0) if closed is None else (0 if closed[0] == "circle" else 1, float(closed[1]))
+        t = np.ascontiguousarray(time, dtype=float)
+        (th_t, th_v, th_lin), (s1_t, s1_v, s1_lin), (s2_t, s2_v, s2_lin) = motion.compiled_schedules
+        arrays, out, in_sensed = kernels._take(
+            t, motion.start, motion.velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
+            world.native(), world.row_native, world.offsets, world.swarm, *region.parameters, float(cfg.k_region),
+            float(cfg.sensing.radius), cfg.sensing.k_neighbors, float(cfg.spacing_radius), float(cfg.k_spacing), kind,
+            size, lo, hi, float(cfg.sensing.wall_range))
+        states = RegionStates(t, *arrays[:-1])
+        object.__setattr__(states, "_published", arrays[-1])
+        return states, out, in_sensed
 
     def region_states(self, motion, t):
-        sch = motion.compiled_schedules
-        xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv = kernels.region_states(
-            np.ascontiguousarray(t, dtype=float), motion.start, motion.velocity, sch)
-        states = RegionStates(np.asarray(t, dtype=float), xo, xo_dot, np.zeros_like(xo), ang[:, 0], ang[:, 1],
-                              ang[:, 2], s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv)
-        # the published block, in PUBLISHED_FIELDS order, without numpy's column_stack
-        pub = np.empty((len(t), 13))
-        pub[:, 0:2], pub[:, 2:4], pub[:, 4:7], pub[:, 7:9], pub[:, 9:11], pub[:, 11:13] = (
-            xo_dot, 0.0, ang, s, s_dot, s_ddot)
+        t = np.ascontiguousarray(t, dtype=float)
+        *arrays, pub = kernels.region_states(t, motion.start, motion.velocity, motion.compiled_schedules)
+        states = RegionStates(t, *arrays)
         object.__setattr__(states, "_published", pub)
         return states
 
@@ -133,13 +166,12 @@ class NumbaBackend(NumpyBackend):
         K = len(snap.region)
         out = np.empty((K, len(STEP_KEYS)))
         pairs = snap.spacing_pairs
-        first = np.ascontiguousarray(pairs[:, 0], dtype=np.int64) if len(pairs) else np.empty(0, np.int64)
-        nearest = snap.neighbor_distance[:, 0] if snap.neighbor_distance.shape[1] else np.full(snap.num_rows, np.inf)
-        kernels._step_metrics(snap.swarm, snap.outside, snap.f, np.ascontiguousarray(nearest), first, snap.spacing_d2,
-                              snap.wall_distance, snap.x, snap.region.xo, np.ascontiguousarray(forces, dtype=float),
-                              snap.region.t, float(dt), float(r), float(tolerance), bool(walls), float(wall_far_side),
-                              np.asarray(new_collisions, dtype=float), np.asarray(new_wall_hits, dtype=float),
-                              np.asarray(lost, dtype=float), out)
+        nd = snap.neighbor_distance
+        nearest = nd[:, 0] if nd.shape[1] else np.full(snap.num_rows, np.inf)
+        kernels._step_metrics(snap.swarm, snap.outside, snap.f, nearest, pairs[:, 0], snap.spacing_d2,
+                              snap.wall_distance, snap.x, snap.region.xo, forces, snap.region.t, float(dt), float(r),
+                              float(tolerance), bool(walls), float(wall_far_side), new_collisions, new_wall_hits,
+                              lost, out)
         return out
 
 

@@ -28,8 +28,7 @@ from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics
 from swarm_region_env.motion import RegionMotion, flow_velocity, to_world
 from swarm_region_env.physics import Contacts, World
 from swarm_region_env.placement import start_positions
-from swarm_region_env.rewards import reward as paper_reward
-from swarm_region_env.snapshot import Snapshot, take
+from swarm_region_env.snapshot import NonFiniteState, Snapshot, take
 
 INFO_KEYS = ("region_violation", "spacing_violation", "contacts", "wall_contacts", "inside", "outside_distance",
              "paper_reward")
@@ -86,6 +85,7 @@ class SwarmBatch:
         self.wall_far_side = max((w[1] for w in self.walls), default=np.inf)
         self.interface = make_interface(cfg, self.backend)
         self.joins = [e for e in cfg.events if e.kind == "join"]
+        self._has_events = bool(cfg.events)
         self.slots = cfg.num_robots + len(self.joins)
         self.max_steps = cfg.num_steps
         self.view = scenario_view(cfg)
@@ -225,6 +225,9 @@ class SwarmBatch:
 
     def command(self, actions: np.ndarray):
         """Checked actions (R, 2) → what they command (forces or a velocity command)."""
+        if self.config.action.kind == "force":
+            return act.forces(actions, self.config.action, self.world.num_robots, self.name,
+                              self.backend.force_command)
         a = act.check(actions, self.world.num_robots, self.name)
         return act.to_command(a, self.config.action, self.snapshot)
 
@@ -237,18 +240,22 @@ class SwarmBatch:
         """
         cfg = self.config
         world = self.world
+        interface = self.interface
         command = self.command(actions)
         shaping = self._shaping
-        prev_potential = self.interface.potential(self.snapshot) if shaping else None
+        prev_potential = interface.potential(self.snapshot) if shaping else None
         contacts = world.step(command, cfg.substeps)
         live = ~self.done
-        self.steps[live] += 1
-        x, v = world.read()
-        self._check_finite(x, v)
+        self.steps += live
+        time = self.time
         forces = contacts.mean_force
-        events = live & (self.time + 1e-9 >= self._next_event)  # swarms with a leave or join due now
         acted = None
-        if self.joins and events.any():
+        events = None
+        if self._has_events:
+            events = live & (time + 1e-9 >= self._next_event)  # swarms with a leave or join due now
+            if not events.any():
+                events = None
+        if self.joins and events is not None:
             prev_keys = world.swarm * self.slots + self.slot
             if self._apply_joins(np.flatnonzero(events)):
                 acted = np.isin(world.swarm * self.slots + self.slot, prev_keys)
@@ -257,35 +264,36 @@ class SwarmBatch:
                                     contacts.new_robot_pairs, contacts.new_wall_hits, forces)
                 if shaping:
                     prev_potential = _spread(prev_potential, acted)
-                x, v = world.read()
         self.last_forces = forces
         self._contacts = contacts
-        snap = self._observe(x, v)
-        rewards = self.interface.reward(snap, prev_potential, forces)
-        if self.interface.name == "paper":
+        snap = self._observe(time)
+        rewards = interface.reward(snap, prev_potential, forces)
+        if interface.name == "paper":
             paper = rewards.copy()
         else:
-            paper = paper_reward(snap.region_penalty, snap.spacing_penalty, forces,
-                                 snap.contacts_robot + snap.contacts_wall, cfg.reward, cfg.control_dt)
+            paper = self.backend.paper_reward(snap.region_penalty, snap.spacing_penalty, forces, snap.contacts_robot,
+                                              snap.contacts_wall, cfg.reward, cfg.control_dt)
         if acted is not None:
             rewards[~acted] = 0.0
             paper[~acted] = 0.0
         swarm, slot = world.swarm.copy(), self.slot.copy()
-        lost = self.interface.lost(snap)
-        leaving = self._due_leaves(np.flatnonzero(events), swarm, slot) if events.any() else lost
-        if lost.any():
-            rewards[lost] -= self.interface.lost_penalty
+        lost = interface.lost(snap)
+        any_lost = interface.can_lose and lost.any()
+        leaving = self._due_leaves(np.flatnonzero(events), swarm, slot) if events is not None else lost
+        if any_lost:
+            rewards[lost] -= interface.lost_penalty
             leaving = leaving | lost
             self.lost += np.bincount(swarm[lost], minlength=self.num_swarms)
-        self.returns[swarm, slot] += rewards
-        self.paper_returns[swarm, slot] += paper
+        flat = swarm * self.slots + slot
+        self.returns.reshape(-1)[flat] += rewards
+        self.paper_returns.reshape(-1)[flat] += paper
         time_up = self.steps >= self.max_steps
-        truncated = time_up[swarm] & live[swarm]
+        truncated = (time_up & live)[swarm]
         row = self.backend.step_metrics(snap, forces, cfg.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
                                         bool(self.walls), self.wall_far_side, contacts.new_robot_pairs,
                                         contacts.new_wall_hits, self.lost)
         self.record.add(row)
-        any_leaving = leaving.any()
+        any_leaving = any_lost or (events is not None and leaving.any())
         if any_leaving:
             truncated &= ~leaving
             stays = np.bincount(swarm[~leaving], minlength=self.num_swarms)
@@ -296,7 +304,7 @@ class SwarmBatch:
             for k in np.flatnonzero(ended):
                 self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])
             self.done |= ended
-        obs = self.interface.observe(snap)
+        obs = interface.observe(snap)
         infos = dict(zip(INFO_KEYS, (snap.region_penalty, snap.spacing_penalty,
                                      snap.contacts_robot + snap.contacts_wall, snap.contacts_wall,
                                      snap.outside <= cfg.inside_tolerance, snap.outside, paper), strict=True))
@@ -304,16 +312,13 @@ class SwarmBatch:
             self._remove(leaving)
             # Those who stay see the swarm without the robots that left, from this step on.
             obs = obs.copy()
-            obs[~leaving] = self.interface.observe(self.snapshot)
+            obs[~leaving] = interface.observe(self.snapshot)
         return CoreStep(swarm, slot, obs, rewards, leaving, truncated, lost, ended, infos)
 
-    def _check_finite(self, x: np.ndarray, v: np.ndarray) -> None:
-        if np.isfinite(x).all() and np.isfinite(v).all():
-            return
-        bad = int(np.flatnonzero(~(np.all(np.isfinite(x), axis=1) & np.all(np.isfinite(v), axis=1)))[0])
-        k = int(self.world.swarm[bad])
-        raise FloatingPointError(
-            f"non-finite state of {self.name(bad)} at step {self.steps[k]} (t = {self.time[k]:.4f} s); "
+    def _non_finite(self, row: int) -> FloatingPointError:
+        k = int(self.world.swarm[row])
+        return FloatingPointError(
+            f"non-finite state of {self.name(row)} at step {self.steps[k]} (t = {self.time[k]:.4f} s); "
             "lower physics_dt or action.u_max, or start the robots inside the region")
 
     def _due(self, k: int, kind: str) -> list:
@@ -358,14 +363,14 @@ class SwarmBatch:
         K = self.num_swarms
         return Contacts(z, z.copy(), np.zeros(K, dtype=np.int64), np.zeros(K, dtype=np.int64), np.zeros((n, 2)))
 
-    def _observe(self, x: np.ndarray | None = None, v: np.ndarray | None = None) -> Snapshot:
-        """Take the snapshot of the current state (reading the bodies unless given)."""
-        if x is None:
-            x, v = self.world.read()
-        states = self.backend.region_states(self.motion, self.time)
+    def _observe(self, time: np.ndarray | None = None) -> Snapshot:
+        """Take the snapshot of the current state of the bodies (at ``time``, (K,) s: default :attr:`time`)."""
         c = self._contacts
-        self.snapshot = take(self.config, self.region, self.backend, states, self.world.swarm, self.slot, x, v,
-                             self.world.wall_boxes, c.robot, c.wall)
+        try:
+            self.snapshot = take(self.config, self.region, self.backend, self.motion,
+                                 self.time if time is None else time, self.world, self.slot, c.robot, c.wall)
+        except NonFiniteState as err:
+            raise self._non_finite(err.row) from None
         return self.snapshot
 
     # ----- what the views read ------------------------------------------------------------

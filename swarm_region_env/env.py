@@ -32,6 +32,59 @@ def _info_dicts(names: list[str], columns: dict[str, np.ndarray]) -> dict[str, d
             for a, v0, v1, v2, v3, v4, v5, v6 in zip(names, c0, c1, c2, c3, c4, c5, c6, strict=True)}
 
 
+def _filled(method):
+    def call(self, *args, **kwargs):
+        self._fill()
+        return method(self, *args, **kwargs)
+    call.__name__, call.__doc__ = method.__name__, method.__doc__
+    return call
+
+
+class LazyInfos(dict):
+    """PettingZoo's ``infos``: a real dict, agent → info dict, whose per-agent dicts are built from
+    the step's columns when a value is first read (a hundred dicts of seven floats cost more than
+    the physics step, and most training loops never read them). Keys, ``len`` and ``in`` need no
+    building; every read of a value, every write and every copy builds them all first, after which
+    it is an ordinary dict. It pickles as a plain dict."""
+
+    __slots__ = ("_columns", "_names")
+
+    def __init__(self, names: list[str], columns: dict[str, np.ndarray]) -> None:
+        dict.__init__(self, dict.fromkeys(names))
+        self._names, self._columns = names, columns
+
+    def _fill(self) -> None:
+        if self._columns is not None:
+            columns, self._columns = self._columns, None
+            dict.update(self, _info_dicts(self._names, columns))
+
+    __getitem__ = _filled(dict.__getitem__)
+    get = _filled(dict.get)
+    values = _filled(dict.values)
+    items = _filled(dict.items)
+    copy = _filled(dict.copy)
+    pop = _filled(dict.pop)
+    popitem = _filled(dict.popitem)
+    setdefault = _filled(dict.setdefault)
+    update = _filled(dict.update)
+    __setitem__ = _filled(dict.__setitem__)
+    __delitem__ = _filled(dict.__delitem__)
+    __eq__ = _filled(dict.__eq__)
+    __ne__ = _filled(dict.__ne__)
+    __repr__ = _filled(dict.__repr__)
+    __or__ = _filled(dict.__or__)
+    __ior__ = _filled(dict.__ior__)
+    __hash__ = None
+
+    def __iter__(self):
+        # defined so that dict(infos) and {**infos} go through keys() and __getitem__ (CPython copies a
+        # dict whose type keeps dict's own iterator straight from its storage, unbuilt values included)
+        return dict.__iter__(self)
+
+    def __reduce__(self):
+        return dict, (dict(self.items()),)
+
+
 @dataclass
 class StepResult:
     """Output of one array step; rows follow ``agents`` (the agents acted on, plus any that joined)."""
@@ -123,11 +176,11 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         without an action is an error."""
         if not self.agents:
             raise RuntimeError("step() called with no live agents: the episode is over, call reset()")
-        unknown = [a for a in actions if a not in self._index_of]
-        if unknown:
+        if not actions.keys() <= self._index_of.keys():
+            unknown = [a for a in actions if a not in self._index_of]
             raise KeyError(f"actions: unknown agents {unknown[:5]}; agents are robot_k in possible_agents")
-        missing = [a for a in self.agents if a not in actions]
-        if missing:
+        if not self._row_of.keys() <= actions.keys():
+            missing = [a for a in self.agents if a not in actions]
             raise KeyError(f"actions: missing actions for live agents {missing[:5]} ({len(missing)} in all)")
         try:
             array = np.asarray([actions[a] for a in self.agents], dtype=float)
@@ -138,9 +191,12 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         names = res.agents
         obs = dict(zip(names, obs32, strict=True))
         rew = dict(zip(names, res.rewards.tolist(), strict=True))
-        term = dict(zip(names, res.terminated.tolist(), strict=True))
-        trunc = dict(zip(names, res.truncated.tolist(), strict=True))
-        infos = _info_dicts(names, res.infos)
+        # most steps end no one: one shared False per agent instead of a list of them
+        term = dict(zip(names, res.terminated.tolist(), strict=True)) if res.terminated.any() else \
+            dict.fromkeys(names, False)
+        trunc = dict(zip(names, res.truncated.tolist(), strict=True)) if res.truncated.any() else \
+            dict.fromkeys(names, False)
+        infos = LazyInfos(names, res.infos)
         if res.truncated.any() or res.terminated.all():
             summary = self.summary()
             for a in names:

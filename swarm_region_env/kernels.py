@@ -410,17 +410,30 @@ def _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s
         C_inv[i, 1, 0], C_inv[i, 1, 1] = -C[i, 1, 0] / det, C[i, 0, 0] / det
 
 
-def region_states(t: np.ndarray, start: np.ndarray, velocity: np.ndarray, schedules: tuple) -> tuple:
-    """As :meth:`motion.RegionMotion.states`, in one pass: (xo, xo_dot, (θ, θ̇, θ̈) (K, 3), s, ṡ, s̈, C, Ċ, C̈,
-    C⁻¹); ``schedules`` = ((times, values, linear) of θ, s1, s2)."""
+@jit
+def _region_states_all(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, two, three):
     K = t.shape[0]
     xo, xo_dot, ang = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 3))
     s, s_dot, s_ddot = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 2))
-    C, C_dot, C_ddot, C_inv = (np.empty((K, 2, 2)) for _ in range(4))
+    C, C_dot, C_ddot, C_inv = np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2))
+    _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, xo, xo_dot, ang,
+                   s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, two, three)
+    # the published block, in PUBLISHED_FIELDS order: ẋ_o, ẍ_o (0), θ, θ̇, θ̈, s, ṡ, s̈
+    pub = np.empty((K, 13))
+    for i in range(K):
+        pub[i, 0], pub[i, 1], pub[i, 2], pub[i, 3] = xo_dot[i, 0], xo_dot[i, 1], 0.0, 0.0
+        pub[i, 4], pub[i, 5], pub[i, 6] = ang[i, 0], ang[i, 1], ang[i, 2]
+        pub[i, 7], pub[i, 8], pub[i, 9], pub[i, 10] = s[i, 0], s[i, 1], s_dot[i, 0], s_dot[i, 1]
+        pub[i, 11], pub[i, 12] = s_ddot[i, 0], s_ddot[i, 1]
+    return (xo, xo_dot, np.zeros((K, 2)), ang[:, 0].copy(), ang[:, 1].copy(), ang[:, 2].copy(), s, s_dot, s_ddot, C,
+            C_dot, C_ddot, C_inv, pub)
+
+
+def region_states(t: np.ndarray, start: np.ndarray, velocity: np.ndarray, schedules: tuple) -> tuple:
+    """As :meth:`motion.RegionMotion.states`, in one pass: (xo, ẋ_o, ẍ_o, θ, θ̇, θ̈ (K,), s, ṡ, s̈, C, Ċ, C̈,
+    C⁻¹, published (K, 13)); ``schedules`` = ((times, values, linear) of θ, s1, s2)."""
     (a, b, c), (d, e, f), (g, h, i) = schedules
-    _region_states(t, start, velocity, a, b, c, d, e, f, g, h, i, xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot,
-                   C_ddot, C_inv, 2.0, 3.0)
-    return xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv
+    return _region_states_all(t, start, velocity, a, b, c, d, e, f, g, h, i, 2.0, 3.0)
 
 
 @jit
@@ -489,3 +502,127 @@ def track_velocity(v, target, gain, u_max, beta, dt_m, out, force_sum):
         force_sum[i, 1] += u1
         out[i, 0] = v[i, 0] + (u0 - beta[i, 0] * v[i, 0]) * dt_m[i, 0]
         out[i, 1] = v[i, 1] + (u1 - beta[i, 0] * v[i, 1]) * dt_m[i, 0]
+
+
+@jit
+def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv, a, b, p, factor, k_region,
+                  radius, k, spacing_r, k_spacing, spacing_from_sensed, outside_kind, outside_size, lo, hi,
+                  wall_range):
+    """The whole observation pass of :func:`snapshot.take` in one call, from pymunk's body records.
+
+    ``native`` (B, 4): position and velocity of every body in pymunk's order; ``robot_native`` (R,)
+    the record of each row; ``offsets`` (K, 2) each swarm's place in the space (subtracted when
+    K > 1, as :meth:`physics.World.read`). The pieces are the kernels above, in the same order.
+    ``spacing_from_sensed`` False leaves the spacing pairs to the caller (they need a wider
+    search than sensing); ``outside_kind`` −1 leaves the outside distances to the caller (a
+    region without a closed form). Returns the snapshot's arrays, then a status: −1, or the
+    first row whose state is not finite (nothing else is then filled), or −2 when the grid was
+    too sparse and the caller must sense (the rest is filled).
+    """
+    n = robot_native.shape[0]
+    x, v = np.empty((n, 2)), np.empty((n, 2))
+    rel, y = np.empty((n, 2)), np.empty((n, 2))
+    m = a.shape[0]
+    f, region_pen = np.empty((n, m)), np.empty(n)
+    index, distance = np.empty((n, k), np.int64), np.empty((n, k))
+    outside, wall_vec, wall_dist = np.empty(n), np.empty((n, 2)), np.empty(n)
+    spacing_pen = np.zeros(n)
+    status = -1
+    shift = num_swarms > 1
+    for i in range(n):
+        q = robot_native[i]
+        x0, x1 = native[q, 0], native[q, 1]
+        if shift:
+            x0 -= offsets[swarm[i], 0]
+            x1 -= offsets[swarm[i], 1]
+        x[i, 0], x[i, 1], v[i, 0], v[i, 1] = x0, x1, native[q, 2], native[q, 3]
+        if status < 0 and not (math.isfinite(x0) and math.isfinite(x1) and math.isfinite(native[q, 2])
+                               and math.isfinite(native[q, 3])):
+            status = i
+    pairs = np.empty((8 * n, 2), np.int64)
+    if status >= 0:
+        return (x, v, rel, y, f, region_pen, index, distance, pairs[:0], np.empty(0), spacing_pen, outside, wall_vec,
+                wall_dist, pairs[:0], status)
+    for i in range(n):
+        sw = swarm[i]
+        r0, r1 = x[i, 0] - xo[sw, 0], x[i, 1] - xo[sw, 1]
+        rel[i, 0], rel[i, 1] = r0, r1
+        # y = C (x − x_o), summed in the order of numpy's einsum (no fused multiply-add)
+        y[i, 0] = C[sw, 0, 0] * r0 + C[sw, 0, 1] * r1
+        y[i, 1] = C[sw, 1, 0] * r0 + C[sw, 1, 1] * r1
+    _region_terms(y, a, b, p, factor, k_region, f, region_pen)
+    count = 0
+    if n < 2:
+        index.fill(-1)
+        distance.fill(np.inf)
+    else:
+        count = _sense(x, swarm, num_swarms, radius, index, distance, pairs)
+        if count > pairs.shape[0]:
+            pairs = np.empty((count, 2), np.int64)
+            _sense(x, swarm, num_swarms, radius, index, distance, pairs)
+        if count < 0:
+            status, count = -2, 0
+    sensed = pairs[:count]
+    close, d2 = np.empty((count, 2), np.int64), np.empty(count)
+    kept = 0
+    if spacing_from_sensed and status == -1:
+        kept = _spacing(sensed, y, spacing_r, k_spacing, close, d2, spacing_pen)
+    if outside_kind >= 0:
+        _outside_distances(y, f, C_inv, swarm, outside_kind, outside_size, outside)
+    _wall_vectors(x, lo, hi, wall_range, wall_vec, wall_dist)
+    return (x, v, rel, y, f, region_pen, index, distance, close[:kept], d2[:kept], spacing_pen, outside, wall_vec,
+            wall_dist, sensed, status)
+
+
+@jit
+def force_command(a, factor, u_max):
+    """:func:`actions.force_command` in one pass: forces (n, 2) and the first non-finite row (−1 if none)."""
+    n = a.shape[0]
+    u = np.empty((n, 2))
+    for i in range(n):
+        if not (math.isfinite(a[i, 0]) and math.isfinite(a[i, 1])):
+            return u, i
+    for i in range(n):
+        u0, u1 = a[i, 0], a[i, 1]
+        if factor != 1.0:
+            u0, u1 = u0 * factor, u1 * factor
+        norm = math.hypot(u0, u1)
+        if norm > u_max:
+            scale = u_max / norm
+            u0, u1 = u0 * scale, u1 * scale
+        u[i, 0], u[i, 1] = u0, u1
+    return u, -1
+
+
+@jit
+def paper_reward(region, spacing, forces, contacts_robot, contacts_wall, w_region, w_spacing, w_effort, w_collision,
+                 dt):
+    """:func:`rewards.reward` row by row, the same operations in the same order."""
+    n = region.shape[0]
+    out = np.empty(n)
+    for i in range(n):
+        effort = forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]
+        contacts = contacts_robot[i] + contacts_wall[i]
+        cost = w_region * region[i] + w_spacing * spacing[i] + w_effort * effort + w_collision * contacts
+        out[i] = -dt * cost
+    return out
+
+
+@jit
+def _take(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, native, robot_native,
+          offsets, swarm, a, b, p, factor, k_region, radius, k, spacing_r, k_spacing, outside_kind, outside_size, lo,
+          hi, wall_range):
+    """The regions' states at times t (K,) (:func:`region_states`) and then the observation pass
+    (:func:`_observe_pass`), in one call; returns (states, pass, spacing pairs within the sensed ones)."""
+    states = _region_states_all(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, 2.0,
+                                3.0)
+    s = states[6]
+    s_max = -np.inf
+    for i in range(s.shape[0]):
+        s_max = max(s_max, s[i, 0], s[i, 1])
+    # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair
+    in_sensed = spacing_r * s_max < radius
+    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], states[0], states[9], states[12], a, b, p,
+                        factor, k_region, radius, k, spacing_r, k_spacing, in_sensed, outside_kind, outside_size, lo,
+                        hi, wall_range)
+    return states, out, in_sensed

@@ -213,7 +213,7 @@ class World:
         native_rows = self._rows_of(native_ids)  # −1 for the static body
         self._native_robot = native_rows >= 0
         self._robot_native = native_rows[self._native_robot]  # row of each robot record, in native order
-        self._row_native = np.empty(self.num_robots, dtype=int)
+        self._row_native = np.empty(self.num_robots, dtype=np.int64)
         self._row_native[self._robot_native] = np.flatnonzero(self._native_robot)
         self._native_offset = np.zeros((len(native_ids), 2))
         self._native_offset[self._native_robot] = self.offsets[self.swarm[self._robot_native]]
@@ -262,6 +262,19 @@ class World:
         buf.set_float_buf(data)
         pb.set_space_bodies(self.space, _POS_VEL, buf)
 
+    def native(self) -> np.ndarray:
+        """(B, 4) position and velocity of every body in pymunk's own order (a view of the read
+        buffer, valid until the next read); :attr:`row_native` gives each row's record."""
+        buf = self._read_buf
+        buf.clear()
+        pb.get_space_bodies(self.space, _POS_VEL, buf)
+        return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 4)
+
+    @property
+    def row_native(self) -> np.ndarray:
+        """(R,) int64: the record of each row in :meth:`native`."""
+        return self._row_native
+
     def read(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions and velocities, each (R, 2), m and m/s, in row order and each swarm's frame."""
         buf = self._read_buf
@@ -305,7 +318,7 @@ class World:
             target[self._native_robot] = command.target[self._robot_native]
             force_sum = np.zeros_like(native_u)
         else:
-            native_u[self._native_robot] = command[self._robot_native]
+            native_u[self._row_native] = command  # the static body's record stays 0
         records = []
         for _ in range(substeps):
             v = self._velocities()
@@ -343,7 +356,7 @@ class World:
         robot, wall = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
         new_pairs, new_walls = np.zeros(K, dtype=np.int64), np.zeros(K, dtype=np.int64)
         sizes = [len(r) for r in records]
-        if not any(sizes):
+        if sum(sizes) == 0:
             return robot, wall, new_pairs, new_walls
         ints = np.concatenate(records)
         step = np.repeat(np.arange(len(records)), sizes)

@@ -15,7 +15,8 @@ import numpy as np
 
 from swarm_region_env.backend import NumpyBackend
 from swarm_region_env.config import SwarmConfig
-from swarm_region_env.motion import RegionStates
+from swarm_region_env.motion import RegionMotion, RegionStates
+from swarm_region_env.physics import World
 from swarm_region_env.regions import Region
 
 
@@ -58,27 +59,66 @@ class Snapshot:
         return slice(int(lo), int(hi))
 
 
-def take(cfg: SwarmConfig, region: Region, backend: NumpyBackend, states: RegionStates, swarm: np.ndarray,
-         slot: np.ndarray, x: np.ndarray, v: np.ndarray, walls: tuple[np.ndarray, np.ndarray],
-         contacts_robot: np.ndarray, contacts_wall: np.ndarray) -> Snapshot:
-    """The observation pass: a :class:`Snapshot` of the robots at rows (x, v) of K swarms."""
+def take(cfg: SwarmConfig, region: Region, backend: NumpyBackend, motion: RegionMotion, time: np.ndarray,
+         world: World, slot: np.ndarray, contacts_robot: np.ndarray, contacts_wall: np.ndarray) -> Snapshot:
+    """The observation pass: a :class:`Snapshot` of the world's robots (rows) of K swarms, whose
+    regions are at ``time`` (K,), s.
+
+    Raises:
+        NonFiniteState: a robot's position or velocity is not finite.
+    """
+    if backend.compiled:
+        return _take_fused(cfg, region, backend, motion, time, world, slot, contacts_robot, contacts_wall)
+    states = backend.region_states(motion, time)
+    swarm = world.swarm
+    x, v = world.read()
+    _check_finite(x, v)
     K = len(states)
-    if K == 1:
-        rel = x - states.xo[0]
-        y = rel @ states.C[0].T
-    else:
-        rel = x - states.xo[swarm]
-        C = states.C[swarm]
-        y = np.einsum("nji,ni->nj", C, rel)
+    rel = x - states.xo[swarm]
+    # y = C (x − x_o) by einsum for every K (a BLAS matmul could fuse multiply and add, and differ by CPU)
+    y = np.einsum("nji,ni->nj", states.C[swarm], rel)
     f, region_pen = backend.region_terms(region, y, cfg.k_region)
     sensed, idx, dist = backend.sense(x, cfg.sensing.radius, cfg.sensing.k_neighbors, swarm, K)
     # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair.
-    if cfg.spacing_radius * float(np.max(states.s)) < cfg.sensing.radius:
-        candidates = sensed
-    else:
-        candidates = backend.pairs_within(y, cfg.spacing_radius, swarm, K)
+    in_sensed = cfg.spacing_radius * float(np.max(states.s)) < cfg.sensing.radius
+    candidates = sensed if in_sensed else backend.pairs_within(y, cfg.spacing_radius, swarm, K)
     pairs, d2, spacing_pen = backend.spacing(candidates, y, cfg.spacing_radius, cfg.k_spacing)
     outside = backend.outside(region, states.C_inv, swarm, y, f)
-    wall_vec, wall_dist = backend.walls(x, walls[0], walls[1], cfg.sensing.wall_range)
+    wall_vec, wall_dist = backend.walls(x, *world.wall_boxes, cfg.sensing.wall_range)
     return Snapshot(states, swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside,
                     wall_vec, wall_dist, contacts_robot, contacts_wall)
+
+
+def _take_fused(cfg: SwarmConfig, region: Region, backend: NumpyBackend, motion: RegionMotion, time: np.ndarray,
+                world: World, slot: np.ndarray, contacts_robot: np.ndarray, contacts_wall: np.ndarray) -> Snapshot:
+    """:func:`take` through the backend's one compiled call; the reference's pieces where it gives way."""
+    states, out, in_sensed = backend.take(cfg, region, motion, time, world)
+    (x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside, wall_vec, wall_dist, sensed,
+     status) = out
+    if status >= 0:
+        _check_finite(x, v)
+    swarm, K = world.swarm, len(states)
+    if status == -2:  # too sparse for the grid: the tree senses
+        sensed, idx, dist = backend.sense(x, cfg.sensing.radius, cfg.sensing.k_neighbors, swarm, K)
+    if status == -2 or not in_sensed:
+        candidates = sensed if in_sensed else backend.pairs_within(y, cfg.spacing_radius, swarm, K)
+        pairs, d2, spacing_pen = backend.spacing(candidates, y, cfg.spacing_radius, cfg.k_spacing)
+    if region.closed_form is None:
+        outside = backend.outside(region, states.C_inv, swarm, y, f)
+    return Snapshot(states, swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside,
+                    wall_vec, wall_dist, contacts_robot, contacts_wall)
+
+
+def _check_finite(x: np.ndarray, v: np.ndarray) -> None:
+    ok = np.isfinite(x).all(axis=1) & np.isfinite(v).all(axis=1)
+    if not ok.all():
+        raise NonFiniteState(int(np.flatnonzero(~ok)[0]))
+
+
+class NonFiniteState(FloatingPointError):
+    """A robot's position or velocity is not finite; ``row`` is the first such row (the caller
+    names the robot, the step and what to change)."""
+
+    def __init__(self, row: int) -> None:
+        super().__init__(f"non-finite state at row {row}")
+        self.row = row

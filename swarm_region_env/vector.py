@@ -19,6 +19,7 @@ A swarm whose episode ends (its time is up, or every robot left) is reset at onc
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import gymnasium
@@ -38,10 +39,19 @@ class VectorStep:
     terminated: np.ndarray  # (K·P,) bool: the robot left or was lost in this step
     truncated: np.ndarray  # (K·P,) bool: its swarm's time ran out in this step
     active: np.ndarray  # (K·P,) bool: the row holds a robot in ``observations``
-    final_observations: np.ndarray  # (K·P, D): the last observation of rows done in this step, else 0
+    done_rows: np.ndarray  # (Q,) int: the rows done (terminated or truncated) in this step
+    done_observations: np.ndarray  # (Q, D): their last observations
     ended: np.ndarray  # (K,) bool: the swarm's episode ended in this step
     summaries: dict[int, dict[str, Any]] = field(default_factory=dict)  # ended swarm → episode summary
     infos: dict[str, np.ndarray] = field(default_factory=dict)  # per-row columns (:data:`core.INFO_KEYS`)
+
+    @cached_property
+    def final_observations(self) -> np.ndarray:
+        """(K·P, D): the last observation of the rows done in this step, zeros elsewhere (built when read:
+        most steps end nothing, and at K·P = 640 rows the zeros alone cost a fifth of a step)."""
+        out = np.zeros_like(self.observations)
+        out[self.done_rows] = self.done_observations
+        return out
 
 
 class SwarmVectorEnv:
@@ -62,6 +72,7 @@ class SwarmVectorEnv:
         self.action_space: gymnasium.spaces.Box = act.space(config.action)
         self.obs_dim = self.observation_space.shape[0]
         self._active = np.zeros(self.num_rows, dtype=bool)
+        self._all_active = False
         self._seed: int | None = None
 
     def _rows(self) -> np.ndarray:
@@ -83,7 +94,7 @@ class SwarmVectorEnv:
         seeds = None if seed is None else [seed + k * self.slots for k in range(self.num_swarms)]
         obs = self.core.reset(seeds)
         rows = self._rows()
-        self._active = self._scatter(np.ones(len(rows), dtype=bool), rows)
+        self._set_active(self._scatter(np.ones(len(rows), dtype=bool), rows))
         return self._scatter(obs, rows)
 
     def reset_swarms(self, swarms: np.ndarray, seeds: list[int | None] | None = None) -> np.ndarray:
@@ -93,7 +104,7 @@ class SwarmVectorEnv:
 
     def _observe_all(self) -> np.ndarray:
         rows = self._rows()
-        self._active = self._scatter(np.ones(len(rows), dtype=bool), rows)
+        self._set_active(self._scatter(np.ones(len(rows), dtype=bool), rows))
         return self._scatter(self.core.interface.observe(self.core.snapshot), rows)
 
     @property
@@ -122,28 +133,38 @@ class SwarmVectorEnv:
         if np.all(core.done):
             raise RuntimeError("every swarm's episode is over: call reset_arrays() or reset_swarms()")
         rows_before = self._rows()
-        a = a[rows_before]
-        if a.dtype.kind in "fiu":
+        dense = len(rows_before) == self.num_rows  # every slot holds a robot, in row order
+        if not dense:
+            a = a[rows_before]
+        if a.dtype.kind in "fiu" and not (dense and self._all_active):
             a = a.astype(float)
             a[~self._active[rows_before]] = 0.0  # inactive rows: ignored, whatever they hold
         res = core.step(a)
         rows = res.swarm * self.slots + res.slot
-        obs = self._scatter(res.observations, rows)
-        done_rows = res.terminated | res.truncated
-        final = np.zeros_like(obs)
-        final[rows[done_rows]] = res.observations[done_rows]
-        obs[rows[res.terminated]] = 0.0  # robots that left hold no row from now on
+        # rows are sorted and unique: all of them present means the identity, and nothing to scatter
+        scatter = (lambda v: v) if len(rows) == self.num_rows else (lambda v: self._scatter(v, rows))
+        done = res.terminated | res.truncated
+        done_rows = rows[done]
+        done_obs = res.observations[done]
+        obs = scatter(res.observations)
+        left = res.terminated.any()
+        if left:
+            obs[rows[res.terminated]] = 0.0  # robots that left hold no row from now on
         summaries = {int(k): core.summary(int(k)) for k in np.flatnonzero(res.ended)}
-        infos = {key: self._scatter(v, rows) for key, v in res.infos.items()}
+        infos = {key: scatter(v) for key, v in res.infos.items()}
         if self.auto_reset and res.ended.any():
             obs = self.reset_swarms(np.flatnonzero(res.ended))
-        else:
+        elif left or res.ended.any() or not (self._all_active and len(rows) == self.num_rows):
             # a swarm that ended without a reset keeps no active row
-            self._active = self._scatter(np.ones(core.world.num_robots, dtype=bool), self._rows())
-            self._active &= ~np.repeat(core.done, self.slots)
+            self._set_active(self._scatter(np.ones(core.world.num_robots, dtype=bool), self._rows())
+                             & ~np.repeat(core.done, self.slots))
             obs[~self._active] = 0.0
-        return VectorStep(obs, self._scatter(res.rewards, rows), self._scatter(res.terminated, rows),
-                          self._scatter(res.truncated, rows), self._active.copy(), final, res.ended, summaries, infos)
+        return VectorStep(obs, scatter(res.rewards), scatter(res.terminated), scatter(res.truncated),
+                          self._active.copy(), done_rows, done_obs, res.ended, summaries, infos)
+
+    def _set_active(self, active: np.ndarray) -> None:
+        self._active = active
+        self._all_active = bool(active.all())
 
     def paper_observations(self) -> np.ndarray:
         """(K·P, D) the paper interface's observation of every row (for the analytic controller)."""

@@ -61,6 +61,7 @@ class LearnerInterface:
     """Region-frame observations, bounded reward, lost robots ended (see the module docstring)."""
 
     name = "learner"
+    can_lose = True
 
     def __init__(self, cfg: SwarmConfig, backend: NumpyBackend) -> None:
         self.cfg, self.backend = cfg, backend

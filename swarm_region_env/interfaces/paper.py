@@ -15,7 +15,6 @@ import numpy as np
 from swarm_region_env.backend import NumpyBackend
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.observations import observation_layout, observation_size
-from swarm_region_env.rewards import reward
 from swarm_region_env.snapshot import Snapshot
 
 # Fields the optional clip applies to: the only ones without a bound of their own.
@@ -84,6 +83,7 @@ class PaperInterface:
         return obs
 
     lost_penalty = 0.0
+    can_lose = False  # lost() is always all False: the core skips it
     shaping = 0.0
 
     def potential(self, snap: Snapshot) -> np.ndarray:
@@ -93,8 +93,8 @@ class PaperInterface:
     def reward(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
         """(R,) the paper's cost over the last control period, negated."""
         cfg = self.cfg
-        return reward(snap.region_penalty, snap.spacing_penalty, forces, snap.contacts_robot + snap.contacts_wall,
-                      cfg.reward, cfg.control_dt)
+        return self.backend.paper_reward(snap.region_penalty, snap.spacing_penalty, forces, snap.contacts_robot,
+                                         snap.contacts_wall, cfg.reward, cfg.control_dt)
 
     def lost(self, snap: Snapshot) -> np.ndarray:
         """(R,) False: the paper ends no robot."""
