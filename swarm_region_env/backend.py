@@ -71,6 +71,18 @@ class NumpyBackend:
         """(R,) the paper's reward :func:`rewards.reward` of the penalties, forces (R, 2) and contacts."""
         return rewards.reward(region, spacing, forces, contacts_robot + contacts_wall, weights, dt)
 
+    def account(self, rewards: np.ndarray, paper: np.ndarray, swarm: np.ndarray, slot: np.ndarray,
+                returns: np.ndarray, paper_returns: np.ndarray, time_up: np.ndarray, contacts_robot: np.ndarray,
+                contacts_wall: np.ndarray, outside: np.ndarray, tolerance: float
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """A step's bookkeeping: rewards and paper rewards (R,) added into the returns (K, P) at
+        (swarm, slot), in place; returns truncated (R,) (``time_up`` (K,) of the row's swarm), all
+        contacts (R,) and inside (R,) (outside ≤ tolerance)."""
+        flat = swarm * returns.shape[1] + slot
+        returns.reshape(-1)[flat] += rewards
+        paper_returns.reshape(-1)[flat] += paper
+        return time_up[swarm], contacts_robot + contacts_wall, outside <= tolerance
+
     def region_states(self, motion: RegionMotion, t: np.ndarray) -> RegionStates:
         """The K regions at times t (K,), s."""
         return motion.states(t)
@@ -135,6 +147,11 @@ class NumbaBackend(NumpyBackend):
     velocity_update = staticmethod(kernels.semi_implicit_velocity)
     track_velocity = staticmethod(kernels.track_velocity)
     force_command = staticmethod(kernels.force_command)
+
+    def account(self, rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot, contacts_wall,
+                outside, tolerance):
+        return kernels.account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot,
+                               contacts_wall, outside, float(tolerance))
 
     def take(self, cfg, region, motion, time, world):
         """The regions' states at ``time`` and the observation pass in one compiled call

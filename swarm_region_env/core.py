@@ -284,11 +284,10 @@ class SwarmBatch:
             rewards[lost] -= interface.lost_penalty
             leaving = leaving | lost
             self.lost += np.bincount(swarm[lost], minlength=self.num_swarms)
-        flat = swarm * self.slots + slot
-        self.returns.reshape(-1)[flat] += rewards
-        self.paper_returns.reshape(-1)[flat] += paper
         time_up = self.steps >= self.max_steps
-        truncated = (time_up & live)[swarm]
+        truncated, contacts_all, inside = self.backend.account(
+            rewards, paper, swarm, slot, self.returns, self.paper_returns, time_up & live, snap.contacts_robot,
+            snap.contacts_wall, snap.outside, cfg.inside_tolerance)
         row = self.backend.step_metrics(snap, forces, cfg.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
                                         bool(self.walls), self.wall_far_side, contacts.new_robot_pairs,
                                         contacts.new_wall_hits, self.lost)
@@ -305,9 +304,8 @@ class SwarmBatch:
                 self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])
             self.done |= ended
         obs = interface.observe(snap)
-        infos = dict(zip(INFO_KEYS, (snap.region_penalty, snap.spacing_penalty,
-                                     snap.contacts_robot + snap.contacts_wall, snap.contacts_wall,
-                                     snap.outside <= cfg.inside_tolerance, snap.outside, paper), strict=True))
+        infos = dict(zip(INFO_KEYS, (snap.region_penalty, snap.spacing_penalty, contacts_all, snap.contacts_wall,
+                                     inside, snap.outside, paper), strict=True))
         if any_leaving:
             self._remove(leaving)
             # Those who stay see the swarm without the robots that left, from this step on.

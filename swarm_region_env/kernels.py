@@ -626,3 +626,20 @@ def _take(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v
                         factor, k_region, radius, k, spacing_r, k_spacing, in_sensed, outside_kind, outside_size, lo,
                         hi, wall_range)
     return states, out, in_sensed
+
+
+@jit
+def account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot, contacts_wall, outside,
+            tolerance):
+    """:meth:`backend.NumpyBackend.account` in one pass."""
+    n = rewards.shape[0]
+    truncated, inside = np.empty(n, np.bool_), np.empty(n, np.bool_)
+    contacts = np.empty(n, np.int64)
+    for i in range(n):
+        k, j = swarm[i], slot[i]
+        returns[k, j] += rewards[i]
+        paper_returns[k, j] += paper[i]
+        truncated[i] = time_up[k]
+        contacts[i] = contacts_robot[i] + contacts_wall[i]
+        inside[i] = outside[i] <= tolerance
+    return truncated, contacts, inside

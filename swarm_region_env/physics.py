@@ -32,6 +32,7 @@ WALL_TYPE = 2
 _CATEGORIES = 31  # pymunk has 32 category bits
 
 _POS_VEL = pb.BodyFields.POSITION | pb.BodyFields.VELOCITY
+_VEL = pb.BodyFields.VELOCITY  # enum members cost a lookup per use
 _AF = pb.ArbiterFields
 _ARB = _AF.BODY_A_ID | _AF.BODY_B_ID | _AF.IS_FIRST_CONTACT | _AF.CONTACT_COUNT
 
@@ -290,16 +291,16 @@ class World:
         """Set the velocities (n, 2), m/s, of ``rows`` (default: every robot, in row order)."""
         buf = self._read_buf
         buf.clear()
-        pb.get_space_bodies(self.space, pb.BodyFields.VELOCITY, buf)
+        pb.get_space_bodies(self.space, _VEL, buf)
         self._velocity[:] = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 2)
         native = self._row_native if rows is None else self._row_native[np.asarray(rows, dtype=int)]
         self._velocity[native] = velocities
-        pb.set_space_bodies(self.space, pb.BodyFields.VELOCITY, self._velocity_buf)
+        pb.set_space_bodies(self.space, _VEL, self._velocity_buf)
 
     def _velocities(self) -> np.ndarray:
         buf = self._read_buf
         buf.clear()
-        pb.get_space_bodies(self.space, pb.BodyFields.VELOCITY, buf)
+        pb.get_space_bodies(self.space, _VEL, buf)
         return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 2)
 
     def step(self, command: np.ndarray | VelocityCommand, substeps: int) -> Contacts:
@@ -328,7 +329,7 @@ class World:
                 self._track(v, target, float(command.gain), float(command.u_max), beta, dt_m, vel, force_sum)
             else:
                 self._update(v, native_u, beta, dt_m, vel)
-            pb.set_space_bodies(self.space, pb.BodyFields.VELOCITY, self._velocity_buf)
+            pb.set_space_bodies(self.space, _VEL, self._velocity_buf)
             self.space.step(self.dt)
             records.append(self._arbiters())
         robot, wall, new_pairs, new_walls = self._contacts(records, n)

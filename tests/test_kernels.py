@@ -213,3 +213,79 @@ def test_velocity_commands_are_bit_identical_between_the_backends():
         out.append((env.positions, env.velocities, obs))
     for a, b in zip(*out, strict=True):
         np.testing.assert_array_equal(a, b)
+
+
+_SNAPSHOT_FIELDS = ("x", "v", "rel", "y", "f", "region_penalty", "neighbors", "neighbor_distance", "spacing_penalty",
+                    "outside", "wall_vector", "wall_distance")
+
+
+@pytest.mark.parametrize("scenario,swarms,overrides", [
+    ("door_circle", 1, {}),  # walls, a circle (closed-form outside distance)
+    ("tunnel_ellipse", 1, {"start_time": 2.5}),  # turning ellipse: the outside distance from the reference
+    ("level3_door", 3, {}),  # several swarms in one space, learner interface
+    ("door_square", 1, {"sensing": {"radius": 0.25}}),  # spacing wider than sensing: pairs from a wider search
+], ids=["door_circle", "tunnel_ellipse", "level3_batch", "wide_spacing"])
+def test_fused_pass_equals_the_reference_pass(scenario, swarms, overrides):
+    """The one compiled call (regions' states and the observation pass from pymunk's records) against
+    the numpy reference on the same bodies, field by field, with the spacing pairs as sets."""
+    from swarm_region_env import make_vector
+    from swarm_region_env.snapshot import take
+
+    venv = make_vector(scenario, num_swarms=swarms, **overrides)
+    venv.reset_arrays(seed=2)
+    rng = np.random.default_rng(1)
+    core = venv.core
+    for _ in range(40):
+        venv.step_arrays(rng.uniform(-1, 1, (venv.num_rows, 2)) * venv.action_space.high)
+    fused = core.snapshot
+    ref = take(core.config, core.region, NUMPY, core.motion, core.time, core.world, core.slot, fused.contacts_robot,
+               fused.contacts_wall)
+    for name in ("t", "xo", "C", "C_inv", "s", "s_dot", "theta_dot"):
+        np.testing.assert_array_equal(getattr(fused.region, name), getattr(ref.region, name), err_msg=name)
+    np.testing.assert_array_equal(fused.region.published(), ref.region.published())
+    for name in _SNAPSHOT_FIELDS:
+        np.testing.assert_allclose(getattr(fused, name), getattr(ref, name), rtol=1e-13, atol=1e-15, err_msg=name)
+    assert {tuple(p) for p in fused.spacing_pairs} == {tuple(p) for p in ref.spacing_pairs}
+    assert len(fused.spacing_pairs) > 0 and (ref.neighbors >= 0).sum() > 0
+
+
+def test_fused_pass_hands_a_sparse_swarm_to_the_tree():
+    """Robots so far apart that the grid would not pay: the pass says so and the tree senses."""
+    env = make("door_circle", num_robots=4, kernels="numba")
+    far = np.array([[0.0, 0.0], [0.2, 0.0], [1e5, 0.0], [1e5, 0.3]])
+    env.reset_arrays(seed=0, options={"positions": far})
+    snap = env.snapshot
+    assert snap.neighbors[0, 0] == 1 and snap.neighbors[2, 0] == 3 and (snap.neighbors[:, 1] == -1).all()
+    np.testing.assert_allclose(snap.neighbor_distance[:, 0], [0.2, 0.2, 0.3, 0.3])
+
+
+def test_force_and_account_kernels_are_the_reference():
+    """Bit for bit: action checks and saturation, the paper's reward, the step's bookkeeping."""
+    from swarm_region_env import actions
+    from swarm_region_env.config import RewardConfig
+
+    rng = np.random.default_rng(3)
+    a = rng.normal(0, 150, (500, 2))
+    for factor in (1.0, 200.0):
+        u_ref, bad_ref = actions.force_command(a / factor, factor, 200.0)
+        u, bad = kernels.force_command(a / factor, factor, 200.0)
+        np.testing.assert_array_equal(u, u_ref)
+        assert bad == bad_ref == -1 and (np.hypot(*u.T) > 199.0).any()
+    a[7, 1] = np.nan
+    assert kernels.force_command(a, 1.0, 200.0)[1] == actions.force_command(a, 1.0, 200.0)[1] == 7
+    region, spacing = rng.uniform(0, 5, 500), rng.uniform(0, 5, 500)
+    cr, cw = rng.integers(0, 3, 500), rng.integers(0, 2, 500)
+    weights = RewardConfig(w_effort=1e-4, w_collision=2.0)
+    np.testing.assert_array_equal(NUMBA.paper_reward(region, spacing, u, cr, cw, weights, 0.002),
+                                  NUMPY.paper_reward(region, spacing, u, cr, cw, weights, 0.002))
+    swarm, slot = np.repeat(np.arange(5), 100), np.tile(np.arange(100), 5)
+    order = rng.permutation(500)
+    out = []
+    for backend in (NUMPY, NUMBA):
+        returns, paper_returns = np.ones((5, 100)), np.zeros((5, 100))
+        cols = backend.account(region[order], spacing[order], swarm[order], slot[order], returns, paper_returns,
+                               np.array([True, False, True, False, False]), cr, cw, spacing, 2.5)
+        out.append((returns, paper_returns, *cols))
+    for x, y in zip(*out, strict=True):
+        np.testing.assert_array_equal(x, y)
+    assert out[0][2].sum() == 200 and out[0][0][swarm[order[0]], slot[order[0]]] == 1.0 + region[order[0]]

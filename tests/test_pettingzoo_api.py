@@ -156,3 +156,34 @@ def test_infos_are_fresh_per_agent():
     infos["robot_0"]["region_violation"] = -1.0
     assert infos["robot_1"]["region_violation"] != -1.0
     assert {"region_violation", "spacing_violation", "contacts", "inside"} <= set(infos["robot_1"])
+
+
+def test_infos_are_built_when_read_and_are_an_ordinary_dict():
+    """``infos`` holds its per-agent dicts unbuilt until a value is read; every way of reading
+    (index, get, items, values, dict(), **, json, pickle, copy) sees the built dicts, a write made
+    before any read survives, and the values are the array path's columns."""
+    import copy
+    import json
+    import pickle
+
+    from swarm_region_env.core import INFO_KEYS
+
+    env = make("door_circle", num_robots=6)
+    env.reset(seed=0)
+    acts = {a: np.full(2, 0.25, np.float32) for a in env.agents}
+    infos = env.step(acts)[4]
+    assert isinstance(infos, dict) and list(infos) == env.agents and len(infos) == 6 and "robot_5" in infos
+    assert dict.__getitem__(infos, "robot_0") is None  # not built by keys, len or in
+    built = dict(infos)
+    assert type(built) is dict and all(set(v) == set(INFO_KEYS) for v in built.values())
+    assert {**infos} == built == infos and json.loads(json.dumps(infos)) == built
+    assert type(pickle.loads(pickle.dumps(infos))) is dict and copy.deepcopy(infos) == built
+    twin = make("door_circle", num_robots=6)
+    twin.reset_arrays(seed=0)
+    cols = twin.step_arrays(np.full((6, 2), 0.25)).infos
+    assert [v["outside_distance"] for v in infos.values()] == cols["outside_distance"].tolist()
+    assert [infos.get(a)["paper_reward"] for a in env.agents] == cols["paper_reward"].tolist()
+    later = env.step(acts)[4]
+    later["robot_0"] = {"mine": 1}
+    assert later["robot_0"] == {"mine": 1} and set(later["robot_1"]) == set(INFO_KEYS)
+    assert all(isinstance(v, dict) for _, v in env.step(acts)[4].items())

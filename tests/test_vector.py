@@ -25,19 +25,22 @@ def _pair(K, seed=7, steps=300, **kw):
     for _ in range(steps):
         out = venv.step_arrays(ctrl.act(obs, np.arange(venv.num_rows)))
         obs = out.observations
-        for k, (e, c) in enumerate(zip(singles, ctrls, strict=True)):
-            s_obs[k] = e.step_arrays(c.act(s_obs[k], e.agent_indices)).observations
+        single = [e.step_arrays(c.act(o, e.agent_indices)) for o, e, c in zip(s_obs, singles, ctrls, strict=True)]
+        s_obs = [r.observations for r in single]
         x = venv.core.snapshot.x
         worst = max(worst, max(np.abs(x[k * P:(k + 1) * P] - singles[k].positions).max() for k in range(K)))
-        first = max(first, np.abs(obs[:P] - s_obs[0]).max())
+        # swarm 0 sits at the origin of the shared space: everything it sees and is paid is the single env's
+        first = max(first, np.abs(obs[:P] - s_obs[0]).max(), np.abs(out.rewards[:P] - single[0].rewards).max(),
+                    np.abs(venv.core.snapshot.y[:P] - singles[0].snapshot.y).max())
     return worst, first
 
 
 @pytest.mark.parametrize("scenario", ["door_circle", "tunnel_ring"])
 def test_each_swarm_follows_its_single_env(scenario):
-    """Swarm 0 is bit-identical; the others, offset in the shared pymunk space, agree to 1e-12 m
-    (their positions round at their offset's precision)."""
-    kw = SMALL if scenario == "door_circle" else {}
+    """Swarm 0 is bit-identical (observations, rewards, region frame); the others, offset in the
+    shared pymunk space, agree to 1e-12 m (their positions round at their offset's precision).
+    The ring starts while it turns, so that C is a full matrix."""
+    kw = SMALL if scenario == "door_circle" else {"start_time": 2.5}
     worst, first = _pair(4, scenario=scenario, **kw)
     assert first == 0.0
     assert worst < 1e-12
