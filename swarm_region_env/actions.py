@@ -99,10 +99,9 @@ def saturate(u: np.ndarray, u_max: float) -> np.ndarray:
 
 
 def flow_velocity(snap: Snapshot) -> np.ndarray:
-    """(R, 2): the velocity of the region point each robot sits on, ẋ_o − C⁻¹ Ċ (x − x_o), m/s."""
+    """(R, 2): the velocity of the region point each robot sits on, ẋ_o − C⁻¹ Ċ (x − x_o), m/s
+    (einsum for every K: a BLAS matmul could fuse multiply and add, and differ by CPU)."""
     st = snap.region
-    if len(st) == 1:
-        return st.xo_dot[0] - snap.rel @ (st.C_inv[0] @ st.C_dot[0]).T
     A = np.einsum("kij,kjl->kil", st.C_inv, st.C_dot)[snap.swarm]
     return st.xo_dot[snap.swarm] - np.einsum("nij,nj->ni", A, snap.rel)
 
@@ -114,13 +113,23 @@ def region_axes(snap: Snapshot) -> np.ndarray:
     return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], 1)
 
 
-def to_command(actions: np.ndarray, action: ActionConfig, snap: Snapshot) -> np.ndarray | VelocityCommand:
-    """What checked actions (R, 2) command: forces (R, 2), N, saturated to u_max, or a velocity command."""
+def to_command(actions: np.ndarray, action: ActionConfig, snap: Snapshot, compiled: bool = False
+               ) -> np.ndarray | VelocityCommand:
+    """What checked actions (R, 2) command: forces (R, 2), N, saturated to u_max, or a velocity command
+    (``compiled``: the flow-relative target in one kernel pass, bit for bit the numpy expression)."""
     a = actions * physical_bound(action) if action.scale == "normalized" else actions.copy()
     if action.kind == "force":
         return saturate(a, action.u_max)
     if action.kind == "flow_velocity":
-        a = flow_velocity(snap) + np.einsum("nij,nj->ni", region_axes(snap), a)
+        if compiled:
+            from swarm_region_env import kernels
+
+            st = snap.region
+            th = st.theta[snap.swarm]
+            a = kernels.flow_velocity_targets(a, st.xo_dot, st.C_inv, st.C_dot, snap.rel, snap.swarm, np.cos(th),
+                                              np.sin(th))
+        else:
+            a = flow_velocity(snap) + np.einsum("nij,nj->ni", region_axes(snap), a)
     return VelocityCommand(a, action.gain, action.u_max)
 
 

@@ -153,30 +153,30 @@ class NumbaBackend(NumpyBackend):
         return kernels.account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot,
                                contacts_wall, outside, float(tolerance))
 
-    def take(self, cfg, region, motion, time, world):
-        """The regions' states at ``time`` and the observation pass in one compiled call
-        (:func:`kernels._take`), from the world's body records: (states, the pass's arrays and status,
-        whether the spacing pairs came from the sensed ones)."""
-        lo, hi = world.wall_boxes
+    def fused_pass(self, cfg, region, motion):
+        """``pass(time, world) → (states, the pass's arrays and status, whether the spacing pairs came
+        from the sensed ones)``: the regions' states and the observation pass in one compiled call
+        (:func:`kernels._take`) from the world's body records, the scenario's constants bound once."""
         closed = region.closed_form
         kind, size = (-1, 0.0) if closed is None else (0 if closed[0] == "circle" else 1, float(closed[1]))
-        t = np.ascontiguousarray(time, dtype=float)
         (th_t, th_v, th_lin), (s1_t, s1_v, s1_lin), (s2_t, s2_v, s2_lin) = motion.compiled_schedules
-        arrays, out, in_sensed = kernels._take(
-            t, motion.start, motion.velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
-            world.native(), world.row_native, world.offsets, world.swarm, *region.parameters, float(cfg.k_region),
-            float(cfg.sensing.radius), cfg.sensing.k_neighbors, float(cfg.spacing_radius), float(cfg.k_spacing), kind,
-            size, lo, hi, float(cfg.sensing.wall_range))
-        states = RegionStates(t, *arrays[:-1])
-        object.__setattr__(states, "_published", arrays[-1])
-        return states, out, in_sensed
+        constants = (motion.start, motion.velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
+                     *region.parameters, float(cfg.k_region), float(cfg.sensing.radius), int(cfg.sensing.k_neighbors),
+                     float(cfg.spacing_radius), float(cfg.k_spacing), kind, size, float(cfg.sensing.wall_range))
+        kernel, from_arrays = kernels._take, RegionStates.from_arrays
+
+        def fused(time, world):
+            t = np.asarray(time, dtype=float)
+            lo, hi = world.wall_boxes
+            arrays, out, in_sensed = kernel(t, world.native(), world.row_native, world.offsets, world.swarm, lo, hi,
+                                            *constants)
+            return from_arrays(t, arrays), out, in_sensed
+        return fused
 
     def region_states(self, motion, t):
         t = np.ascontiguousarray(t, dtype=float)
-        *arrays, pub = kernels.region_states(t, motion.start, motion.velocity, motion.compiled_schedules)
-        states = RegionStates(t, *arrays)
-        object.__setattr__(states, "_published", pub)
-        return states
+        return RegionStates.from_arrays(t, kernels.region_states(t, motion.start, motion.velocity,
+                                                                 motion.compiled_schedules))
 
     def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
                      lost):

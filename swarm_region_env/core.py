@@ -28,7 +28,7 @@ from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics
 from swarm_region_env.motion import RegionMotion, flow_velocity, to_world
 from swarm_region_env.physics import Contacts, World
 from swarm_region_env.placement import start_positions
-from swarm_region_env.snapshot import NonFiniteState, Snapshot, take
+from swarm_region_env.snapshot import NonFiniteState, Observer, Snapshot
 
 INFO_KEYS = ("region_violation", "spacing_violation", "contacts", "wall_contacts", "inside", "outside_distance",
              "paper_reward")
@@ -84,6 +84,7 @@ class SwarmBatch:
         self.walls = cfg.obstacle.boxes()
         self.wall_far_side = max((w[1] for w in self.walls), default=np.inf)
         self.interface = make_interface(cfg, self.backend)
+        self.observer = Observer(cfg, self.region, self.motion, self.backend)
         self.joins = [e for e in cfg.events if e.kind == "join"]
         self._has_events = bool(cfg.events)
         self.slots = cfg.num_robots + len(self.joins)
@@ -229,7 +230,7 @@ class SwarmBatch:
             return act.forces(actions, self.config.action, self.world.num_robots, self.name,
                               self.backend.force_command)
         a = act.check(actions, self.world.num_robots, self.name)
-        return act.to_command(a, self.config.action, self.snapshot)
+        return act.to_command(a, self.config.action, self.snapshot, self.backend.compiled)
 
     def step(self, actions: np.ndarray) -> CoreStep:
         """Act for one control period with actions (R, 2) in row order; see :class:`CoreStep`.
@@ -365,8 +366,8 @@ class SwarmBatch:
         """Take the snapshot of the current state of the bodies (at ``time``, (K,) s: default :attr:`time`)."""
         c = self._contacts
         try:
-            self.snapshot = take(self.config, self.region, self.backend, self.motion,
-                                 self.time if time is None else time, self.world, self.slot, c.robot, c.wall)
+            self.snapshot = self.observer.take(self.time if time is None else time, self.world, self.slot, c.robot,
+                                               c.wall)
         except NonFiniteState as err:
             raise self._non_finite(err.row) from None
         return self.snapshot

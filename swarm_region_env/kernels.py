@@ -231,22 +231,25 @@ def _observations(rel, vel, published, swarm, index, wall_vec, wall_dist, offset
     o_rel, o_vel, o_pub, o_np, o_nv, o_mask, o_wall, o_wd = (offsets[0], offsets[1], offsets[2], offsets[3],
                                                             offsets[4], offsets[5], offsets[6], offsets[7])
     for i in range(n):
-        obs[i, o_rel], obs[i, o_rel + 1] = rel[i, 0], rel[i, 1]
-        obs[i, o_vel], obs[i, o_vel + 1] = vel[i, 0], vel[i, 1]
-        sw = swarm[i]
+        row = obs[i]
+        rx, ry, vx, vy = rel[i, 0], rel[i, 1], vel[i, 0], vel[i, 1]
+        row[o_rel], row[o_rel + 1] = rx, ry
+        row[o_vel], row[o_vel + 1] = vx, vy
+        pub = published[swarm[i]]
         for c in range(npub):
-            obs[i, o_pub + c] = published[sw, c]
+            row[o_pub + c] = pub[c]
         for s in range(k):
             j = index[i, s]
-            if j < 0:
-                j = i  # an empty slot reads as zeros, as in the numpy path
-            obs[i, o_np + 2 * s] = rel[j, 0] - rel[i, 0]
-            obs[i, o_np + 2 * s + 1] = rel[j, 1] - rel[i, 1]
-            obs[i, o_nv + 2 * s] = vel[j, 0] - vel[i, 0]
-            obs[i, o_nv + 2 * s + 1] = vel[j, 1] - vel[i, 1]
-            obs[i, o_mask + s] = 1.0 if index[i, s] >= 0 else 0.0
-        obs[i, o_wall], obs[i, o_wall + 1] = wall_vec[i, 0], wall_vec[i, 1]
-        obs[i, o_wd] = wall_dist[i]
+            if j < 0:  # an empty slot reads as zeros, as in the numpy path
+                row[o_np + 2 * s], row[o_np + 2 * s + 1] = 0.0, 0.0
+                row[o_nv + 2 * s], row[o_nv + 2 * s + 1] = 0.0, 0.0
+                row[o_mask + s] = 0.0
+            else:
+                row[o_np + 2 * s], row[o_np + 2 * s + 1] = rel[j, 0] - rx, rel[j, 1] - ry
+                row[o_nv + 2 * s], row[o_nv + 2 * s + 1] = vel[j, 0] - vx, vel[j, 1] - vy
+                row[o_mask + s] = 1.0
+        row[o_wall], row[o_wall + 1] = wall_vec[i, 0], wall_vec[i, 1]
+        row[o_wd] = wall_dist[i]
 
 
 def observations(rel_position: np.ndarray, velocity: np.ndarray, published: np.ndarray, swarm: np.ndarray,
@@ -609,9 +612,9 @@ def paper_reward(region, spacing, forces, contacts_robot, contacts_wall, w_regio
 
 
 @jit
-def _take(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, native, robot_native,
-          offsets, swarm, a, b, p, factor, k_region, radius, k, spacing_r, k_spacing, outside_kind, outside_size, lo,
-          hi, wall_range):
+def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin,
+          s2_t, s2_v, s2_lin, a, b, p, factor, k_region, radius, k, spacing_r, k_spacing, outside_kind, outside_size,
+          wall_range):
     """The regions' states at times t (K,) (:func:`region_states`) and then the observation pass
     (:func:`_observe_pass`), in one call; returns (states, pass, spacing pairs within the sensed ones)."""
     states = _region_states_all(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, 2.0,
@@ -643,3 +646,95 @@ def account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contac
         contacts[i] = contacts_robot[i] + contacts_wall[i]
         inside[i] = outside[i] <= tolerance
     return truncated, contacts, inside
+
+
+@jit
+def learner_observations(y, v, rel, xo_dot, C, C_dot, s, s_dot, theta_dot, swarm, outside, neighbors, wall_vec,
+                         wall_dist, cos_th, sin_th, extent, velocity_scale, spacing_r, wall_range, offsets, lo, hi):
+    """:meth:`interfaces.learner.LearnerInterface.observe` in one pass, the same operations in the
+    same order (ẏ summed as numpy's einsum, the clip as numpy's); cos_th, sin_th (R,) of each
+    row's region angle; offsets the layout's field starts; lo, hi (D,) the clip bounds."""
+    n, k = neighbors.shape
+    D = lo.shape[0]
+    o_pos, o_vel, o_out, o_phase, o_np, o_nv, o_mask, o_wall, o_wd = (offsets[0], offsets[1], offsets[2], offsets[3],
+                                                                      offsets[4], offsets[5], offsets[6], offsets[7],
+                                                                      offsets[8])
+    yd = np.empty((n, 2))
+    for i in range(n):
+        sw = swarm[i]
+        d0, d1 = v[i, 0] - xo_dot[sw, 0], v[i, 1] - xo_dot[sw, 1]
+        r0, r1 = rel[i, 0], rel[i, 1]
+        yd[i, 0] = (C_dot[sw, 0, 0] * r0 + C_dot[sw, 0, 1] * r1) + (C[sw, 0, 0] * d0 + C[sw, 0, 1] * d1)
+        yd[i, 1] = (C_dot[sw, 1, 0] * r0 + C_dot[sw, 1, 1] * r1) + (C[sw, 1, 0] * d0 + C[sw, 1, 1] * d1)
+    obs = np.zeros((n, D))
+    for i in range(n):
+        sw = swarm[i]
+        row = obs[i]
+        row[o_pos], row[o_pos + 1] = y[i, 0] / extent, y[i, 1] / extent
+        row[o_vel], row[o_vel + 1] = yd[i, 0] / velocity_scale, yd[i, 1] / velocity_scale
+        row[o_out] = outside[i] / (spacing_r * ((s[sw, 0] + s[sw, 1]) / 2.0))
+        row[o_phase], row[o_phase + 1] = s[sw, 0], s[sw, 1]
+        row[o_phase + 2], row[o_phase + 3], row[o_phase + 4] = s_dot[sw, 0], s_dot[sw, 1], theta_dot[sw]
+        for q in range(k):
+            j = neighbors[i, q]
+            if j < 0:
+                j = i  # an empty slot reads as zeros (its own offset), as in the numpy path
+            row[o_np + 2 * q] = (y[j, 0] - y[i, 0]) / spacing_r
+            row[o_np + 2 * q + 1] = (y[j, 1] - y[i, 1]) / spacing_r
+            row[o_nv + 2 * q] = (yd[j, 0] - yd[i, 0]) / velocity_scale
+            row[o_nv + 2 * q + 1] = (yd[j, 1] - yd[i, 1]) / velocity_scale
+            row[o_mask + q] = 1.0 if neighbors[i, q] >= 0 else 0.0
+        w0, w1 = wall_vec[i, 0] / wall_range, wall_vec[i, 1] / wall_range
+        c, sn = cos_th[i], sin_th[i]
+        row[o_wall], row[o_wall + 1] = c * w0 + sn * w1, -sn * w0 + c * w1
+        row[o_wd] = wall_dist[i] / wall_range
+        for d in range(D):  # numpy's clip: maximum, then minimum
+            x = row[d]
+            x = x if x >= lo[d] else lo[d]
+            row[d] = x if x <= hi[d] else hi[d]
+    return obs
+
+
+@jit
+def flow_velocity_targets(a, xo_dot, C_inv, C_dot, rel, swarm, cos_th, sin_th):
+    """:func:`actions.to_command` for ``flow_velocity`` in one pass: ẋ_o − C⁻¹Ċ (x − x_o) + Rᵀ a, the
+    products summed as numpy's einsum; a (R, 2) already scaled to m/s, cos_th, sin_th (R,)."""
+    K, n = xo_dot.shape[0], a.shape[0]
+    A = np.empty((K, 2, 2))
+    for k in range(K):
+        for i in range(2):
+            for j in range(2):
+                A[k, i, j] = C_inv[k, i, 0] * C_dot[k, 0, j] + C_inv[k, i, 1] * C_dot[k, 1, j]
+    out = np.empty((n, 2))
+    for i in range(n):
+        k = swarm[i]
+        r0, r1 = rel[i, 0], rel[i, 1]
+        c, s = cos_th[i], sin_th[i]
+        out[i, 0] = (xo_dot[k, 0] - (A[k, 0, 0] * r0 + A[k, 0, 1] * r1)) + (c * a[i, 0] + -s * a[i, 1])
+        out[i, 1] = (xo_dot[k, 1] - (A[k, 1, 0] * r0 + A[k, 1, 1] * r1)) + (s * a[i, 0] + c * a[i, 1])
+    return out
+
+
+@jit
+def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wall, prev_potential, tolerance,
+                   region_scale, spacing_denominator, spacing_scale, u_max2, w_region, w_outside, w_spacing,
+                   w_collision, w_effort, shaping, gamma):
+    """:meth:`interfaces.learner.LearnerInterface.reward` in one pass, term by term in the same order;
+    ``prev_potential`` (R,) or empty for no shaping this step."""
+    n = outside.shape[0]
+    out = np.empty(n)
+    shaped = shaping != 0.0 and prev_potential.shape[0] == n
+    for i in range(n):
+        z = outside[i] / region_scale
+        t_region = z / (1.0 + z)
+        t_outside = 1.0 if outside[i] > tolerance else 0.0
+        zs = (spacing_penalty[i] / spacing_denominator) / spacing_scale
+        t_spacing = zs / (1.0 + zs)
+        t_collision = 1.0 if contacts_robot[i] + contacts_wall[i] > 0 else 0.0
+        t_effort = min((forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]) / u_max2, 1.0)
+        r = -(w_region * t_region + w_outside * t_outside + w_spacing * t_spacing + w_collision * t_collision
+              + w_effort * t_effort)
+        if shaped:
+            r += shaping * (gamma * -t_region - prev_potential[i])
+        out[i] = r
+    return out

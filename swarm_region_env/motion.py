@@ -7,7 +7,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -129,6 +129,15 @@ class RegionStates:
     def __len__(self) -> int:
         return len(self.t)
 
+    @classmethod
+    def from_arrays(cls, t: np.ndarray, arrays: tuple) -> RegionStates:
+        """From t and the kernel's (xo, ẋ_o, ẍ_o, θ, θ̇, θ̈, s, ṡ, s̈, C, Ċ, C̈, C⁻¹, published (K, 13)), in field
+        order, without a frozen dataclass's setattr per field (a step makes one)."""
+        states = object.__new__(cls)
+        states.__dict__.update(zip(_STATE_FIELDS, (t, *arrays[:-1]), strict=True))
+        states.__dict__["_published"] = arrays[-1]
+        return states
+
     def published(self) -> np.ndarray:
         """(K, 13): each region's published values in :data:`PUBLISHED_FIELDS` order (computed once)."""
         cached = self.__dict__.get("_published")
@@ -145,6 +154,9 @@ class RegionStates:
                          self.s_ddot[k])
         object.__setattr__(st, "_frame", (self.C[k], self.C_dot[k], self.C_ddot[k]))
         return st
+
+
+_STATE_FIELDS = tuple(f.name for f in fields(RegionStates))
 
 
 def frame_batch(theta: np.ndarray, theta_dot: np.ndarray, theta_ddot: np.ndarray, s: np.ndarray,

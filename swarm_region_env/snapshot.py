@@ -59,54 +59,66 @@ class Snapshot:
         return slice(int(lo), int(hi))
 
 
-def take(cfg: SwarmConfig, region: Region, backend: NumpyBackend, motion: RegionMotion, time: np.ndarray,
-         world: World, slot: np.ndarray, contacts_robot: np.ndarray, contacts_wall: np.ndarray) -> Snapshot:
-    """The observation pass: a :class:`Snapshot` of the world's robots (rows) of K swarms, whose
-    regions are at ``time`` (K,), s.
+class Observer:
+    """The observation pass of one scenario, set up once: :meth:`take` gives the :class:`Snapshot`
+    of a world's robots (rows) of K swarms whose regions are at ``time`` (K,), s.
 
-    Raises:
-        NonFiniteState: a robot's position or velocity is not finite.
+    With the numba backend the regions' states and the whole pass are one compiled call from
+    pymunk's body records (the scenario's constants bound here, not per step); the numpy
+    reference does it piece by piece, and the compiled call hands it the pieces it gives way on
+    (a swarm too sparse for the grid, spacing pairs beyond the sensed ones, regions without a
+    closed-form outside distance).
     """
-    if backend.compiled:
-        return _take_fused(cfg, region, backend, motion, time, world, slot, contacts_robot, contacts_wall)
-    states = backend.region_states(motion, time)
-    swarm = world.swarm
-    x, v = world.read()
-    _check_finite(x, v)
-    K = len(states)
-    rel = x - states.xo[swarm]
-    # y = C (x − x_o) by einsum for every K (a BLAS matmul could fuse multiply and add, and differ by CPU)
-    y = np.einsum("nji,ni->nj", states.C[swarm], rel)
-    f, region_pen = backend.region_terms(region, y, cfg.k_region)
-    sensed, idx, dist = backend.sense(x, cfg.sensing.radius, cfg.sensing.k_neighbors, swarm, K)
-    # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair.
-    in_sensed = cfg.spacing_radius * float(np.max(states.s)) < cfg.sensing.radius
-    candidates = sensed if in_sensed else backend.pairs_within(y, cfg.spacing_radius, swarm, K)
-    pairs, d2, spacing_pen = backend.spacing(candidates, y, cfg.spacing_radius, cfg.k_spacing)
-    outside = backend.outside(region, states.C_inv, swarm, y, f)
-    wall_vec, wall_dist = backend.walls(x, *world.wall_boxes, cfg.sensing.wall_range)
-    return Snapshot(states, swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside,
-                    wall_vec, wall_dist, contacts_robot, contacts_wall)
 
+    def __init__(self, cfg: SwarmConfig, region: Region, motion: RegionMotion, backend: NumpyBackend) -> None:
+        self.cfg, self.region, self.motion, self.backend = cfg, region, motion, backend
+        self._fused = backend.fused_pass(cfg, region, motion) if backend.compiled else None
 
-def _take_fused(cfg: SwarmConfig, region: Region, backend: NumpyBackend, motion: RegionMotion, time: np.ndarray,
-                world: World, slot: np.ndarray, contacts_robot: np.ndarray, contacts_wall: np.ndarray) -> Snapshot:
-    """:func:`take` through the backend's one compiled call; the reference's pieces where it gives way."""
-    states, out, in_sensed = backend.take(cfg, region, motion, time, world)
-    (x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside, wall_vec, wall_dist, sensed,
-     status) = out
-    if status >= 0:
+    def take(self, time: np.ndarray, world: World, slot: np.ndarray, contacts_robot: np.ndarray,
+             contacts_wall: np.ndarray) -> Snapshot:
+        """Raises:
+            NonFiniteState: a robot's position or velocity is not finite.
+        """
+        if self._fused is not None:
+            return self._take_fused(time, world, slot, contacts_robot, contacts_wall)
+        cfg, region, backend = self.cfg, self.region, self.backend
+        states = backend.region_states(self.motion, time)
+        swarm = world.swarm
+        x, v = world.read()
         _check_finite(x, v)
-    swarm, K = world.swarm, len(states)
-    if status == -2:  # too sparse for the grid: the tree senses
+        K = len(states)
+        rel = x - states.xo[swarm]
+        # y = C (x − x_o) by einsum for every K (a BLAS matmul could fuse multiply and add, and differ by CPU)
+        y = np.einsum("nji,ni->nj", states.C[swarm], rel)
+        f, region_pen = backend.region_terms(region, y, cfg.k_region)
         sensed, idx, dist = backend.sense(x, cfg.sensing.radius, cfg.sensing.k_neighbors, swarm, K)
-    if status == -2 or not in_sensed:
+        # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair.
+        in_sensed = cfg.spacing_radius * float(np.max(states.s)) < cfg.sensing.radius
         candidates = sensed if in_sensed else backend.pairs_within(y, cfg.spacing_radius, swarm, K)
         pairs, d2, spacing_pen = backend.spacing(candidates, y, cfg.spacing_radius, cfg.k_spacing)
-    if region.closed_form is None:
         outside = backend.outside(region, states.C_inv, swarm, y, f)
-    return Snapshot(states, swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside,
-                    wall_vec, wall_dist, contacts_robot, contacts_wall)
+        wall_vec, wall_dist = backend.walls(x, *world.wall_boxes, cfg.sensing.wall_range)
+        return Snapshot(states, swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside,
+                        wall_vec, wall_dist, contacts_robot, contacts_wall)
+
+    def _take_fused(self, time: np.ndarray, world: World, slot: np.ndarray, contacts_robot: np.ndarray,
+                    contacts_wall: np.ndarray) -> Snapshot:
+        states, out, in_sensed = self._fused(time, world)
+        (x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside, wall_vec, wall_dist, sensed,
+         status) = out
+        if status >= 0:
+            _check_finite(x, v)
+        if status == -2 or not in_sensed or self.region.closed_form is None:
+            cfg, backend, swarm, K = self.cfg, self.backend, world.swarm, len(states)
+            if status == -2:  # too sparse for the grid: the tree senses
+                sensed, idx, dist = backend.sense(x, cfg.sensing.radius, cfg.sensing.k_neighbors, swarm, K)
+            if status == -2 or not in_sensed:
+                candidates = sensed if in_sensed else backend.pairs_within(y, cfg.spacing_radius, swarm, K)
+                pairs, d2, spacing_pen = backend.spacing(candidates, y, cfg.spacing_radius, cfg.k_spacing)
+            if self.region.closed_form is None:
+                outside = backend.outside(self.region, states.C_inv, swarm, y, f)
+        return Snapshot(states, world.swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen,
+                        outside, wall_vec, wall_dist, contacts_robot, contacts_wall)
 
 
 def _check_finite(x: np.ndarray, v: np.ndarray) -> None:

@@ -201,16 +201,22 @@ def test_outside_distances_agree(shape):
     np.testing.assert_allclose(ref2[two == 0], ref[two == 0], rtol=1e-13)
 
 
-def test_velocity_commands_are_bit_identical_between_the_backends():
-    """The learner's path: flow-velocity actions tracked by the P loop at every 1 ms physics step."""
+@pytest.mark.parametrize("scenario", ["level3_door", "level4_tunnel"])
+def test_velocity_commands_are_bit_identical_between_the_backends(scenario):
+    """The learner's path (observation, reward with shaping, flow-velocity actions tracked by the P
+    loop at every 1 ms physics step), in a region that scales and in one that turns."""
     out = []
     for choice in ("numba", "numpy"):
-        env = make("level3_door", kernels=choice)
+        env = make(scenario, kernels=choice, start_time=2.5, learner={"reward": {"shaping": 0.5}})
         obs = env.reset_arrays(seed=3)
         rng = np.random.default_rng(0)
+        rewards = []
         for _ in range(150):
-            obs = env.step_arrays(rng.uniform(-1, 1, (len(env.agents), 2))).observations
-        out.append((env.positions, env.velocities, obs))
+            res = env.step_arrays(rng.uniform(-1, 1, (len(env.agents), 2)))
+            obs = res.observations
+            rewards.append(res.rewards.sum())
+        assert env.region_state.theta != 0.0 or scenario == "level3_door"
+        out.append((env.positions, env.velocities, obs, np.array(rewards)))
     for a, b in zip(*out, strict=True):
         np.testing.assert_array_equal(a, b)
 
@@ -229,7 +235,7 @@ def test_fused_pass_equals_the_reference_pass(scenario, swarms, overrides):
     """The one compiled call (regions' states and the observation pass from pymunk's records) against
     the numpy reference on the same bodies, field by field, with the spacing pairs as sets."""
     from swarm_region_env import make_vector
-    from swarm_region_env.snapshot import take
+    from swarm_region_env.snapshot import Observer
 
     venv = make_vector(scenario, num_swarms=swarms, **overrides)
     venv.reset_arrays(seed=2)
@@ -238,8 +244,8 @@ def test_fused_pass_equals_the_reference_pass(scenario, swarms, overrides):
     for _ in range(40):
         venv.step_arrays(rng.uniform(-1, 1, (venv.num_rows, 2)) * venv.action_space.high)
     fused = core.snapshot
-    ref = take(core.config, core.region, NUMPY, core.motion, core.time, core.world, core.slot, fused.contacts_robot,
-               fused.contacts_wall)
+    ref = Observer(core.config, core.region, core.motion, NUMPY).take(core.time, core.world, core.slot,
+                                                                      fused.contacts_robot, fused.contacts_wall)
     for name in ("t", "xo", "C", "C_inv", "s", "s_dot", "theta_dot"):
         np.testing.assert_array_equal(getattr(fused.region, name), getattr(ref.region, name), err_msg=name)
     np.testing.assert_array_equal(fused.region.published(), ref.region.published())

@@ -75,6 +75,8 @@ class LearnerInterface:
         lo, hi = self.bounds()
         self.observation_space = gymnasium.spaces.Box(lo.astype(np.float32), hi.astype(np.float32), (self.size,),
                                                       np.float32)
+        self._bounds = self.observation_space_bounds
+        self._offsets = np.array([sl.start for sl, _ in self.layout.values()], dtype=np.int64)
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Low and high (D,): ±clip, [0, clip] for the outside distance, [0, 1] for mask and wall distance."""
@@ -94,7 +96,10 @@ class LearnerInterface:
         return np.einsum("nij,nj->ni", Cd, snap.rel) + np.einsum("nij,nj->ni", C, dxd)
 
     def observe(self, snap: Snapshot) -> np.ndarray:
-        """(R, D) float64 observations in :func:`learner_layout` order."""
+        """(R, D) float64 observations in :func:`learner_layout` order (one compiled pass with the
+        numba backend, bit for bit the numpy code below)."""
+        if self.backend.compiled:
+            return self._observe_compiled(snap)
         cfg, s = self.cfg, self.settings
         n, k = snap.neighbors.shape
         L = self.layout
@@ -117,6 +122,18 @@ class LearnerInterface:
         obs[:, L["wall_vector"][0]] = np.column_stack([c * w[:, 0] + sn * w[:, 1], -sn * w[:, 0] + c * w[:, 1]])
         obs[:, L["wall_distance"][0]] = (snap.wall_distance / cfg.sensing.wall_range)[:, None]
         return np.clip(obs, *self.observation_space_bounds)
+
+    def _observe_compiled(self, snap: Snapshot) -> np.ndarray:
+        from swarm_region_env import kernels
+
+        cfg, st = self.cfg, snap.region
+        th = st.theta[snap.swarm]
+        lo, hi = self._bounds
+        return kernels.learner_observations(
+            snap.y, snap.v, snap.rel, st.xo_dot, st.C, st.C_dot, st.s, st.s_dot, st.theta_dot, snap.swarm,
+            snap.outside, snap.neighbors, snap.wall_vector, snap.wall_distance, np.cos(th), np.sin(th),
+            float(self.extent), float(self.settings.velocity_scale), float(cfg.spacing_radius),
+            float(cfg.sensing.wall_range), self._offsets, lo, hi)
 
     @property
     def observation_space_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -144,12 +161,26 @@ class LearnerInterface:
         """(R,) the bounded reward of the last control period (see the module docstring);
         ``prev_potential`` (R,) is Φ of each row before the step (None: no shaping this step)."""
         w = self.settings.reward
+        if self.backend.compiled:
+            return self._reward_compiled(snap, prev_potential, forces)
         t = self.terms(snap, forces)
         r = -(w.w_region * t["region"] + w.w_outside * t["outside"] + w.w_spacing * t["spacing"]
               + w.w_collision * t["collision"] + w.w_effort * t["effort"])
         if w.shaping and prev_potential is not None:
             r += w.shaping * (w.gamma * self.potential(snap) - prev_potential)
         return r
+
+    def _reward_compiled(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
+        from swarm_region_env import kernels
+
+        cfg, w = self.cfg, self.settings.reward
+        r2 = cfg.spacing_radius**2
+        prev = prev_potential if (w.shaping and prev_potential is not None) else np.empty(0)
+        return kernels.learner_reward(
+            snap.outside, snap.spacing_penalty, forces, snap.contacts_robot, snap.contacts_wall, prev,
+            float(cfg.inside_tolerance), float(w.region_scale), max(cfg.k_spacing, 1e-12) * r2 * r2,
+            float(w.spacing_scale), cfg.action.u_max**2, float(w.w_region), float(w.w_outside), float(w.w_spacing),
+            float(w.w_collision), float(w.w_effort), float(w.shaping), float(w.gamma))
 
     def lost(self, snap: Snapshot) -> np.ndarray:
         """(R,) robots more than ``lost_distance`` outside the region."""
