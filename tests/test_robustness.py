@@ -1,5 +1,6 @@
 """Fuzzed configs and actions, determinism across processes, pickling, resource hygiene, NaN guard."""
 
+import gc
 import json
 import pickle
 import subprocess
@@ -113,9 +114,13 @@ def test_reset_close_cycles_do_not_grow_memory():
             env.close()
 
     cycle(60)  # warm caches (pygame, fonts, numpy, the numba dispatchers)
+    # pymunk's bodies and spaces hold reference cycles: what the cyclic collector has not reached
+    # yet is garbage, not a leak, and when it runs depends on everything else allocated
+    gc.collect()
     tracemalloc.start()
     base = tracemalloc.take_snapshot()
     cycle(300)
+    gc.collect()
     after = tracemalloc.take_snapshot()
     tracemalloc.stop()
     growth = sum(s.size_diff for s in after.compare_to(base, "filename"))
