@@ -163,32 +163,27 @@ class NumbaBackend(NumpyBackend):
         constants = (motion.start, motion.velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
                      *region.parameters, float(cfg.k_region), float(cfg.sensing.radius), int(cfg.sensing.k_neighbors),
                      float(cfg.spacing_radius), float(cfg.k_spacing), kind, size, float(cfg.sensing.wall_range))
-        kernel, from_arrays = kernels._take, RegionStates.from_arrays
+        kernel, from_block = kernels._take, RegionStates.from_block
 
         def fused(time, world):
             t = np.asarray(time, dtype=float)
             lo, hi = world.wall_boxes
-            arrays, out, in_sensed = kernel(t, world.native(), world.row_native, world.offsets, world.swarm, lo, hi,
-                                            *constants)
-            return from_arrays(t, arrays), out, in_sensed
+            block, out, in_sensed = kernel(t, world.native(), world.row_native, world.offsets, world.swarm, lo, hi,
+                                           *constants)
+            return from_block(t, block), out, in_sensed
         return fused
 
     def region_states(self, motion, t):
         t = np.ascontiguousarray(t, dtype=float)
-        return RegionStates.from_arrays(t, kernels.region_states(t, motion.start, motion.velocity,
-                                                                 motion.compiled_schedules))
+        return RegionStates.from_block(t, kernels.region_states(t, motion.start, motion.velocity,
+                                                                motion.compiled_schedules))
 
     def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
                      lost):
-        K = len(snap.region)
-        out = np.empty((K, len(STEP_KEYS)))
-        pairs = snap.spacing_pairs
-        nd = snap.neighbor_distance
-        nearest = nd[:, 0] if nd.shape[1] else np.full(snap.num_rows, np.inf)
-        kernels._step_metrics(snap.swarm, snap.outside, snap.f, nearest, pairs[:, 0], snap.spacing_d2,
-                              snap.wall_distance, snap.x, snap.region.xo, forces, snap.region.t, float(dt), float(r),
-                              float(tolerance), bool(walls), float(wall_far_side), new_collisions, new_wall_hits,
-                              lost, out)
+        out = np.empty((len(snap.region), len(STEP_KEYS)))
+        kernels._step_metrics(snap.swarm, snap.outside, snap.f, snap.neighbor_distance, snap.spacing_pairs,
+                              snap.spacing_d2, snap.wall_distance, snap.x, snap.region.xo, forces, snap.region.t, dt,
+                              r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits, lost, out)
         return out
 
 

@@ -413,36 +413,47 @@ def _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s
         C_inv[i, 1, 0], C_inv[i, 1, 1] = -C[i, 1, 0] / det, C[i, 0, 0] / det
 
 
+# Columns of the regions' block (K, 31) the kernels return, see motion.RegionStates.from_block:
+# x_o 0:2 | ẋ_o 2:4, ẍ_o 4:6, θ, θ̇, θ̈ 6:9, s 9:11, ṡ 11:13, s̈ 13:15 (the published values, in order)
+# | C 15:19 | Ċ 19:23 | C̈ 23:27 | C⁻¹ 27:31 (each 2 × 2 row-major)
+REGION_BLOCK = 31
+
+
 @jit
-def _region_states_all(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, two, three):
+def _region_block(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin):
+    """The K regions at times t in one (K, 31) block (see REGION_BLOCK), and xo, s, C, C⁻¹ on their own."""
     K = t.shape[0]
     xo, xo_dot, ang = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 3))
     s, s_dot, s_ddot = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 2))
     C, C_dot, C_ddot, C_inv = np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2))
     _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, xo, xo_dot, ang,
-                   s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, two, three)
-    # the published block, in PUBLISHED_FIELDS order: ẋ_o, ẍ_o (0), θ, θ̇, θ̈, s, ṡ, s̈
-    pub = np.empty((K, 13))
+                   s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, 2.0, 3.0)
+    block = np.empty((K, REGION_BLOCK))
     for i in range(K):
-        pub[i, 0], pub[i, 1], pub[i, 2], pub[i, 3] = xo_dot[i, 0], xo_dot[i, 1], 0.0, 0.0
-        pub[i, 4], pub[i, 5], pub[i, 6] = ang[i, 0], ang[i, 1], ang[i, 2]
-        pub[i, 7], pub[i, 8], pub[i, 9], pub[i, 10] = s[i, 0], s[i, 1], s_dot[i, 0], s_dot[i, 1]
-        pub[i, 11], pub[i, 12] = s_ddot[i, 0], s_ddot[i, 1]
-    return (xo, xo_dot, np.zeros((K, 2)), ang[:, 0].copy(), ang[:, 1].copy(), ang[:, 2].copy(), s, s_dot, s_ddot, C,
-            C_dot, C_ddot, C_inv, pub)
+        block[i, 0], block[i, 1], block[i, 2], block[i, 3], block[i, 4], block[i, 5] = (
+            xo[i, 0], xo[i, 1], xo_dot[i, 0], xo_dot[i, 1], 0.0, 0.0)
+        block[i, 6], block[i, 7], block[i, 8] = ang[i, 0], ang[i, 1], ang[i, 2]
+        block[i, 9], block[i, 10], block[i, 11], block[i, 12] = s[i, 0], s[i, 1], s_dot[i, 0], s_dot[i, 1]
+        block[i, 13], block[i, 14] = s_ddot[i, 0], s_ddot[i, 1]
+        for m in range(4):
+            a, b = m // 2, m % 2
+            block[i, 15 + m], block[i, 19 + m] = C[i, a, b], C_dot[i, a, b]
+            block[i, 23 + m], block[i, 27 + m] = C_ddot[i, a, b], C_inv[i, a, b]
+    return block, xo, s, C, C_inv
 
 
-def region_states(t: np.ndarray, start: np.ndarray, velocity: np.ndarray, schedules: tuple) -> tuple:
-    """As :meth:`motion.RegionMotion.states`, in one pass: (xo, ẋ_o, ẍ_o, θ, θ̇, θ̈ (K,), s, ṡ, s̈, C, Ċ, C̈,
-    C⁻¹, published (K, 13)); ``schedules`` = ((times, values, linear) of θ, s1, s2)."""
+def region_states(t: np.ndarray, start: np.ndarray, velocity: np.ndarray, schedules: tuple) -> np.ndarray:
+    """As :meth:`motion.RegionMotion.states`, in one pass: the (K, 31) block of REGION_BLOCK;
+    ``schedules`` = ((times, values, linear) of θ, s1, s2)."""
     (a, b, c), (d, e, f), (g, h, i) = schedules
-    return _region_states_all(t, start, velocity, a, b, c, d, e, f, g, h, i, 2.0, 3.0)
+    return _region_block(t, start, velocity, a, b, c, d, e, f, g, h, i)[0]
 
 
 @jit
-def _step_metrics(swarm, outside, f, nearest, pair_first, d2, wall_dist, x, xo, forces, t, dt, r, tol,
+def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x, xo, forces, t, dt, r, tol,
                   walls, far_side, new_pairs, new_walls, lost, out):
-    """:func:`metrics.step_metrics` in one pass (columns in STEP_KEYS order; sums run in row order)."""
+    """:func:`metrics.step_metrics` in one pass (columns in STEP_KEYS order; sums run in row order);
+    the nearest neighbour is column 0 of neighbor_distance (R, K_nb), inf without slots."""
     K = out.shape[0]
     robots, inside, strict, sum_x = np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K)
     max_out, min_near, min_d2 = np.zeros(K), np.full(K, np.inf), np.full(K, np.inf)
@@ -456,7 +467,7 @@ def _step_metrics(swarm, outside, f, nearest, pair_first, d2, wall_dist, x, xo, 
             fmax = max(fmax, f[i, c])
         strict[k] += 1.0 if fmax <= 0.0 else 0.0
         max_out[k] = max(max_out[k], outside[i])
-        min_near[k] = min(min_near[k], nearest[i])
+        min_near[k] = min(min_near[k], neighbor_distance[i, 0] if neighbor_distance.shape[1] else np.inf)
         sum_x[k] += x[i, 0]
         if walls:
             in_walls[k] += 1.0 if wall_dist[i] <= 0.0 else 0.0
@@ -466,8 +477,8 @@ def _step_metrics(swarm, outside, f, nearest, pair_first, d2, wall_dist, x, xo, 
         max_f[k] = max(max_f[k], u)
         sum_f[k] += u
         sum_f2[k] += u2
-    for p in range(pair_first.shape[0]):
-        k = swarm[pair_first[p]]
+    for p in range(pairs.shape[0]):
+        k = swarm[pairs[p, 0]]
         min_d2[k] = min(min_d2[k], d2[p])
     for k in range(K):
         denom = max(robots[k] + lost[k], 1.0)
@@ -616,19 +627,18 @@ def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t
           s2_t, s2_v, s2_lin, a, b, p, factor, k_region, radius, k, spacing_r, k_spacing, outside_kind, outside_size,
           wall_range):
     """The regions' states at times t (K,) (:func:`region_states`) and then the observation pass
-    (:func:`_observe_pass`), in one call; returns (states, pass, spacing pairs within the sensed ones)."""
-    states = _region_states_all(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, 2.0,
-                                3.0)
-    s = states[6]
+    (:func:`_observe_pass`), in one call; returns (the regions' block, the pass, whether the spacing
+    pairs are within the sensed ones)."""
+    block, xo, s, C, C_inv = _region_block(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v,
+                                           s2_lin)
     s_max = -np.inf
     for i in range(s.shape[0]):
         s_max = max(s_max, s[i, 0], s[i, 1])
     # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair
     in_sensed = spacing_r * s_max < radius
-    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], states[0], states[9], states[12], a, b, p,
-                        factor, k_region, radius, k, spacing_r, k_spacing, in_sensed, outside_kind, outside_size, lo,
-                        hi, wall_range)
-    return states, out, in_sensed
+    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, a, b, p, factor, k_region,
+                        radius, k, spacing_r, k_spacing, in_sensed, outside_kind, outside_size, lo, hi, wall_range)
+    return block, out, in_sensed
 
 
 @jit

@@ -7,7 +7,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -130,12 +130,11 @@ class RegionStates:
         return len(self.t)
 
     @classmethod
-    def from_arrays(cls, t: np.ndarray, arrays: tuple) -> RegionStates:
-        """From t and the kernel's (xo, ẋ_o, ẍ_o, θ, θ̇, θ̈, s, ṡ, s̈, C, Ċ, C̈, C⁻¹, published (K, 13)), in field
-        order, without a frozen dataclass's setattr per field (a step makes one)."""
-        states = object.__new__(cls)
-        states.__dict__.update(zip(_STATE_FIELDS, (t, *arrays[:-1]), strict=True))
-        states.__dict__["_published"] = arrays[-1]
+    def from_block(cls, t: np.ndarray, block: np.ndarray) -> RegionStates:
+        """The states the compiled kernels return as one (K, 31) block (``kernels.REGION_BLOCK``'s
+        columns), each field a view of it made when first read: a step reads few of them."""
+        states = object.__new__(_BlockStates)
+        states.__dict__["t"], states.__dict__["_block"] = t, block
         return states
 
     def published(self) -> np.ndarray:
@@ -156,7 +155,30 @@ class RegionStates:
         return st
 
 
-_STATE_FIELDS = tuple(f.name for f in fields(RegionStates))
+# field → (first column, last column + 1, shape per region) in the kernels' block
+_BLOCK_FIELDS = {"xo": (0, 2, (2,)), "xo_dot": (2, 4, (2,)), "xo_ddot": (4, 6, (2,)), "theta": (6, 7, ()),
+                 "theta_dot": (7, 8, ()), "theta_ddot": (8, 9, ()), "s": (9, 11, (2,)), "s_dot": (11, 13, (2,)),
+                 "s_ddot": (13, 15, (2,)), "C": (15, 19, (2, 2)), "C_dot": (19, 23, (2, 2)),
+                 "C_ddot": (23, 27, (2, 2)), "C_inv": (27, 31, (2, 2))}
+
+
+class _BlockStates(RegionStates):
+    """:class:`RegionStates` over one block (see :meth:`RegionStates.from_block`)."""
+
+    def __getattr__(self, name: str):
+        # reached only for a field not yet in the instance's dict
+        spec = _BLOCK_FIELDS.get(name)
+        block = self.__dict__.get("_block")
+        if spec is None or block is None:
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        lo, hi, shape = spec
+        value = block[:, lo] if not shape else block[:, lo:hi].reshape(len(block), *shape)
+        self.__dict__[name] = value
+        return value
+
+    def published(self) -> np.ndarray:
+        """(K, 13): the published values are columns 2:15 of the block, in PUBLISHED_FIELDS order."""
+        return self.__dict__["_block"][:, 2:15]
 
 
 def frame_batch(theta: np.ndarray, theta_dot: np.ndarray, theta_ddot: np.ndarray, s: np.ndarray,
