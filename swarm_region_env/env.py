@@ -183,7 +183,9 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             missing = [a for a in self.agents if a not in actions]
             raise KeyError(f"actions: missing actions for live agents {missing[:5]} ({len(missing)} in all)")
         try:
-            array = np.asarray([actions[a] for a in self.agents], dtype=float)
+            # a dict built from env.agents is in their order: its values need no lookup by name
+            rows = list(actions.values()) if list(actions) == self.agents else [actions[a] for a in self.agents]
+            array = np.asarray(rows, dtype=float)
         except (TypeError, ValueError) as err:
             raise ValueError(f"actions: each action must be a numeric array of shape (2,): {err}") from None
         res = self.step_arrays(array)
