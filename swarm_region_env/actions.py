@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 import gymnasium
 import numpy as np
 
+from swarm_region_env import kernels
 from swarm_region_env.config import ActionConfig
 from swarm_region_env.physics import VelocityCommand
 
@@ -122,8 +123,6 @@ def to_command(actions: np.ndarray, action: ActionConfig, snap: Snapshot, compil
         return saturate(a, action.u_max)
     if action.kind == "flow_velocity":
         if compiled:
-            from swarm_region_env import kernels
-
             st = snap.region
             th = st.theta[snap.swarm]
             a = kernels.flow_velocity_targets(a, st.xo_dot, st.C_inv, st.C_dot, snap.rel, snap.swarm, np.cos(th),

@@ -1,12 +1,17 @@
-"""Compiled (numba) kernels for the step's hot loops: neighbour table, spacing and region terms,
-wall vectors, outside distances, observation assembly; :mod:`backend` chooses them once.
+"""Compiled (numba) kernels for the step's hot loops; :mod:`backend` chooses them once.
 
 At the paper's 100 robots a step is a few dozen small numpy calls, each a few µs of fixed
-cost; these kernels do the same work in one pass each, over the robots of all swarms at once
-(a swarm index per robot). numba is an optional extra (``pip install "swarm-region-env[fast]"``);
+cost, and each call into a kernel costs about a µs more; so a step makes few calls, each over
+the robots of all swarms at once (a swarm index per robot): :func:`_take` (the regions' states
+and the whole observation pass, from pymunk's body records: region frame, constraint terms,
+neighbour table, spacing pairs, outside distances, wall vectors), :func:`force_command`,
+the velocity update, :func:`paper_reward` or the learner's :func:`learner_reward`, the
+observations (:func:`_observations`, :func:`learner_observations`), :func:`account` and
+:func:`_step_metrics`. numba is an optional extra (``pip install "swarm-region-env[fast]"``);
 without it the environment runs the numpy versions in :mod:`neighbors`, :mod:`rewards`,
-:mod:`physics`, :mod:`metrics` and :mod:`observations`, which the tests hold these kernels to
-(same neighbours and ties, values equal to rounding).
+:mod:`physics`, :mod:`metrics`, :mod:`observations`, :mod:`actions` and the interfaces, which
+the tests hold these kernels to (same neighbours and ties; values bit for bit, each kernel doing
+the reference's operations in its order, sums as numpy's einsum sums them).
 
 Neighbour search here is a uniform cell grid of the sensing radius (counting sort, then the
 3×3 cells around each robot), which is what the paper's fixed sensing radius asks for; when

@@ -37,6 +37,7 @@ from functools import cache
 import gymnasium
 import numpy as np
 
+from swarm_region_env import kernels
 from swarm_region_env.backend import NumpyBackend
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.observations import layout_from_sizes
@@ -124,8 +125,6 @@ class LearnerInterface:
         return np.clip(obs, *self.observation_space_bounds)
 
     def _observe_compiled(self, snap: Snapshot) -> np.ndarray:
-        from swarm_region_env import kernels
-
         cfg, st = self.cfg, snap.region
         th = st.theta[snap.swarm]
         lo, hi = self._bounds
@@ -171,8 +170,6 @@ class LearnerInterface:
         return r
 
     def _reward_compiled(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
-        from swarm_region_env import kernels
-
         cfg, w = self.cfg, self.settings.reward
         r2 = cfg.spacing_radius**2
         prev = prev_potential if (w.shaping and prev_potential is not None) else np.empty(0)
