@@ -527,7 +527,7 @@ def track_velocity(v, target, gain, u_max, beta, dt_m, out, force_sum):
 def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv, a, b, p, factor, k_region,
                   radius, k, spacing_r, k_spacing, spacing_from_sensed, outside_kind, outside_size, lo, hi,
                   wall_range):
-    """The whole observation pass of :func:`snapshot.take` in one call, from pymunk's body records.
+    """The whole observation pass of :meth:`snapshot.Observer.take` in one call, from pymunk's body records.
 
     ``native`` (B, 4): position and velocity of every body in pymunk's order; ``robot_native`` (R,)
     the record of each row; ``offsets`` (K, 2) each swarm's place in the space (subtracted when

@@ -1,7 +1,7 @@
 """The state after a step, computed once and read by observations, rewards, infos and metrics.
 
-:func:`take` is the step's observation pass: from the bodies' positions and velocities and the
-regions' states it computes, for every robot of every swarm, the region frame, the constraint
+:meth:`Observer.take` is the step's observation pass: from the bodies' positions and velocities and
+the regions' states it computes, for every robot of every swarm, the region frame, the constraint
 values and penalties, the neighbour table, the spacing pairs, the outside distance and the wall
 vector, through the backend's kernels. Nothing reads a value another method wrote earlier.
 Shapes: R robots (rows, ordered by swarm), K swarms, M constraints, K_nb neighbour slots.
