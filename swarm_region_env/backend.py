@@ -107,9 +107,6 @@ class NumbaBackend(NumpyBackend):
     name = "numba"
     compiled = True
 
-    def __init__(self) -> None:
-        self._layouts: dict[int, tuple[np.ndarray, int]] = {}
-
     def sense(self, x, radius, k, swarm, num_swarms):
         found = kernels.sense(x, radius, k, swarm, num_swarms)
         return found if found is not None else super().sense(x, radius, k, swarm, num_swarms)
@@ -132,11 +129,8 @@ class NumbaBackend(NumpyBackend):
 
     def observations(self, rel, v, published, swarm, index, wall_vec, wall_dist):
         k = index.shape[1]
-        layout = self._layouts.get(k)
-        if layout is None:
-            layout = self._layouts[k] = (layout_offsets(k), observation_size(k))
-        obs = np.empty((index.shape[0], layout[1]))
-        kernels._observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout[0], obs)
+        obs = np.empty((index.shape[0], observation_size(k)))
+        kernels._observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout_offsets(k), obs)
         return obs
 
     def paper_reward(self, region, spacing, forces, contacts_robot, contacts_wall, weights, dt):

@@ -52,9 +52,17 @@ def observation_size(k: int) -> int:
     return max(s.stop for s, _ in observation_layout(k).values())
 
 
+def field_starts(layout: dict[str, tuple[slice, tuple[int, ...]]]) -> np.ndarray:
+    """The start of each field of a layout, in its order, int64 (for the kernels; read-only)."""
+    starts = np.array([sl.start for sl, _ in layout.values()], dtype=np.int64)
+    starts.flags.writeable = False
+    return starts
+
+
+@cache
 def layout_offsets(k: int) -> np.ndarray:
     """The start of each field in :func:`observation_layout` order, (8,) int64 (for the kernels)."""
-    return np.array([sl.start for sl, _ in observation_layout(k).values()], dtype=np.int64)
+    return field_starts(observation_layout(k))
 
 
 def build_observations(

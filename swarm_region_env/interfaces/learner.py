@@ -40,7 +40,7 @@ import numpy as np
 from swarm_region_env import kernels
 from swarm_region_env.backend import NumpyBackend
 from swarm_region_env.config import SwarmConfig
-from swarm_region_env.observations import layout_from_sizes
+from swarm_region_env.observations import field_starts, layout_from_sizes
 from swarm_region_env.snapshot import Snapshot
 
 
@@ -77,7 +77,10 @@ class LearnerInterface:
         self.observation_space = gymnasium.spaces.Box(lo.astype(np.float32), hi.astype(np.float32), (self.size,),
                                                       np.float32)
         self._bounds = self.observation_space_bounds
-        self._offsets = np.array([sl.start for sl, _ in self.layout.values()], dtype=np.int64)
+        self._offsets = field_starts(self.layout)
+        # what Σ_j k g_ij⁺² and ‖u‖² are divided by for their terms: Σ_j (g_ij⁺ / r²)² and ‖u‖² / u_max²
+        self._spacing_unit = max(cfg.k_spacing, 1e-12) * cfg.spacing_radius**2 * cfg.spacing_radius**2
+        self._effort_unit = cfg.action.u_max**2
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Low and high (D,): ±clip, [0, clip] for the outside distance, [0, 1] for mask and wall distance."""
@@ -141,9 +144,8 @@ class LearnerInterface:
     def terms(self, snap: Snapshot, forces: np.ndarray) -> dict[str, np.ndarray]:
         """Each reward term (R,) in [0, 1], before its weight."""
         cfg, w = self.cfg, self.settings.reward
-        r2 = cfg.spacing_radius**2
-        spacing = snap.spacing_penalty / (max(cfg.k_spacing, 1e-12) * r2 * r2)  # Σ_j (g_ij⁺ / r²)²
-        effort = np.einsum("ni,ni->n", forces, forces) / cfg.action.u_max**2
+        spacing = snap.spacing_penalty / self._spacing_unit
+        effort = np.einsum("ni,ni->n", forces, forces) / self._effort_unit
         return {
             "region": saturate(snap.outside / w.region_scale),
             "outside": (snap.outside > cfg.inside_tolerance).astype(float),
@@ -171,12 +173,11 @@ class LearnerInterface:
 
     def _reward_compiled(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
         cfg, w = self.cfg, self.settings.reward
-        r2 = cfg.spacing_radius**2
         prev = prev_potential if (w.shaping and prev_potential is not None) else np.empty(0)
         return kernels.learner_reward(
             snap.outside, snap.spacing_penalty, forces, snap.contacts_robot, snap.contacts_wall, prev,
-            float(cfg.inside_tolerance), float(w.region_scale), max(cfg.k_spacing, 1e-12) * r2 * r2,
-            float(w.spacing_scale), cfg.action.u_max**2, float(w.w_region), float(w.w_outside), float(w.w_spacing),
+            float(cfg.inside_tolerance), float(w.region_scale), float(self._spacing_unit),
+            float(w.spacing_scale), float(self._effort_unit), float(w.w_region), float(w.w_outside), float(w.w_spacing),
             float(w.w_collision), float(w.w_effort), float(w.shaping), float(w.gamma))
 
     def lost(self, snap: Snapshot) -> np.ndarray:
