@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from scipy.stats import trim_mean
 
 SCHEMA = "swarm-region-metrics/1"
 
@@ -55,24 +56,25 @@ def jsonable(value: Any) -> Any:
 
 def iqm(values: np.ndarray) -> float:
     """Interquartile mean: the mean of the middle 50 % (scipy's trimmed mean at 25 %)."""
-    from scipy.stats import trim_mean
-
     return float(trim_mean(values, 0.25))
+
+
+def finite(values: Iterable[float | None]) -> np.ndarray:
+    """The finite values, float64 (None, NaN and inf left out: an unreached value is not a number)."""
+    return np.asarray([x for x in values if x is not None and np.isfinite(x)], dtype=float)
 
 
 def median(values: Iterable[float]) -> float | None:
     """The median of the finite values (None if none)."""
-    v = [x for x in values if x is not None and np.isfinite(x)]
-    return float(np.median(v)) if v else None
+    v = finite(values)
+    return float(np.median(v)) if v.size else None
 
 
 def statistics(values: Iterable[float], bootstrap: int = 2000, seed: int = 0) -> dict[str, float | None]:
     """mean, median, min, max, IQM and its 95 % bootstrap interval of the finite values (None if none)."""
-    v = np.asarray([x for x in values if x is not None and np.isfinite(x)], dtype=float)
+    v = finite(values)
     if v.size == 0:
         return dict.fromkeys(("mean", "median", "min", "max", "iqm", "ci_low", "ci_high"))
-    from scipy.stats import trim_mean
-
     rng = np.random.default_rng(seed)
     # all resamples in one (bootstrap, n) draw and one trimmed mean along rows: the same values as one
     # draw and one call per resample (the generator's stream is the same), 0.4 s → 0.03 s per metric

@@ -57,6 +57,12 @@ def non_finite(row: int, name: Callable[[int], str]) -> ValueError:
     return ValueError(f"actions: non-finite value (NaN or inf) for {name(row)}; actions must be finite")
 
 
+def first_non_finite(a: np.ndarray) -> int:
+    """The first row of a (n, 2) holding NaN or inf, −1 if none."""
+    bad = ~np.isfinite(a).all(axis=1)
+    return int(np.flatnonzero(bad)[0]) if bad.any() else -1
+
+
 def check(actions: np.ndarray, n: int, name: Callable[[int], str]) -> np.ndarray:
     """Actions (n, 2) as float64, one row per live agent; ``name(row)`` labels a row in messages.
 
@@ -64,9 +70,9 @@ def check(actions: np.ndarray, n: int, name: Callable[[int], str]) -> np.ndarray
         ValueError: naming ``actions``, for a non-numeric array, a wrong shape or a NaN/inf value.
     """
     a = check_shape(actions, n)
-    finite = np.isfinite(a)
-    if not finite.all():
-        raise non_finite(int(np.flatnonzero(~finite.all(axis=1))[0]), name)
+    bad = first_non_finite(a)
+    if bad >= 0:
+        raise non_finite(bad, name)
     return a
 
 
@@ -84,9 +90,9 @@ def forces(actions: np.ndarray, action: ActionConfig, n: int, name: Callable[[in
 def force_command(a: np.ndarray, factor: float, u_max: float) -> tuple[np.ndarray, int]:
     """The numpy reference of the force pass: (a·factor, or a copy when factor is 1) saturated to
     u_max, and the first row holding NaN/inf (−1 if none; the forces are then not computed)."""
-    finite = np.isfinite(a)
-    if not finite.all():
-        return a, int(np.flatnonzero(~finite.all(axis=1))[0])
+    bad = first_non_finite(a)
+    if bad >= 0:
+        return a, bad
     return saturate(a * factor if factor != 1.0 else a.copy(), u_max), -1
 
 
