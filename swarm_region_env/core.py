@@ -84,7 +84,7 @@ class SwarmBatch:
         self.walls = cfg.obstacle.boxes()
         self.wall_far_side = max((w[1] for w in self.walls), default=np.inf)
         self.interface = make_interface(cfg, self.backend)
-        self.observer = Observer(cfg, self.region, self.motion, self.backend)
+        self.observer = Observer(cfg, self.region, self.motion, self.backend, self.interface.name == "paper")
         self.joins = [e for e in cfg.events if e.kind == "join"]
         self._has_events = bool(cfg.events)
         self.slots = cfg.num_robots + len(self.joins)
@@ -126,7 +126,8 @@ class SwarmBatch:
         cfg = self.config
         self.world = World(cfg.robot.radius, self.walls, cfg.physics_dt, cfg.physics.iterations,
                            cfg.physics.collision_slop, cfg.physics.spatial_hash, cfg.physics.overlap_correction,
-                           self.offsets, self.backend.velocity_update, self.backend.track_velocity)
+                           self.offsets, self.backend.velocity_update, self.backend.track_velocity,
+                           native_steps=self.backend.compiled)
         self.slot = np.empty(0, dtype=np.int64)
         for k in range(self.num_swarms):
             self._populate(k, None if seeds is None else seeds[k], None if positions is None else positions[k])

@@ -630,10 +630,12 @@ def paper_reward(region, spacing, forces, contacts_robot, contacts_wall, w_regio
 @jit
 def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin,
           s2_t, s2_v, s2_lin, a, b, p, factor, k_region, radius, k, spacing_r, k_spacing, outside_kind, outside_size,
-          wall_range):
+          wall_range, obs_offsets, obs_size):
     """The regions' states at times t (K,) (:func:`region_states`) and then the observation pass
     (:func:`_observe_pass`), in one call; returns (the regions' block, the pass, whether the spacing
-    pairs are within the sensed ones)."""
+    pairs are within the sensed ones, the paper observation (R, obs_size) by :func:`_observations`
+    with field starts ``obs_offsets``, or (0, 0) when ``obs_offsets`` is empty or the pass did not
+    finish its neighbour table)."""
     block, xo, s, C, C_inv = _region_block(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v,
                                            s2_lin)
     s_max = -np.inf
@@ -643,7 +645,11 @@ def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t
     in_sensed = spacing_r * s_max < radius
     out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, a, b, p, factor, k_region,
                         radius, k, spacing_r, k_spacing, in_sensed, outside_kind, outside_size, lo, hi, wall_range)
-    return block, out, in_sensed
+    if obs_offsets.shape[0] == 0 or out[15] != -1:
+        return block, out, in_sensed, np.empty((0, 0))
+    obs = np.empty((robot_native.shape[0], obs_size))
+    _observations(out[2], out[1], block[:, 2:15], swarm, out[6], out[12], out[13], obs_offsets, obs)
+    return block, out, in_sensed, obs
 
 
 @jit

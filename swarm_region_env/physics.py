@@ -27,6 +27,8 @@ import numpy as np
 import pymunk
 import pymunk.batch as pb
 
+from swarm_region_env import pymunk_native
+
 ROBOT_TYPE = 1
 WALL_TYPE = 2
 _CATEGORIES = 31  # pymunk has 32 category bits
@@ -77,6 +79,8 @@ class World:
         velocity_update: ``f(v, u, β, dt/M, out)`` computing v + dt/M (u − β v) (the backend's; numpy by default).
         track_velocity: ``f(v, v_cmd, gain, u_max, β, dt/M, out, force_sum)``, the same after a velocity
             command's P loop (the backend's; numpy by default).
+        native_steps: take an env step's physics steps in one compiled call through pymunk's C
+            functions (:mod:`pymunk_native`, bit for bit the same) where that is available.
     """
 
     def __init__(
@@ -91,10 +95,13 @@ class World:
         offsets: np.ndarray | None = None,
         velocity_update=None,
         track_velocity=None,
+        native_steps: bool = False,
     ) -> None:
         self.dt = float(dt)
         self._update = velocity_update or _velocity_update
         self._track = track_velocity or _track_velocity
+        self._native_wanted = native_steps and pymunk_native.AVAILABLE
+        self._native: pymunk_native.NativeSteps | None = None
         self.radius = float(radius)
         self.offsets = np.zeros((1, 2)) if offsets is None else np.asarray(offsets, dtype=float).reshape(-1, 2)
         self.num_swarms = len(self.offsets)
@@ -223,6 +230,10 @@ class World:
         self._velocity_buf = pb.Buffer()
         self._velocity_buf.set_float_buf(self._velocity)
         self._native_u = np.zeros_like(self._velocity)
+        self._force_sum = np.zeros_like(self._velocity)  # what a force command's compiled steps leave alone
+        if self._native_wanted:
+            self._native = pymunk_native.NativeSteps(self.space, self._velocity_buf, _VEL.value, _ARB.value,
+                                                     _POS_VEL.value, len(native_ids))
         self._refresh_parameters()
 
     def _refresh_parameters(self) -> None:
@@ -266,6 +277,10 @@ class World:
     def native(self) -> np.ndarray:
         """(B, 4) position and velocity of every body in pymunk's own order (a view of the read
         buffer, valid until the next read); :attr:`row_native` gives each row's record."""
+        if self._native is not None:
+            state = self._native.read_state()
+            if state is not None:
+                return state
         buf = self._read_buf
         buf.clear()
         pb.get_space_bodies(self.space, _POS_VEL, buf)
@@ -310,6 +325,8 @@ class World:
             command: forces (R, 2), N, held over the steps, or a :class:`VelocityCommand` whose
                 P loop is evaluated at every physics step.
         """
+        if self._native is not None and self._native.ready():
+            return self._step_native(command, substeps)
         n = self.num_robots
         native_u, beta = self._native_u, self._native_beta
         vel, dt_m = self._velocity, self._native_dt_m
@@ -337,6 +354,21 @@ class World:
             mean = (force_sum / substeps)[self._row_native]
         else:
             mean = np.asarray(command, dtype=float)
+        return Contacts(robot, wall, new_pairs, new_walls, mean)
+
+    def _step_native(self, command: np.ndarray | VelocityCommand, substeps: int) -> Contacts:
+        """:meth:`step` in one compiled call (the same updates, C calls and contact counting)."""
+        track = isinstance(command, VelocityCommand)
+        if track:
+            rows, gain, u_max = command.target, float(command.gain), float(command.u_max)
+            force_sum = np.zeros_like(self._native_u)
+        else:
+            rows, gain, u_max, force_sum = command, 0.0, 0.0, self._force_sum
+        robot, wall, new_pairs, new_walls = self._native.step(
+            int(substeps), self.dt, np.ascontiguousarray(rows, dtype=float), self._row_native, self._native_u, track,
+            gain, u_max, self._native_beta, self._native_dt_m, self._velocity, force_sum, self._sorted_ids,
+            self._sorted, self.swarm, self.num_swarms)
+        mean = (force_sum / substeps)[self._row_native] if track else np.asarray(command, dtype=float)
         return Contacts(robot, wall, new_pairs, new_walls, mean)
 
     def _arbiters(self) -> np.ndarray:

@@ -9,7 +9,7 @@ Shapes: R robots (rows, ordered by swarm), K swarms, M constraints, K_nb neighbo
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -43,6 +43,9 @@ class Snapshot:
     wall_distance: np.ndarray  # (R,) its length, the wall range if none
     contacts_robot: np.ndarray  # (R,) robot–robot contacts during the last step
     contacts_wall: np.ndarray  # (R,) robot–wall contacts during the last step
+    # the paper interface's observation (R, D) where the compiled pass built it; handed out once
+    # (PaperInterface.observe pops it), so no caller shares an array another may change
+    observation: list[np.ndarray] = field(default_factory=list)
 
     @property
     def t(self) -> np.ndarray:
@@ -70,9 +73,10 @@ class Observer:
     closed-form outside distance).
     """
 
-    def __init__(self, cfg: SwarmConfig, region: Region, motion: RegionMotion, backend: NumpyBackend) -> None:
+    def __init__(self, cfg: SwarmConfig, region: Region, motion: RegionMotion, backend: NumpyBackend,
+                 paper_observation: bool = False) -> None:
         self.cfg, self.region, self.motion, self.backend = cfg, region, motion, backend
-        self._fused = backend.fused_pass(cfg, region, motion) if backend.compiled else None
+        self._fused = backend.fused_pass(cfg, region, motion, paper_observation) if backend.compiled else None
 
     def take(self, time: np.ndarray, world: World, slot: np.ndarray, contacts_robot: np.ndarray,
              contacts_wall: np.ndarray) -> Snapshot:
@@ -103,7 +107,7 @@ class Observer:
 
     def _take_fused(self, time: np.ndarray, world: World, slot: np.ndarray, contacts_robot: np.ndarray,
                     contacts_wall: np.ndarray) -> Snapshot:
-        states, out, in_sensed = self._fused(time, world)
+        states, out, in_sensed, obs = self._fused(time, world)
         (x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside, wall_vec, wall_dist, sensed,
          status) = out
         if status >= 0:
@@ -118,7 +122,7 @@ class Observer:
             if self.region.closed_form is None:
                 outside = backend.outside(self.region, states.C_inv, swarm, y, f)
         return Snapshot(states, world.swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen,
-                        outside, wall_vec, wall_dist, contacts_robot, contacts_wall)
+                        outside, wall_vec, wall_dist, contacts_robot, contacts_wall, [obs] if obs.shape[0] else [])
 
 
 def _check_finite(x: np.ndarray, v: np.ndarray) -> None:

@@ -73,9 +73,12 @@ class PaperInterface:
         return lo, hi
 
     def observe(self, snap: Snapshot) -> np.ndarray:
-        """(R, D) float64 observations in the layout's order."""
-        obs = self.backend.observations(snap.rel, snap.v, snap.region.published(), snap.swarm, snap.neighbors,
-                                        snap.wall_vector, snap.wall_distance)
+        """(R, D) float64 observations in the layout's order (a new array for every call)."""
+        if snap.observation:  # built by the compiled pass, not yet handed out
+            obs = snap.observation.pop()
+        else:
+            obs = self.backend.observations(snap.rel, snap.v, snap.region.published(), snap.swarm, snap.neighbors,
+                                            snap.wall_vector, snap.wall_distance)
         if self.clip is not None:
             for name in UNBOUNDED:
                 sl = self.layout[name][0]
