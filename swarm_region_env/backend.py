@@ -83,6 +83,16 @@ class NumpyBackend:
         paper_returns.reshape(-1)[flat] += paper
         return time_up[swarm], contacts_robot + contacts_wall, outside <= tolerance
 
+    @staticmethod
+    def tick(steps: np.ndarray, done: np.ndarray, t0: np.ndarray, dt: float, max_steps: int
+             ) -> tuple[np.ndarray, np.ndarray]:
+        """One control period on K swarms' clocks: ``steps`` (K,) int64 advanced in place where not
+        ``done`` (K,); returns their schedule times t0 + steps·dt (K,), s, and which live swarms
+        reached ``max_steps`` (K,)."""
+        live = ~done
+        steps += live
+        return t0 + steps * dt, (steps >= max_steps) & live
+
     def region_states(self, motion: RegionMotion, t: np.ndarray) -> RegionStates:
         """The K regions at times t (K,), s."""
         return motion.states(t)
@@ -141,6 +151,9 @@ class NumbaBackend(NumpyBackend):
     velocity_update = staticmethod(kernels.semi_implicit_velocity)
     track_velocity = staticmethod(kernels.track_velocity)
     force_command = staticmethod(kernels.force_command)
+
+    def tick(self, steps, done, t0, dt, max_steps):
+        return kernels.tick(steps, done, t0, float(dt), int(max_steps))
 
     def account(self, rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot, contacts_wall,
                 outside, tolerance):

@@ -247,14 +247,12 @@ class SwarmBatch:
         shaping = self._shaping
         prev_potential = interface.potential(self.snapshot) if shaping else None
         contacts = world.step(command, cfg.substeps)
-        live = ~self.done
-        self.steps += live
-        time = self.time
+        time, time_up = self.backend.tick(self.steps, self.done, self.t0, cfg.control_dt, self.max_steps)
         forces = contacts.mean_force
         acted = None
         events = None
         if self._has_events:
-            events = live & (time + 1e-9 >= self._next_event)  # swarms with a leave or join due now
+            events = ~self.done & (time + 1e-9 >= self._next_event)  # swarms with a leave or join due now
             if not events.any():
                 events = None
         if self.joins and events is not None:
@@ -286,9 +284,8 @@ class SwarmBatch:
             rewards[lost] -= interface.lost_penalty
             leaving = leaving | lost
             self.lost += np.bincount(swarm[lost], minlength=self.num_swarms)
-        time_up = self.steps >= self.max_steps
         truncated, contacts_all, inside = self.backend.account(
-            rewards, paper, swarm, slot, self.returns, self.paper_returns, time_up & live, snap.contacts_robot,
+            rewards, paper, swarm, slot, self.returns, self.paper_returns, time_up, snap.contacts_robot,
             snap.contacts_wall, snap.outside, cfg.inside_tolerance)
         row = self.backend.step_metrics(snap, forces, cfg.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
                                         bool(self.walls), self.wall_far_side, contacts.new_robot_pairs,
@@ -298,9 +295,9 @@ class SwarmBatch:
         if any_leaving:
             truncated &= ~leaving
             stays = np.bincount(swarm[~leaving], minlength=self.num_swarms)
-            ended = live & (time_up | (stays == 0))
+            ended = time_up | (~self.done & (stays == 0))
         else:
-            ended = live & time_up
+            ended = time_up
         if ended.any():
             for k in np.flatnonzero(ended):
                 self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])

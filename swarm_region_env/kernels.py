@@ -653,6 +653,20 @@ def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t
 
 
 @jit
+def tick(steps, done, t0, dt, max_steps):
+    """:meth:`backend.NumpyBackend.tick` in one pass (t0 + steps·dt as numpy computes it)."""
+    K = steps.shape[0]
+    time, ending = np.empty(K), np.empty(K, np.bool_)
+    for k in range(K):
+        live = not done[k]
+        if live:
+            steps[k] += 1
+        time[k] = t0[k] + float(steps[k]) * dt
+        ending[k] = live and steps[k] >= max_steps
+    return time, ending
+
+
+@jit
 def account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot, contacts_wall, outside,
             tolerance):
     """:meth:`backend.NumpyBackend.account` in one pass."""

@@ -379,3 +379,20 @@ def test_compiled_physics_steps_refuse_a_body_the_world_did_not_add():
     w.space._bodies_to_check.clear()  # as if pymunk had stepped once since
     with pytest.raises(RuntimeError, match=r"World\.add"):
         w.step(np.zeros((25, 2)), 1)
+
+
+def test_clock_tick_kernel_is_the_reference():
+    """The swarms' clocks: steps advanced where live, t0 + steps·dt and the time-up flags, bit for bit."""
+    rng = np.random.default_rng(5)
+    steps = rng.integers(0, 600, 64)
+    done = rng.random(64) < 0.3
+    t0 = rng.uniform(0, 7, 64)
+    out = {}
+    for name, backend in BACKENDS.items():
+        s = steps.copy()
+        out[name] = (s, *backend.tick(s, done, t0, 0.02, 500))
+    for a, b in zip(out["numpy"], out["numba"], strict=True):
+        np.testing.assert_array_equal(a, b)
+    s, time, ending = out["numba"]
+    np.testing.assert_array_equal(time, t0 + s * 0.02)
+    assert (s - steps == ~done).all() and ending.any() and not ending[done].any()
