@@ -85,13 +85,14 @@ class NumpyBackend:
 
     @staticmethod
     def tick(steps: np.ndarray, done: np.ndarray, t0: np.ndarray, dt: float, max_steps: int
-             ) -> tuple[np.ndarray, np.ndarray]:
+             ) -> tuple[np.ndarray, np.ndarray, bool]:
         """One control period on K swarms' clocks: ``steps`` (K,) int64 advanced in place where not
-        ``done`` (K,); returns their schedule times t0 + steps·dt (K,), s, and which live swarms
-        reached ``max_steps`` (K,)."""
+        ``done`` (K,); returns their schedule times t0 + steps·dt (K,), s, which live swarms
+        reached ``max_steps`` (K,), and whether any did."""
         live = ~done
         steps += live
-        return t0 + steps * dt, (steps >= max_steps) & live
+        ending = (steps >= max_steps) & live
+        return t0 + steps * dt, ending, bool(ending.any())
 
     def region_states(self, motion: RegionMotion, t: np.ndarray) -> RegionStates:
         """The K regions at times t (K,), s."""

@@ -50,6 +50,8 @@ class CoreStep:
     lost: np.ndarray  # (R,) bool: terminated because it was lost
     ended: np.ndarray  # (K,) bool: the swarm's episode ended in this step
     infos: dict[str, np.ndarray] = field(default_factory=dict)  # per-row columns, INFO_KEYS
+    any_left: bool = False  # terminated.any()
+    any_ended: bool = False  # ended.any()
 
 
 def scenario_view(cfg: SwarmConfig) -> tuple[float, float, float, float]:
@@ -247,7 +249,7 @@ class SwarmBatch:
         shaping = self._shaping
         prev_potential = interface.potential(self.snapshot) if shaping else None
         contacts = world.step(command, cfg.substeps)
-        time, time_up = self.backend.tick(self.steps, self.done, self.t0, cfg.control_dt, self.max_steps)
+        time, time_up, any_up = self.backend.tick(self.steps, self.done, self.t0, cfg.control_dt, self.max_steps)
         forces = contacts.mean_force
         acted = None
         events = None
@@ -296,9 +298,10 @@ class SwarmBatch:
             truncated &= ~leaving
             stays = np.bincount(swarm[~leaving], minlength=self.num_swarms)
             ended = time_up | (~self.done & (stays == 0))
+            any_ended = bool(ended.any())
         else:
-            ended = time_up
-        if ended.any():
+            ended, any_ended = time_up, any_up
+        if any_ended:
             for k in np.flatnonzero(ended):
                 self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])
             self.done |= ended
@@ -310,7 +313,7 @@ class SwarmBatch:
             # Those who stay see the swarm without the robots that left, from this step on.
             obs = obs.copy()
             obs[~leaving] = interface.observe(self.snapshot)
-        return CoreStep(swarm, slot, obs, rewards, leaving, truncated, lost, ended, infos)
+        return CoreStep(swarm, slot, obs, rewards, leaving, truncated, lost, ended, infos, bool(any_leaving), any_ended)
 
     def _non_finite(self, row: int) -> FloatingPointError:
         k = int(self.world.swarm[row])

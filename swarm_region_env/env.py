@@ -194,12 +194,11 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         obs = dict(zip(names, obs32, strict=True))
         rew = dict(zip(names, res.rewards.tolist(), strict=True))
         # most steps end no one: one shared False per agent instead of a list of them
-        term = dict(zip(names, res.terminated.tolist(), strict=True)) if res.terminated.any() else \
-            dict.fromkeys(names, False)
-        trunc = dict(zip(names, res.truncated.tolist(), strict=True)) if res.truncated.any() else \
-            dict.fromkeys(names, False)
+        any_term, any_trunc = res.terminated.any(), res.truncated.any()
+        term = dict(zip(names, res.terminated.tolist(), strict=True)) if any_term else dict.fromkeys(names, False)
+        trunc = dict(zip(names, res.truncated.tolist(), strict=True)) if any_trunc else dict.fromkeys(names, False)
         infos = LazyInfos(names, res.infos)
-        if res.truncated.any() or res.terminated.all():
+        if any_trunc or (any_term and res.terminated.all()):
             summary = self.summary()
             for a in names:
                 infos[a]["swarm"] = dict(summary)
@@ -302,7 +301,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             raise RuntimeError("the episode is over (no live agents): call reset()")
         before = self.agents
         res = self.core.step(actions)
-        rows_changed = len(res.slot) != len(before) or res.terminated.any()
+        rows_changed = len(res.slot) != len(before) or res.any_left
         names = [self.possible_agents[i] for i in res.slot] if rows_changed else list(before)
         result = StepResult(res.observations, res.rewards, res.terminated, res.truncated, names, res.slot, res.infos)
         if res.ended[0]:

@@ -657,13 +657,15 @@ def tick(steps, done, t0, dt, max_steps):
     """:meth:`backend.NumpyBackend.tick` in one pass (t0 + steps·dt as numpy computes it)."""
     K = steps.shape[0]
     time, ending = np.empty(K), np.empty(K, np.bool_)
+    any_ending = False
     for k in range(K):
         live = not done[k]
         if live:
             steps[k] += 1
         time[k] = t0[k] + float(steps[k]) * dt
         ending[k] = live and steps[k] >= max_steps
-    return time, ending
+        any_ending |= ending[k]
+    return time, ending, any_ending
 
 
 @jit

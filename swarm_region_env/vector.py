@@ -147,14 +147,14 @@ class SwarmVectorEnv:
         done_rows = rows[done]
         done_obs = res.observations[done]
         obs = scatter(res.observations)
-        left = res.terminated.any()
+        left = res.any_left
         if left:
             obs[rows[res.terminated]] = 0.0  # robots that left hold no row from now on
-        summaries = {int(k): core.summary(int(k)) for k in np.flatnonzero(res.ended)}
+        summaries = {int(k): core.summary(int(k)) for k in np.flatnonzero(res.ended)} if res.any_ended else {}
         infos = {key: scatter(v) for key, v in res.infos.items()}
-        if self.auto_reset and res.ended.any():
+        if self.auto_reset and res.any_ended:
             obs = self.reset_swarms(np.flatnonzero(res.ended))
-        elif left or res.ended.any() or not (self._all_active and len(rows) == self.num_rows):
+        elif left or res.any_ended or not (self._all_active and len(rows) == self.num_rows):
             # a swarm that ended without a reset keeps no active row
             self._set_active(self._scatter(np.ones(core.world.num_robots, dtype=bool), self._rows())
                              & ~np.repeat(core.done, self.slots))

@@ -393,6 +393,6 @@ def test_clock_tick_kernel_is_the_reference():
         out[name] = (s, *backend.tick(s, done, t0, 0.02, 500))
     for a, b in zip(out["numpy"], out["numba"], strict=True):
         np.testing.assert_array_equal(a, b)
-    s, time, ending = out["numba"]
+    s, time, ending, any_ending = out["numba"]
     np.testing.assert_array_equal(time, t0 + s * 0.02)
-    assert (s - steps == ~done).all() and ending.any() and not ending[done].any()
+    assert (s - steps == ~done).all() and ending.any() and any_ending and not ending[done].any()
