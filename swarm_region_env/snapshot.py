@@ -20,9 +20,11 @@ from swarm_region_env.physics import World
 from swarm_region_env.regions import Region
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)
 class Snapshot:
-    """One state of K swarms (see the module docstring); units m, m/s, s."""
+    """One state of K swarms (see the module docstring); units m, m/s, s. Read-only by contract,
+    not frozen: a frozen dataclass's ``__init__`` sets each of these fields through
+    ``object.__setattr__``, 2 µs a step where the step costs 70."""
 
     region: RegionStates  # K regions at their swarms' times
     swarm: np.ndarray  # (R,) swarm of each row
