@@ -9,14 +9,16 @@ with the numpy path, (c) the PettingZoo parallel API, (d) the analytic controlle
 swarms: ``make_vector`` at K swarms × N robots (paper interface, the same door_circle scaled to N),
 and VMAS 1.5.2 ``navigation`` with K vectorised envs × N agents on the CPU (one torch thread) where
 installed. Learning: SB3 PPO end to end on level 0 with K = 32 × N = 10, and the share of its wall
-time spent stepping the environment. Medians over repeats; a table (stdout, table.md), bench.json,
-and a log-log plot of cost against N.
+time spent stepping the environment. Medians over repeats, the cases compared in a row timed in
+turn within each repeat (their ratios then survive a slow spell of the machine); a table (stdout,
+table.md), bench.json, and a log-log plot of cost against N.
 """
 
 from __future__ import annotations
 
 import json
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -42,8 +44,17 @@ def _timeit(fn, min_time: float) -> float:
             return elapsed / calls
 
 
-def _median(fn, repeats: int, min_time: float) -> float:
-    return float(np.median([_timeit(fn, min_time) for _ in range(repeats)]))
+def _medians(cases: dict[str, Callable[[], Any]], repeats: int, min_time: float, fewer: tuple[str, ...] = ()
+             ) -> dict[str, float]:
+    """Median seconds per call of each case over ``repeats`` rounds, the cases timed in turn within a
+    round, so that a slow spell of the machine falls on all of them and their ratios hold; the cases
+    named in ``fewer`` (slow ones) are timed in the first half of the rounds only."""
+    times: dict[str, list[float]] = {name: [] for name in cases}
+    for r in range(repeats):
+        for name, fn in cases.items():
+            if name not in fewer or r < max(1, repeats // 2):
+                times[name].append(_timeit(fn, min_time))
+    return {name: float(np.median(t)) for name, t in times.items()}
 
 
 def bare_pymunk(env) -> pymunk.Space:
@@ -102,19 +113,19 @@ def single_swarm(n: int, repeats: int, min_time: float) -> dict[str, float]:
     }
     if not env.core.backend.compiled:  # numba not installed: both rows would time the numpy path
         del cases["b_env_array_numpy_path"], cases["d_analytic_controller_numpy_path"]
-    return {name: _median(fn, repeats, min_time) for name, fn in cases.items()}
+    return _medians(cases, repeats, min_time)
 
 
-def vector(k: int, n: int, repeats: int, min_time: float) -> float:
-    """Seconds per step of ``make_vector`` with K swarms of N robots."""
+def vector(k: int, n: int) -> Callable[[], Any]:
+    """One step of ``make_vector`` with K swarms of N robots (a callable to time)."""
     venv = make_vector("door_circle", num_swarms=k, num_robots=n, **SCALED)
     venv.reset_arrays(seed=0)
     zeros = np.zeros((venv.num_rows, 2))
-    return _median(lambda: venv.step_arrays(zeros), repeats, min_time)
+    return lambda: venv.step_arrays(zeros)
 
 
-def vmas_navigation(k: int, n: int, repeats: int, min_time: float) -> float | None:
-    """Seconds per step of VMAS navigation with K envs × N agents on the CPU (None if not installed)."""
+def vmas_navigation(k: int, n: int) -> Callable[[], Any] | None:
+    """One step of VMAS navigation with K envs × N agents on the CPU (None if not installed)."""
     try:
         import torch
         import vmas
@@ -126,7 +137,7 @@ def vmas_navigation(k: int, n: int, repeats: int, min_time: float) -> float | No
                         world_spawning_x=room, world_spawning_y=room)
     env.reset()
     acts = [torch.zeros(k, 2) for _ in range(n)]
-    return _median(lambda: env.step(acts), repeats, min_time)
+    return lambda: env.step(acts)
 
 
 def ppo_end_to_end(timesteps: int = 200_000) -> dict[str, float]:
@@ -230,9 +241,11 @@ def run(sizes: list[int], out: Path, repeats: int = 5, swarms: list[int] | None 
     many: dict[str, Any] = {}
     for n in (10, 100):
         for k in swarms or []:
-            entry = {"agents": k * n, "make_vector": vector(k, n, repeats, min_time)}
-            if vmas:
-                entry["vmas"] = vmas_navigation(k, n, max(1, repeats // 2), min_time)
+            cases = {"make_vector": vector(k, n)}
+            theirs = vmas_navigation(k, n) if vmas else None
+            if theirs is not None:
+                cases["vmas"] = theirs
+            entry = {"agents": k * n, **_medians(cases, repeats, min_time, fewer=("vmas",))}
             many[f"K{k}xN{n}"] = entry
             print(f"K = {k} × N = {n}: " + ", ".join(f"{a} {b * 1e6:,.0f} µs" for a, b in entry.items()
                                                     if a != "agents" and b is not None), flush=True)

@@ -15,8 +15,10 @@ that they never meet, with its own copy of the walls; positions in and out are e
 (local) frame. Robots of swarms k and j collide only if k ≡ j (mod 31) (pymunk's collision
 categories), so even a lost robot cannot touch a neighbouring swarm. Rows are robots ordered by
 swarm, each swarm a contiguous block in the order its robots were given; all body I/O goes
-through ``pymunk.batch``, one call per field set. Bodies of a swarm enter pymunk in a label-free
-order (sorted by start position), so relabelling the robots cannot change the solver's order.
+through ``pymunk.batch``, one call per field set, or, with the compiled backend, through the same
+C functions called from one compiled call per env step (:mod:`pymunk_native`, bit for bit the
+same). Bodies of a swarm enter pymunk in a label-free order (sorted by start position), so
+relabelling the robots cannot change the solver's order.
 """
 
 from __future__ import annotations

@@ -6,7 +6,9 @@ behind a few µs of Python, which at the paper's 100 robots costs more than the 
 kernel here makes the same C calls (``cpSpaceEachBody`` with pymunk's batched body reader and
 writer, ``cpSpaceStep``, ``cpSpaceEachCachedArbiter`` with its batched arbiter reader) from
 numba, on the same buffers, with the same velocity update and the same contact counting, so the
-bodies and the contacts come out bit for bit as on the Python path (a test holds them).
+bodies and the contacts come out bit for bit as on the Python path (a test holds them). The
+observation pass's read of every body's position and velocity (:meth:`physics.World.native`) is
+made the same way (:func:`_read_state`).
 
 What it relies on is pymunk's C extension (``pymunk._chipmunk``): the functions' addresses and the
 layout of its ``pmFloatArray``/``pmIntArray``/``pmBatchedData`` structs, checked when this module
