@@ -72,7 +72,8 @@ class Observer:
     pymunk's body records (the scenario's constants bound here, not per step); the numpy
     reference does it piece by piece, and the compiled call hands it the pieces it gives way on
     (a swarm too sparse for the grid, spacing pairs beyond the sensed ones, regions without a
-    closed-form outside distance).
+    closed-form outside distance). With ``paper_observation`` (the agents read the paper's
+    interface) the compiled call also builds that observation (:attr:`Snapshot.observation`).
     """
 
     def __init__(self, cfg: SwarmConfig, region: Region, motion: RegionMotion, backend: NumpyBackend,
