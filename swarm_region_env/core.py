@@ -91,6 +91,7 @@ class SwarmBatch:
         self._has_events = bool(cfg.events)
         self.slots = cfg.num_robots + len(self.joins)
         self.max_steps = cfg.num_steps
+        self.control_dt = cfg.control_dt  # s; read a few times a step (a property of the config)
         self.view = scenario_view(cfg)
         band = self.view[3] - self.view[2] + _SWARM_GAP
         self.offsets = np.column_stack([np.zeros(K), band * np.arange(K)])
@@ -219,7 +220,7 @@ class SwarmBatch:
     @property
     def time(self) -> np.ndarray:
         """(K,) each swarm's schedule time, s."""
-        return self.t0 + self.steps * self.config.control_dt
+        return self.t0 + self.steps * self.control_dt
 
     def name(self, row: int) -> str:
         """A row's label for messages: robot_k, with its swarm when there are several."""
@@ -249,7 +250,7 @@ class SwarmBatch:
         shaping = self._shaping
         prev_potential = interface.potential(self.snapshot) if shaping else None
         contacts = world.step(command, cfg.substeps)
-        time, time_up, any_up = self.backend.tick(self.steps, self.done, self.t0, cfg.control_dt, self.max_steps)
+        time, time_up, any_up = self.backend.tick(self.steps, self.done, self.t0, self.control_dt, self.max_steps)
         forces = contacts.mean_force
         acted = None
         events = None
@@ -274,7 +275,7 @@ class SwarmBatch:
             paper = rewards.copy()
         else:
             paper = self.backend.paper_reward(snap.region_penalty, snap.spacing_penalty, forces, snap.contacts_robot,
-                                              snap.contacts_wall, cfg.reward, cfg.control_dt)
+                                              snap.contacts_wall, cfg.reward, self.control_dt)
         if acted is not None:
             rewards[~acted] = 0.0
             paper[~acted] = 0.0
@@ -289,7 +290,7 @@ class SwarmBatch:
         truncated, contacts_all, inside = self.backend.account(
             rewards, paper, swarm, slot, self.returns, self.paper_returns, time_up, snap.contacts_robot,
             snap.contacts_wall, snap.outside, cfg.inside_tolerance)
-        row = self.backend.step_metrics(snap, forces, cfg.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
+        row = self.backend.step_metrics(snap, forces, self.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
                                         bool(self.walls), self.wall_far_side, contacts.new_robot_pairs,
                                         contacts.new_wall_hits, self.lost)
         self.record.add(row)

@@ -49,8 +49,8 @@ class LazyInfos(dict):
 
     __slots__ = ("_columns", "_names")
 
-    def __init__(self, names: list[str], columns: dict[str, np.ndarray]) -> None:
-        dict.__init__(self, dict.fromkeys(names))
+    def __init__(self, names: list[str], columns: dict[str, np.ndarray], blank: dict | None = None) -> None:
+        dict.__init__(self, dict.fromkeys(names) if blank is None else blank)  # blank: names → None, copied
         self._names, self._columns = names, columns
 
     def _fill(self) -> None:
@@ -151,6 +151,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         self._row_of: dict[str, int] = {}
         self._renderer = None
         self._drawn_at = -np.inf
+        self._blank: tuple[list[str], dict, dict] | None = None  # see _blank_dicts
 
     # ----- PettingZoo API -------------------------------------------------------------
 
@@ -185,7 +186,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         try:
             # a dict built from env.agents is in their order: its values need no lookup by name
             rows = list(actions.values()) if list(actions) == self.agents else [actions[a] for a in self.agents]
-            array = np.asarray(rows, dtype=float)
+            array = np.asarray(rows)  # float64 and checked by step_arrays (float32 rows convert faster as one array)
         except (TypeError, ValueError) as err:
             raise ValueError(f"actions: each action must be a numeric array of shape (2,): {err}") from None
         res = self.step_arrays(array)
@@ -195,14 +196,22 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         rew = dict(zip(names, res.rewards.tolist(), strict=True))
         # most steps end no one: one shared False per agent instead of a list of them
         any_term, any_trunc = res.terminated.any(), res.truncated.any()
-        term = dict(zip(names, res.terminated.tolist(), strict=True)) if any_term else dict.fromkeys(names, False)
-        trunc = dict(zip(names, res.truncated.tolist(), strict=True)) if any_trunc else dict.fromkeys(names, False)
-        infos = LazyInfos(names, res.infos)
+        no_one, blank = self._blank_dicts(names)
+        term = dict(zip(names, res.terminated.tolist(), strict=True)) if any_term else no_one.copy()
+        trunc = dict(zip(names, res.truncated.tolist(), strict=True)) if any_trunc else no_one.copy()
+        infos = LazyInfos(names, res.infos, blank)
         if any_trunc or (any_term and res.terminated.all()):
             summary = self.summary()
             for a in names:
                 infos[a]["swarm"] = dict(summary)
         return obs, rew, term, trunc, infos
+
+    def _blank_dicts(self, names: list[str]) -> tuple[dict, dict]:
+        """Agent → False and agent → None for these names, made once while the agents stay the same
+        (copying a dict costs a tenth of building one from a hundred keys)."""
+        if self._blank is None or self._blank[0] != names:
+            self._blank = (list(names), dict.fromkeys(names, False), dict.fromkeys(names))
+        return self._blank[1], self._blank[2]
 
     def render(self) -> np.ndarray | None:
         if self.render_mode is None:

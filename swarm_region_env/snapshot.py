@@ -80,6 +80,7 @@ class Observer:
                  paper_observation: bool = False) -> None:
         self.cfg, self.region, self.motion, self.backend = cfg, region, motion, backend
         self._fused = backend.fused_pass(cfg, region, motion, paper_observation) if backend.compiled else None
+        self._closed_form = region.closed_form is not None
 
     def take(self, time: np.ndarray, world: World, slot: np.ndarray, contacts_robot: np.ndarray,
              contacts_wall: np.ndarray) -> Snapshot:
@@ -115,14 +116,14 @@ class Observer:
          status) = out
         if status >= 0:
             _check_finite(x, v)
-        if status == -2 or not in_sensed or self.region.closed_form is None:
+        if status == -2 or not in_sensed or not self._closed_form:
             cfg, backend, swarm, K = self.cfg, self.backend, world.swarm, len(states)
             if status == -2:  # too sparse for the grid: the tree senses
                 sensed, idx, dist = backend.sense(x, cfg.sensing.radius, cfg.sensing.k_neighbors, swarm, K)
             if status == -2 or not in_sensed:
                 candidates = sensed if in_sensed else backend.pairs_within(y, cfg.spacing_radius, swarm, K)
                 pairs, d2, spacing_pen = backend.spacing(candidates, y, cfg.spacing_radius, cfg.k_spacing)
-            if self.region.closed_form is None:
+            if not self._closed_form:
                 outside = backend.outside(self.region, states.C_inv, swarm, y, f)
         return Snapshot(states, world.swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen,
                         outside, wall_vec, wall_dist, contacts_robot, contacts_wall, [obs] if obs.shape[0] else [])

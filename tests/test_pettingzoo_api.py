@@ -158,6 +158,30 @@ def test_infos_are_fresh_per_agent():
     assert {"region_violation", "spacing_violation", "contacts", "inside"} <= set(infos["robot_1"])
 
 
+def test_each_step_returns_its_own_dicts():
+    """The all-False termination and truncation dicts and the infos are new dicts every step: a
+    caller changing one step's changes no other step's."""
+    env = make(**SMALL)
+    env.reset(seed=0)
+    zero = {a: np.zeros(2, dtype=np.float32) for a in env.agents}
+    _, _, term, trunc, infos = env.step(zero)
+    term["robot_0"], trunc["robot_1"] = True, True
+    infos.clear()
+    _, _, term2, trunc2, infos2 = env.step(zero)
+    assert term2 is not term and not any(term2.values()) and not any(trunc2.values())
+    assert set(infos2) == set(env.agents) and term2 is not trunc2
+
+
+def test_dict_actions_must_be_numeric():
+    env = make(**SMALL)
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="numeric"):
+        env.step({a: ["0.1", "0.2"] for a in env.agents})
+    with pytest.raises(ValueError, match="numeric"):
+        env.step({a: np.zeros(3) if a == "robot_0" else np.zeros(2) for a in env.agents})
+    env.step({a: [0, 1] for a in env.agents})  # integers are numbers
+
+
 def test_infos_are_built_when_read_and_are_an_ordinary_dict():
     """``infos`` holds its per-agent dicts unbuilt until a value is read; every way of reading
     (index, get, items, values, dict(), **, json, pickle, copy) sees the built dicts, a write made

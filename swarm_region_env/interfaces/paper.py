@@ -40,6 +40,7 @@ class PaperInterface:
 
     def __init__(self, cfg: SwarmConfig, backend: NumpyBackend) -> None:
         self.cfg, self.backend = cfg, backend
+        self._dt = cfg.control_dt
         k = cfg.sensing.k_neighbors
         self.layout = observation_layout(k)
         self.size = observation_size(k)
@@ -95,9 +96,8 @@ class PaperInterface:
 
     def reward(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
         """(R,) the paper's cost over the last control period, negated."""
-        cfg = self.cfg
         return self.backend.paper_reward(snap.region_penalty, snap.spacing_penalty, forces, snap.contacts_robot,
-                                         snap.contacts_wall, cfg.reward, cfg.control_dt)
+                                         snap.contacts_wall, self.cfg.reward, self._dt)
 
     def lost(self, snap: Snapshot) -> np.ndarray:
         """(R,) False: the paper ends no robot."""
