@@ -177,15 +177,17 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         without an action is an error."""
         if not self.agents:
             raise RuntimeError("step() called with no live agents: the episode is over, call reset()")
-        if not actions.keys() <= self._index_of.keys():
+        # a dict built from env.agents holds exactly the live agents in their order: nothing to check
+        # by name, and its values need no lookup
+        in_order = list(actions) == self.agents
+        if not in_order and not actions.keys() <= self._index_of.keys():
             unknown = [a for a in actions if a not in self._index_of]
             raise KeyError(f"actions: unknown agents {unknown[:5]}; agents are robot_k in possible_agents")
-        if not self._row_of.keys() <= actions.keys():
+        if not in_order and not self._row_of.keys() <= actions.keys():
             missing = [a for a in self.agents if a not in actions]
             raise KeyError(f"actions: missing actions for live agents {missing[:5]} ({len(missing)} in all)")
         try:
-            # a dict built from env.agents is in their order: its values need no lookup by name
-            rows = list(actions.values()) if list(actions) == self.agents else [actions[a] for a in self.agents]
+            rows = list(actions.values()) if in_order else [actions[a] for a in self.agents]
             array = np.asarray(rows)  # float64 and checked by step_arrays (float32 rows convert faster as one array)
         except (TypeError, ValueError) as err:
             raise ValueError(f"actions: each action must be a numeric array of shape (2,): {err}") from None
