@@ -277,8 +277,9 @@ class World:
         pb.set_space_bodies(self.space, _POS_VEL, buf)
 
     def native(self) -> np.ndarray:
-        """(B, 4) position and velocity of every body in pymunk's own order (a view of the read
-        buffer, valid until the next read); :attr:`row_native` gives each row's record."""
+        """(B, 4) position and velocity of every body in pymunk's own order (an array the next read
+        rewrites: a view of the read buffer, or the compiled read's own array); :attr:`row_native`
+        gives each row's record."""
         if self._native is not None:
             state = self._native.read_state()
             if state is not None:
