@@ -645,7 +645,7 @@ def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t
     in_sensed = spacing_r * s_max < radius
     out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, a, b, p, factor, k_region,
                         radius, k, spacing_r, k_spacing, in_sensed, outside_kind, outside_size, lo, hi, wall_range)
-    if obs_offsets.shape[0] == 0 or out[15] != -1:
+    if obs_offsets.shape[0] == 0 or out[15] != -1:  # out[15]: the pass's status
         return block, out, in_sensed, np.empty((0, 0))
     obs = np.empty((robot_native.shape[0], obs_size))
     _observations(out[2], out[1], block[:, 2:15], swarm, out[6], out[12], out[13], obs_offsets, obs)

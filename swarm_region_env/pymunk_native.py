@@ -92,6 +92,13 @@ else:
 
 
 @kernels.jit
+def _data_address(ptrs, slot):
+    """The address of the values of the pmFloatArray/pmIntArray at ``ptrs[slot]`` (its ``arr``, at
+    offset 8): read after each call, since pymunk moves a buffer of its own when it grows it."""
+    return carray(_i64_at(ptrs[slot] + 8), 1)[0]
+
+
+@kernels.jit
 def _row_of(body_id, sorted_ids, sorted_rows):
     """The row of a body id (−1 for a body that is not a robot: the static body), as World._rows_of."""
     m = sorted_ids.shape[0]
@@ -124,8 +131,7 @@ def _physics_steps(ptrs, substeps, dt, command, row_native, native_u, track, gai
         _call3(ptrs[_EACH_BODY], space, ptrs[_GET], ptrs[_READ_DATA])
         if read[0] != 2 * records:
             return robot, wall, new_pairs, new_walls, -1
-        # the read buffer is pymunk's own (it may move it when it grows): its address after the call
-        v = carray(_f64_at(carray(_i64_at(ptrs[_READ_ARRAY] + 8), 1)[0]), (records, 2))
+        v = carray(_f64_at(_data_address(ptrs, _READ_ARRAY)), (records, 2))
         if track:
             kernels.track_velocity(v, native_u, gain, u_max, beta, dt_m, vel, force_sum)
         else:
@@ -141,7 +147,7 @@ def _physics_steps(ptrs, substeps, dt, command, row_native, native_u, track, gai
         if count == 0:
             continue
         # (A, 4) records: body ids a, b, first contact, contact count (World._arbiters, World._contacts)
-        arb = carray(_i64_at(carray(_i64_at(ptrs[_ARB_ARRAY] + 8), 1)[0]), (count, 4))
+        arb = carray(_i64_at(_data_address(ptrs, _ARB_ARRAY)), (count, 4))
         for q in range(count):
             if arb[q, 3] <= 0:
                 continue
@@ -173,7 +179,7 @@ def _read_state(ptrs, out):
     _call3(ptrs[_EACH_BODY], ptrs[_SPACE], ptrs[_GET], ptrs[_STATE_DATA])
     if state[0] != out.size:
         return False
-    src = carray(_f64_at(carray(_i64_at(ptrs[_STATE_ARRAY] + 8), 1)[0]), out.shape)
+    src = carray(_f64_at(_data_address(ptrs, _STATE_ARRAY)), out.shape)
     out[:] = src
     return True
 
