@@ -30,6 +30,7 @@ import pymunk
 import pymunk.batch as pb
 
 from swarm_region_env import pymunk_native
+from swarm_region_env.pymunk_buffers import Buffer
 
 ROBOT_TYPE = 1
 WALL_TYPE = 2
@@ -136,8 +137,11 @@ class World:
         self.swarm = np.empty(0, dtype=np.int64)  # (R,) swarm of each row
         self._masses = np.empty(0)
         self._damping = np.empty(0)
-        self._read_buf = pb.Buffer()
-        self._arb_buf = pb.Buffer()
+        # Made once: pymunk never frees a Buffer's C arrays (pymunk_buffers' own do, but a reset, join
+        # or leave should not allocate at all). The velocity and placement buffers are repointed at
+        # each new array (set_float_buf allocates nothing).
+        self._read_buf, self._arb_buf = Buffer(), Buffer()
+        self._velocity_buf, self._place_buf = Buffer(), Buffer()
         self._reindex()
 
     @classmethod
@@ -215,7 +219,8 @@ class World:
 
     def _reindex(self) -> None:
         """Map pymunk's native body order (which changes when bodies come and go) to rows."""
-        buf = pb.Buffer()
+        buf = self._read_buf
+        buf.clear()
         pb.get_space_bodies(self.space, pb.BodyFields.BODY_ID, buf)
         native_ids = np.frombuffer(buf.int_buf(), dtype=np.int64).copy()
         self._sorted = np.argsort(self._ids, kind="stable")
@@ -229,13 +234,15 @@ class World:
         self._native_offset[self._native_robot] = self.offsets[self.swarm[self._robot_native]]
         # The velocity written back each physics step: a buffer over this array (pymunk reads it in place).
         self._velocity = np.zeros((len(native_ids), 2))
-        self._velocity_buf = pb.Buffer()
         self._velocity_buf.set_float_buf(self._velocity)
         self._native_u = np.zeros_like(self._velocity)
         self._force_sum = np.zeros_like(self._velocity)  # what a force command's compiled steps leave alone
         if self._native_wanted:
-            self._native = pymunk_native.NativeSteps(self.space, self._velocity_buf, _VEL.value, _ARB.value,
-                                                     _POS_VEL.value, len(native_ids))
+            if self._native is None:
+                self._native = pymunk_native.NativeSteps(self.space, self._velocity_buf, _VEL.value, _ARB.value,
+                                                         _POS_VEL.value, len(native_ids))
+            else:
+                self._native.resize(len(native_ids))
         self._refresh_parameters()
 
     def _refresh_parameters(self) -> None:
@@ -271,10 +278,9 @@ class World:
         return data[:, 0:2].copy(), data[:, 2:4].copy()
 
     def _write_native(self, x: np.ndarray, v: np.ndarray) -> None:
-        data = np.ascontiguousarray(np.hstack([x, v]))
-        buf = pb.Buffer()
-        buf.set_float_buf(data)
-        pb.set_space_bodies(self.space, _POS_VEL, buf)
+        self._placed = data = np.ascontiguousarray(np.hstack([x, v]))  # pymunk reads it through the buffer
+        self._place_buf.set_float_buf(data)
+        pb.set_space_bodies(self.space, _POS_VEL, self._place_buf)
 
     def native(self) -> np.ndarray:
         """(B, 4) position and velocity of every body in pymunk's own order (an array the next read

@@ -201,10 +201,10 @@ class NativeSteps:
 
     def __init__(self, space, write_buffer, fields_velocity: int, fields_arbiters: int, fields_state: int,
                  num_bodies: int) -> None:
-        import pymunk.batch as pb
+        from swarm_region_env.pymunk_buffers import Buffer
 
         self.space = space
-        self._read, self._arbiters, self._state = pb.Buffer(), pb.Buffer(), pb.Buffer()
+        self._read, self._arbiters, self._state = Buffer(), Buffer(), Buffer()
         self._write = write_buffer
         self.state = np.empty((num_bodies, 4))
         self._data = []
@@ -221,6 +221,10 @@ class NativeSteps:
                               _address(self._data[1]), _address(self._write._float_arr),
                               _address(self._data[2]), _address(self._arbiters._int_arr),
                               _address(self._data[3]), _address(self._state._float_arr)], dtype=np.int64)
+
+    def resize(self, num_bodies: int) -> None:
+        """The space now holds ``num_bodies`` bodies (the buffers stay; pymunk grows them as needed)."""
+        self.state = np.empty((num_bodies, 4))
 
     def read_state(self) -> np.ndarray | None:
         """(B, 4) every body's position and velocity in pymunk's order (an array of this object,

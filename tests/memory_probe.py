@@ -1,0 +1,79 @@
+"""Run as a script by tests/test_memory.py, in a process of its own: the growth of this process's
+resident set (RSS, which sees pymunk's C allocations; tracemalloc does not) over a long run after a
+warm-up, printed as JSON. A process of its own, because a test worker's RSS also moves with what
+other tests loaded into it (torch's threads and allocator move it by a megabyte or more).
+
+    python tests/memory_probe.py single 300 2000       # warm-up episodes, measured episodes
+    python tests/memory_probe.py batch-place 1000 3000  # warm-up auto-resets, measured auto-resets
+    python tests/memory_probe.py batch-rebuild 1000 3000
+"""
+
+from __future__ import annotations
+
+import gc
+import json
+import sys
+
+import numpy as np
+
+from swarm_region_env import make, make_vector
+
+# a robot leaves at the 1st step and one joins at the 2nd of each 3-step door_circle episode
+EVENTS = [{"time": 0.002, "kind": "leave", "robot": 3}, {"time": 0.004, "kind": "join", "position": [0.0, 0.0]}]
+# the same in a 2-step level-0 episode
+BATCH_EVENTS = [{"time": 0.02, "kind": "leave", "robot": 1}, {"time": 0.02, "kind": "join", "position": [0.0, 0.0]}]
+
+
+def rss() -> int:
+    """Resident set size of this process, bytes."""
+    gc.collect()
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * 4096
+
+
+def single(warm: int, measured: int) -> tuple[int, int]:
+    """door_circle at N = 100, one robot leaving and one joining per episode."""
+    env = make("door_circle", duration=0.006, events=EVENTS)
+
+    def episodes(count: int, first_seed: int) -> None:
+        for i in range(count):
+            env.reset_arrays(seed=first_seed + i)
+            while env.agents:
+                env.step_arrays(np.zeros((len(env.agents), 2)))
+
+    episodes(warm, 0)
+    before = rss()
+    episodes(measured, warm)
+    return before, rss()
+
+
+def batch(warm: int, measured: int, events: bool) -> tuple[int, int]:
+    """64 swarms of level 0 whose episodes end every 2 steps, each auto-reset in place (its bodies moved)
+    or, with a robot leaving and one joining, rebuilt (bodies removed and added)."""
+    venv = make_vector("level0_static", num_swarms=64, duration=0.04, **({"events": BATCH_EVENTS} if events else {}))
+    venv.reset_arrays(seed=0)
+    zeros = np.zeros((venv.num_rows, 2))
+
+    def resets(count: int) -> None:  # every swarm resets once per 2 steps
+        for _ in range(2 * count // venv.num_swarms):
+            venv.step_arrays(zeros)
+
+    resets(warm)
+    before = rss()
+    resets(measured)
+    return before, rss()
+
+
+def main(argv: list[str]) -> None:
+    case, warm, measured = argv[0], int(argv[1]), int(argv[2])
+    if case == "single":
+        before, after = single(warm, measured)
+    elif case in ("batch-place", "batch-rebuild"):
+        before, after = batch(warm, measured, case == "batch-rebuild")
+    else:
+        raise SystemExit(f"unknown case {case!r}; one of single, batch-place, batch-rebuild")
+    print(json.dumps({"case": case, "warm": warm, "measured": measured, "before": before, "after": after}))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
