@@ -9,11 +9,13 @@ def algorithm(name: str):
     """The SB3 class of an algorithm name (``ppo``, ``sac``, ``td3``).
 
     Raises:
-        ValueError: naming the algorithms there are.
+        ConfigError: naming the algorithms there are.
     """
     from stable_baselines3 import PPO, SAC, TD3
 
+    from swarm_region_env.errors import ConfigError
+
     classes = {"ppo": PPO, "sac": SAC, "td3": TD3}
     if name not in classes:
-        raise ValueError(f"algo: unknown algorithm {name!r}; allowed: {', '.join(ALGORITHMS)}")
+        raise ConfigError(f"algo: unknown algorithm {name!r}; allowed: {', '.join(ALGORITHMS)}")
     return classes[name]

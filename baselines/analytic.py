@@ -17,6 +17,7 @@ from baselines.policy import Policy
 from swarm_region_env.actions import force_to_action
 from swarm_region_env.backend import make_backend
 from swarm_region_env.config import ControllerConfig, SwarmConfig
+from swarm_region_env.errors import ConfigError
 from swarm_region_env.metrics import lyapunov
 from swarm_region_env.motion import RegionState, inverse2
 from swarm_region_env.observations import observation_layout, split
@@ -142,16 +143,17 @@ class AnalyticController(Policy):
 
     def reset(self, env, seed: int | None = None) -> None:
         if env.config.interface != "paper":
-            raise ValueError("the analytic controller reads the paper interface's observation: run it with "
-                             f"interface='paper' (got {env.config.interface!r}), or feed it "
-                             "env.core.paper_observations() yourself")
+            raise ConfigError("the analytic controller reads the paper interface's observation: run it on "
+                              "baselines.evaluate.analytic_config(config) (paper interface, force actions, 2 ms), as "
+                              "`swarm-region run` and evaluate's analytic row do (got interface "
+                              f"{env.config.interface!r}), or feed it env.core.paper_observations() yourself")
         self.configure(env.config, len(env.possible_agents))
 
     def configure(self, cfg: SwarmConfig, num_agents: int) -> None:
         """Set up from a published scenario for ``num_agents`` possible robots (slots)."""
         if cfg.action.kind != "force":
-            raise ValueError(f"the analytic controller commands forces: action.kind must be 'force', "
-                             f"got {cfg.action.kind!r}")
+            raise ConfigError(f"the analytic controller commands forces: action.kind must be 'force', "
+                              f"got {cfg.action.kind!r}")
         self.cfg = cfg
         self.gains = self._gains_override or cfg.controller
         self.region = cfg.region.build()

@@ -1,6 +1,10 @@
 """The ``swarm-region`` command line: parses, checks every option, then calls one library function.
 
-Every mistake is one line on stderr naming the option, with exit status 2, before any simulation.
+The error contract: a user's mistake (a config, an option, a path the user gave, a missing extra,
+each raised as a :class:`~swarm_region_env.errors.SwarmRegionError` or an import of an optional
+module that failed) is one line on stderr with exit status 2, before any simulation where it can
+be checked first. Anything else is a fault of the package: its traceback is printed and the exit
+status is 1, so that it can be reported and found.
 """
 
 from __future__ import annotations
@@ -12,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from swarm_region_env.config import ConfigError, list_scenarios, load_config, parse_set, scenario_names
+from swarm_region_env.errors import SwarmRegionError, UsageError, missing_extra
 
 EXAMPLES = """examples:
   swarm-region scenarios
@@ -22,10 +27,6 @@ EXAMPLES = """examples:
   swarm-region leaderboard --runs runs/leaderboard --out runs/leaderboard/board
   swarm-region bench --sizes 10 100 --out runs/bench
 """
-
-
-class UsageError(Exception):
-    """A bad command line; printed as one line."""
 
 
 class Parser(argparse.ArgumentParser):
@@ -83,18 +84,39 @@ def cmd_show(args: argparse.Namespace) -> int:
     return 0
 
 
+def run_config(scenario: str, policy: str, overrides: dict[str, Any]):
+    """The config ``swarm-region run`` simulates, and a note saying how it differs from the scenario's.
+
+    The analytic controller reads the paper's interface and commands forces at the paper's 2 ms period:
+    on a learning level (or any config that is not that) it runs as evaluate's ``analytic`` row does,
+    on the level's geometry and starts; a physics_dt or substeps the user set is kept."""
+    from baselines.evaluate import PAPER_PERIOD, analytic_config
+
+    cfg = load_config(scenario, **overrides)
+    level = scenario in list_scenarios("learner")
+    if policy != "analytic" or not (level or cfg.interface != "paper" or cfg.action.kind != "force"):
+        return cfg, None
+    period = None if {"physics_dt", "substeps"} & set(overrides) else PAPER_PERIOD
+    cfg = analytic_config(cfg, period)
+    return cfg, (f"the analytic controller on {scenario} as evaluate's analytic row: paper interface, force "
+                 f"actions, {cfg.control_dt * 1000:g} ms control period, the level's geometry and starts")
+
+
 def cmd_run(args: argparse.Namespace) -> int:
+    from baselines import evaluate, reproduce
     from baselines.figures import snapshot_figure, timeseries_figure
     from baselines.policies import make_policy
-    from baselines.reproduce import format_table
     from baselines.results import write_gif, write_metrics
     from baselines.rollout import frame_stride, run_episode
-    from swarm_region_env import make
+    from swarm_region_env import SwarmRegionEnv
 
     out = _free_folder(args.out)
     overrides = _overrides(args)
-    env = make(args.scenario, render_mode="rgb_array" if args.gif else None, **overrides)  # checks the config
+    cfg, note = run_config(args.scenario, args.policy, overrides)  # checks the config
     policy = make_policy(args.policy)
+    if note:
+        print(note)
+    env = SwarmRegionEnv(None, config=cfg, render_mode="rgb_array" if args.gif else None)
     roll = run_episode(env, policy, seed=args.seed, snapshot_times=env.config.snapshots,
                        gif_every=frame_stride(env) if args.gif else 0, progress=not args.quiet)
     out.mkdir(parents=True, exist_ok=True)
@@ -110,7 +132,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         write_gif(roll.frames, out / "episode.gif")
         written.append("episode.gif")
     env.close()
-    print(format_table([row]))
+    level = args.scenario in list_scenarios("learner")
+    print((evaluate if level else reproduce).format_table([row]))
     print(f"wrote {', '.join(str(out / w) for w in written)}")
     return 0
 
@@ -181,10 +204,13 @@ def build_parser() -> Parser:
         p.add_argument("--scenario", default=default, metavar="NAME",
                        help=f"scenario name (default {default}){extra}; see 'swarm-region scenarios'")
 
-    def overrides(p) -> None:
+    def overrides(p, training: bool = False) -> None:
+        what = ("a training key (--set num_swarms=4 --set hyperparams.learning_rate=1e-4) or a task key, "
+                "merged into the config's env (--set num_robots=100 --set 'motion.s1.knots=[[0, 0.5]]')"
+                if training else "a config key at any depth (--set num_robots=60 --set robot.radius=0.04 "
+                "--set 'motion.s1.knots=[[0, 0.5]]')")
         p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                       help="override a config key, repeatable; values are YAML: --set num_robots=300 "
-                       "--set robot.radius=0.04 --set 'motion.s1.knots=[[0, 0.5]]'")
+                       help=f"override {what}; repeatable, values are YAML")
 
     def quiet(p) -> None:
         p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -225,7 +251,7 @@ def build_parser() -> Parser:
     p.add_argument("--seed", type=SEED, default=None, help="seed of the run (overrides the config)")
     p.add_argument("--algo", choices=("ppo", "sac", "td3"), default=None, help="algorithm (default: the config's)")
     p.add_argument("--out", type=Path, default=Path("runs/train"), help="output folder (default runs/train)")
-    overrides(p)
+    overrides(p, training=True)
     quiet(p)
     p.set_defaults(func=cmd_train)
 
@@ -263,23 +289,55 @@ def build_parser() -> Parser:
     return parser
 
 
+def _given_paths(args: argparse.Namespace | None) -> list[Path]:
+    """The paths the user gave on the command line (--out, --config, --runs, --model, a policy .zip)."""
+    if args is None:
+        return []
+    values = []
+    for value in vars(args).values():
+        for item in value if isinstance(value, list) else [value]:
+            if isinstance(item, Path) or (isinstance(item, str) and item.endswith((".zip", ".yaml", ".yml"))):
+                values.append(Path(item))
+    return [p.resolve() for p in values]
+
+
+def _about_given_path(err: OSError, args: argparse.Namespace | None) -> bool:
+    """Whether an OSError is about a path the user gave (or one inside a folder the user gave)."""
+    if err.filename is None:
+        return False
+    where = Path(os.fsdecode(err.filename)).resolve()
+    return any(where == p or where.is_relative_to(p) for p in _given_paths(args))
+
+
+def _user_error(prefix: str, err: BaseException) -> int:
+    print(f"{prefix}: error: {err}".replace("\n", " "), file=sys.stderr)
+    return 2
+
+
 def main(argv: list[str] | None = None) -> int:
+    """The console script: see the module docstring for what exits 2 (one line) and what exits 1."""
     parser = build_parser()
     command = (argv if argv is not None else sys.argv[1:])[:1]
     prefix = f"swarm-region {command[0]}" if command and not command[0].startswith("-") else "swarm-region"
+    args = None
     try:
         args = parser.parse_args(argv)
         return args.func(args)
-    except (UsageError, ConfigError, ValueError, FileNotFoundError, FloatingPointError) as err:
-        print(f"{prefix}: error: {err}".replace("\n", " "), file=sys.stderr)
-        return 2
-    except ImportError as err:
-        print(f"{prefix}: error: {err}; install the extra: pip install 'swarm-region-env[rl]'", file=sys.stderr)
-        return 2
+    except SwarmRegionError as err:
+        return _user_error(prefix, err)
+    except ModuleNotFoundError as err:
+        extra = missing_extra(err)
+        if extra is None:
+            raise
+        return _user_error(prefix, extra)
     except BrokenPipeError:  # `swarm-region scenarios | head -2`: the reader went away, which is fine
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 0
+    except OSError as err:
+        if not _about_given_path(err, args):
+            raise
+        return _user_error(prefix, err)
     except KeyboardInterrupt:
         print(f"{prefix}: interrupted", file=sys.stderr)
         return 130

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from baselines.results import fmt, jsonable
+from swarm_region_env.errors import UsageError
 
 METRICS = [
     ("time_avg_fraction_inside", "time-avg within 2 cm", "{:.3f}"),
@@ -123,7 +124,7 @@ def table(entries: list[dict[str, Any]], num_robots: int | None = None, policies
 
 def curves(runs: Path) -> dict[tuple[str, str], list[tuple[np.ndarray, np.ndarray]]]:
     """(scenario, algo) → per run (timesteps, metric) of its training curve (curve.csv)."""
-    import yaml
+    from swarm_region_env.config import load_yaml
 
     found: dict[tuple[str, str], list] = defaultdict(list)
     for path in sorted(runs.rglob("curve.csv")):
@@ -132,7 +133,7 @@ def curves(runs: Path) -> dict[tuple[str, str], list[tuple[np.ndarray, np.ndarra
         if not rows:
             continue
         cfg_path = path.parent / "train_config.yaml"
-        cfg = yaml.safe_load(cfg_path.read_text()) if cfg_path.is_file() else {}
+        cfg = load_yaml(cfg_path.read_text()) if cfg_path.is_file() else {}
         t = np.array([float(r["timesteps"]) for r in rows])
         v = np.array([float(r[CURVE_METRIC]) for r in rows])
         if not np.isfinite(v).any():  # a log without the metric (BenchMARL's has returns only)
@@ -185,7 +186,7 @@ def build(runs: Path, out: Path) -> str:
     """Collect, aggregate, write the table, JSON and curves; return the table."""
     rows = collect(runs)
     if not rows:
-        raise FileNotFoundError(f"--runs: no evaluation metrics.json under {runs} (run swarm-region evaluate first)")
+        raise UsageError(f"--runs: no evaluation metrics.json under {runs} (run swarm-region evaluate first)")
     entries = aggregate(rows)
     out.mkdir(parents=True, exist_ok=True)
     text = table(entries)

@@ -6,12 +6,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from baselines.algorithms import algorithm
 from baselines.analytic import AnalyticController, residual_action
 from baselines.policy import Policy
-from swarm_region_env.config import SwarmConfig, load_config
+from swarm_region_env.config import SwarmConfig, load_config, load_yaml
 
 
 class LearnedPolicy(Policy):
@@ -38,7 +37,7 @@ class LearnedPolicy(Policy):
         path = Path(path)
         folder = path.parent
         cfg_path = folder / "train_config.yaml"
-        cfg = yaml.safe_load(cfg_path.read_text()) if cfg_path.is_file() else {}
+        cfg = load_yaml(cfg_path.read_text()) if cfg_path.is_file() else {}
         model = algorithm(cfg.get("algo", "ppo")).load(path, device="cpu")
         rms_path = folder / "obs_rms.npz"
         rms = dict(np.load(rms_path)) if rms_path.is_file() else None

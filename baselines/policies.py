@@ -15,6 +15,7 @@ import numpy as np
 from baselines.analytic import AnalyticController
 from baselines.learned import LearnedPolicy
 from baselines.policy import Policy
+from swarm_region_env.errors import UsageError
 
 
 class ZeroPolicy(Policy):
@@ -47,7 +48,7 @@ def make_policy(name: str) -> Policy:
     """A built-in policy by name (``analytic``, ``zero``, ``random``), or a saved model (a path to a .zip).
 
     Raises:
-        ValueError: an unknown name or a missing model file.
+        UsageError: (a ValueError) an unknown name or a missing model file.
     """
     if name == "analytic":
         return AnalyticController()
@@ -57,6 +58,6 @@ def make_policy(name: str) -> Policy:
         return RandomPolicy()
     if name.endswith(".zip"):
         if not Path(name).is_file():
-            raise ValueError(f"model file {name!r} not found")
+            raise UsageError(f"model file {name!r} not found")
         return LearnedPolicy.load(name)
-    raise ValueError(f"unknown policy {name!r}; allowed: {', '.join(POLICIES)} or a saved model .zip")
+    raise UsageError(f"unknown policy {name!r}; allowed: {', '.join(POLICIES)} or a saved model .zip")

@@ -26,6 +26,7 @@ from baselines.results import fmt, jsonable, statistics, write_gif, write_metric
 from baselines.rollout import frame_stride, run_episode
 from swarm_region_env import make
 from swarm_region_env.config import ConfigError, parse_set, scenario_names
+from swarm_region_env.errors import SwarmRegionError
 
 TABLE_COLUMNS = [
     ("final_max_s", "max‖s‖ at end", "{:.4f}"),
@@ -140,7 +141,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.seeds < 1:
             raise ConfigError(f"--seeds: expected a positive number of episodes, got {args.seeds}")
         print(run(args.scenario, args.out, args.seeds, args.gif, not args.quiet, parse_set(args.set)))
-    except (ConfigError, ValueError, FloatingPointError) as err:
+    except SwarmRegionError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     return 0

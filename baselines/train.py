@@ -25,7 +25,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from baselines.algorithms import ALGORITHMS, algorithm
-from swarm_region_env.config import ConfigError, load_config, scenario_names
+from swarm_region_env.config import ConfigError, deep_merge, load_config, load_yaml, scenario_names
 
 CURVE_KEYS = ("time_avg_fraction_inside", "return_per_robot", "paper_return_per_robot", "collisions_per_robot",
               "lost_per_robot", "min_pair_distance_over_rs")
@@ -62,18 +62,26 @@ class TrainConfig(BaseModel):
     @classmethod
     def from_sources(cls, path: Path | None = None, overrides: dict[str, Any] | None = None,
                      **fields: Any) -> TrainConfig:
-        """From a YAML file, then non-None ``fields``; ``overrides`` are merged into ``env``."""
+        """From a YAML file, then non-None ``fields``, then ``overrides`` (``--set``), merged at any depth:
+        a key whose first part names a training key (``num_swarms``, ``hyperparams.gamma``,
+        ``train_env.duration``) sets that; any other (``num_robots``, ``region.radius``) is a task key,
+        merged into ``env``."""
         data: dict[str, Any] = {}
         if path is not None:
             if not Path(path).is_file():
                 raise ConfigError(f"--config: file {str(path)!r} not found")
             try:
-                data = yaml.safe_load(Path(path).read_text()) or {}
+                data = load_yaml(Path(path).read_text()) or {}
             except yaml.YAMLError as err:
                 raise ConfigError(f"--config: {path} is not valid YAML: {str(err).splitlines()[0]}") from None
+            if not isinstance(data, dict):
+                raise ConfigError(f"--config: {path} must hold a mapping of training keys, got {type(data).__name__}")
         data.update({k: v for k, v in fields.items() if v is not None})
-        if overrides:
-            data["env"] = {**data.get("env", {}), **overrides}
+        for key, value in (overrides or {}).items():
+            if key.split(".", 1)[0] in cls.model_fields:
+                data = deep_merge(data, {key: value})
+            else:
+                data["env"] = deep_merge(data.get("env") or {}, {key: value})
         try:
             cfg = cls.model_validate(data)
         except ValidationError as err:
@@ -81,11 +89,32 @@ class TrainConfig(BaseModel):
             raise ConfigError(f"invalid training config: {msgs}") from None
         scenario_names(cfg.scenario)
         for stage in cfg.curriculum or [Stage(fraction=1.0)]:
-            load_config(cfg.scenario, **cfg.stage_env(stage))  # fail now, not after the first stage
+            cfg.check_discount(load_config(cfg.scenario, **cfg.stage_env(stage)))  # now, not after the first stage
         if cfg.workers > cfg.num_swarms:
             raise ConfigError(f"workers: {cfg.workers} workers need at least as many swarms (num_swarms = "
                               f"{cfg.num_swarms})")
         return cfg
+
+    @property
+    def gamma(self) -> float:
+        """The discount the algorithm trains with (SB3's default 0.99 unless ``hyperparams.gamma``)."""
+        return float(self.hyperparams.get("gamma", 0.99))
+
+    def check_discount(self, task) -> None:
+        """Refuse a training discount above the learner interface's ``learner.reward.gamma`` when the lost
+        penalty is its default: that penalty, bound / (1 − γ), only makes being lost never pay for
+        discounts up to γ."""
+        learner = task.learner
+        if task.interface != "learner" or learner.lost_penalty is not None or self.gamma <= learner.reward.gamma:
+            return
+        from swarm_region_env.interfaces.learner import lost_penalty_bound
+
+        need = lost_penalty_bound(learner.reward, self.gamma)
+        raise ConfigError(
+            f"hyperparams.gamma: {self.gamma:g} exceeds the task's learner.reward.gamma ({learner.reward.gamma:g}), "
+            f"for which the default lost penalty ({lost_penalty_bound(learner.reward, learner.reward.gamma):.4g}) "
+            f"is set: being lost would pay. Set env.learner.reward.gamma to {self.gamma:g} (penalty {need:.4g}) "
+            f"or env.learner.lost_penalty to at least {need:.4g}")
 
     def stage_env(self, stage: Stage | None = None) -> dict[str, Any]:
         """The environment overrides a stage trains on: task, then training-only, then the stage's."""
@@ -200,7 +229,8 @@ def build_parser(parser: argparse.ArgumentParser | None = None) -> argparse.Argu
     p.add_argument("--algo", choices=ALGORITHMS, default=None, help="algorithm (default ppo)")
     p.add_argument("--out", type=Path, default=Path("runs/train"), help="output folder (default runs/train)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="task override merged into the config's env, repeatable")
+                   help="a training key (num_swarms=4, hyperparams.gamma=0.99) or a task key merged into env "
+                   "(num_robots=100), repeatable; values are YAML")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
 

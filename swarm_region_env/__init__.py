@@ -5,8 +5,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from swarm_region_env.config import ConfigError, SwarmConfig, list_scenarios, load_config
+from swarm_region_env.config import SwarmConfig, list_scenarios, load_config
 from swarm_region_env.env import StepResult, SwarmRegionEnv
+from swarm_region_env.errors import ConfigError, NonFiniteStateError, SwarmRegionError
 from swarm_region_env.vector import SwarmVectorEnv, VectorStep, make_vector
 
 __version__ = "0.1.0"
@@ -19,9 +20,11 @@ def make(scenario: str = "door_circle", **kwargs: Any) -> SwarmRegionEnv:
 
 __all__ = [
     "ConfigError",
+    "NonFiniteStateError",
     "StepResult",
     "SwarmConfig",
     "SwarmRegionEnv",
+    "SwarmRegionError",
     "SwarmVectorEnv",
     "VectorStep",
     "list_scenarios",

@@ -15,6 +15,7 @@ import numpy as np
 
 from swarm_region_env import actions as act
 from swarm_region_env import kernels, metrics, neighbors, rewards
+from swarm_region_env.errors import ConfigError, MissingExtraError
 from swarm_region_env.metrics import STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import build_observations, layout_offsets, observation_size
@@ -168,7 +169,7 @@ class NumbaBackend(NumpyBackend):
         the scenario's constants bound once; with ``paper_observation`` the call also builds the
         paper interface's observation."""
         closed = region.closed_form
-        kind, size = (-1, 0.0) if closed is None else (0 if closed[0] == "circle" else 1, float(closed[1]))
+        kind, size = region.closed_form_kind, (0.0 if closed is None else float(closed[1]))
         (th_t, th_v, th_lin), (s1_t, s1_v, s1_lin), (s2_t, s2_v, s2_lin) = motion.compiled_schedules
         constants = (motion.start, motion.velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
                      *region.parameters, float(cfg.k_region), float(cfg.sensing.radius), int(cfg.sensing.k_neighbors),
@@ -203,10 +204,10 @@ def make_backend(choice: str = "auto") -> NumpyBackend:
     """The backend for the config's ``kernels`` setting: ``auto`` (numba when installed), ``numba``, ``numpy``.
 
     Raises:
-        ValueError: an unknown choice. ImportError: ``numba`` asked for but not installed.
+        ConfigError: an unknown choice. MissingExtraError: ``numba`` asked for but not installed.
     """
     if choice not in CHOICES:
-        raise ValueError(f"kernels: {choice!r} is not one of {CHOICES}")
+        raise ConfigError(f"kernels: {choice!r} is not one of {CHOICES}")
     if choice == "numba" and not kernels.AVAILABLE:
-        raise ImportError('kernels="numba" needs numba: pip install "swarm-region-env[fast]" (or kernels="auto")')
+        raise MissingExtraError('kernels="numba" needs numba: pip install "swarm-region-env[fast]" (or kernels="auto")')
     return NumbaBackend() if kernels.AVAILABLE and choice != "numpy" else NumpyBackend()

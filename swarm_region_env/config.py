@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import itertools
 import math
+import re
 from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
@@ -21,6 +22,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from swarm_region_env import packing, regions
+from swarm_region_env.errors import ConfigError
 from swarm_region_env.schedules import RAMPS, RampKind, Schedule
 
 
@@ -34,14 +36,8 @@ def _value_or_range(v: float | tuple[float, float], strict: bool) -> float | tup
     return v
 
 
-class ConfigError(ValueError):
-    """A config that does not validate; the message names the field and what is allowed."""
-
-
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
-
-
 
 
 class RobotConfig(_Strict):
@@ -238,7 +234,8 @@ class LearnerRewardConfig(_Strict):
     w_collision: float = Field(0.4, ge=0, description="1 while the robot touches a robot or a wall")
     w_effort: float = Field(0.1, ge=0, description="‖u‖² / u_max²")
     shaping: float = Field(0.0, ge=0, description="weight of potential-based shaping γΦ(s') − Φ(s), Φ = −sat(d/d0)")
-    gamma: float = Field(0.99, gt=0, le=1, description="the discount the shaping assumes")
+    gamma: float = Field(0.99, gt=0, lt=1, description="the learner's discount: the shaping's γ, and the default "
+                         "lost penalty is the per-step bound / (1 − γ); train with a discount ≤ this")
 
 
 class LearnerConfig(_Strict):
@@ -248,7 +245,8 @@ class LearnerConfig(_Strict):
     clip: float = Field(5.0, gt=0, description="every observation value is clipped to ±clip")
     lost_distance: float = Field(1.0, gt=0, description="a robot farther outside than this (m) is lost: terminated")
     lost_penalty: float | None = Field(
-        None, ge=0, description="paid once by a lost robot; None: the per-step bound / (1 − 0.99)")
+        None, ge=0, description="paid once by a lost robot; None: the per-step bound / (1 − reward.gamma), the "
+        "most a robot can lose by staying for a learner discounting by reward.gamma or less")
     reward: LearnerRewardConfig = LearnerRewardConfig()
 
 
@@ -417,6 +415,23 @@ class SwarmConfig(_Strict):
         return SwarmConfig.model_validate(data)
 
 
+class YamlLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, reading numbers as YAML 1.2 does: ``1e-4`` is a float (YAML 1.1, PyYAML's
+    default, reads it as the string '1e-4' and wants ``1.0e-4``)."""
+
+
+YamlLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?|[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)"
+               r"|\.[0-9_]+(?:[eE][-+][0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"),
+    list("-+0123456789."))
+
+
+def load_yaml(text: str) -> Any:
+    """YAML text → Python values with :class:`YamlLoader` (safe; ``1e-4`` a float)."""
+    return yaml.load(text, Loader=YamlLoader)  # a SafeLoader: no arbitrary objects
+
+
 @lru_cache(maxsize=512)
 def _region_capacity(region: RegionConfig, spacing: float) -> int:
     return packing.capacity(region.build(), spacing)
@@ -468,21 +483,23 @@ def parse_set(items: list[str]) -> dict[str, Any]:
         if not sep or not key.strip():
             raise ConfigError(f"--set {item!r}: expected KEY=VALUE, e.g. --set num_robots=300")
         try:
-            out[key.strip()] = yaml.safe_load(value)
+            out[key.strip()] = load_yaml(value)
         except yaml.YAMLError as err:
             first = str(err).splitlines()[0]
             raise ConfigError(f"--set {item!r}: the value is not valid YAML ({first})") from None
     return out
 
 
-def _deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
+def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
+    """``base`` with ``update`` merged in key by key, at any depth; a dotted key (``"motion.s1.knots"``) is
+    the nested mapping it names, also where ``base`` does not hold its parents yet."""
     out = copy.deepcopy(base)
     for key, value in update.items():
-        if "." in key:
+        if isinstance(key, str) and "." in key:
             head, rest = key.split(".", 1)
             value, key = {rest: value}, head
-        if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = _deep_merge(out[key], value)
+        if isinstance(value, dict):
+            out[key] = deep_merge(out[key] if isinstance(out.get(key), dict) else {}, value)
         else:
             out[key] = copy.deepcopy(value)
     return out
@@ -498,12 +515,12 @@ def scenario_data(name: str, _seen: tuple[str, ...] = ()) -> dict[str, Any]:
     base = data.pop("extends", None)
     if base is None:
         return data
-    return _deep_merge(scenario_data(str(base), (*_seen, name)), data)
+    return deep_merge(scenario_data(str(base), (*_seen, name)), data)
 
 
 def _read_yaml(path: Path) -> dict[str, Any]:
     try:
-        data = yaml.safe_load(path.read_text())
+        data = load_yaml(path.read_text())
     except yaml.YAMLError as err:
         raise ConfigError(f"{path}: not valid YAML: {err}") from None
     if not isinstance(data, dict):
@@ -566,17 +583,17 @@ def load_config(
     if scenario is not None:
         data = scenario_data(scenario_names(scenario)[0])
     if isinstance(config, SwarmConfig):
-        data = _deep_merge(data, config.model_dump(exclude_unset=True))
+        data = deep_merge(data, config.model_dump(exclude_unset=True))
     elif isinstance(config, (str, Path)):
         path = Path(config)
         if not path.is_file():
             raise ConfigError(f"config: file {str(path)!r} not found")
-        data = _deep_merge(data, _read_yaml(path))
+        data = deep_merge(data, _read_yaml(path))
     elif isinstance(config, dict):
-        data = _deep_merge(data, config)
+        data = deep_merge(data, config)
     elif config is not None:
         raise ConfigError(f"config: expected a YAML path, a dict or a SwarmConfig, got {type(config).__name__}")
-    data = _deep_merge(data, overrides)
+    data = deep_merge(data, overrides)
     try:
         return SwarmConfig.model_validate(data).with_scaled_geometry()
     except ValidationError as err:
@@ -588,8 +605,10 @@ __all__ = [
     "ConfigError",
     "SwarmConfig",
     "configs_dir",
+    "deep_merge",
     "list_scenarios",
     "load_config",
+    "load_yaml",
     "parse_set",
     "scenario_names",
 ]

@@ -23,6 +23,7 @@ import numpy as np
 from swarm_region_env import actions as act
 from swarm_region_env.backend import make_backend
 from swarm_region_env.config import SwarmConfig
+from swarm_region_env.errors import NonFiniteStateError
 from swarm_region_env.interfaces import make_interface
 from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics
 from swarm_region_env.motion import RegionMotion, flow_velocity, to_world
@@ -241,7 +242,8 @@ class SwarmBatch:
 
         Raises:
             ValueError: wrong shape, non-numeric or non-finite actions (the state is left untouched).
-            FloatingPointError: the simulation produced a non-finite state (names robot and step).
+            NonFiniteStateError: (a FloatingPointError) the simulation produced a non-finite state (names robot
+                and step).
         """
         cfg = self.config
         world = self.world
@@ -316,9 +318,9 @@ class SwarmBatch:
             obs[~leaving] = interface.observe(self.snapshot)
         return CoreStep(swarm, slot, obs, rewards, leaving, truncated, lost, ended, infos, bool(any_leaving), any_ended)
 
-    def _non_finite(self, row: int) -> FloatingPointError:
+    def _non_finite(self, row: int) -> NonFiniteStateError:
         k = int(self.world.swarm[row])
-        return FloatingPointError(
+        return NonFiniteStateError(
             f"non-finite state of {self.name(row)} at step {self.steps[k]} (t = {self.time[k]:.4f} s); "
             "lower physics_dt or action.u_max, or start the robots inside the region")
 

@@ -176,6 +176,8 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         such as TorchRL and AgileRL send one for every agent); an unknown name or a live agent
         without an action is an error."""
         if not self.agents:
+            if self.core.world is None:
+                raise RuntimeError("step before reset(): call reset() or reset_arrays() first")
             raise RuntimeError("step() called with no live agents: the episode is over, call reset()")
         # a dict built from env.agents holds exactly the live agents in their order: nothing to check
         # by name, and its values need no lookup
@@ -304,7 +306,8 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
 
         Raises:
             ValueError: wrong shape, non-numeric or non-finite actions (the state is left untouched).
-            FloatingPointError: the simulation produced a non-finite state (names robot and step).
+            NonFiniteStateError: (a FloatingPointError) the simulation produced a non-finite state (names robot
+                and step).
         """
         if self.core.world is None:
             raise RuntimeError("step before reset(): call reset() or reset_arrays() first")

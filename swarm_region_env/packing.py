@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from swarm_region_env.errors import ConfigError
 from swarm_region_env.regions import Region
 
 INSIDE_EPS = 1e-9
@@ -119,7 +120,7 @@ def hex_packing(region: Region, n: int, rng: np.random.Generator, spacing_cap: f
         points (n, 2) and the floor they keep, m.
 
     Raises:
-        ValueError: if n robots cannot be placed at least ``min_spacing`` apart.
+        ConfigError: if n robots cannot be placed at least ``min_spacing`` apart.
     """
     def widest(placements):
         return max(((widest_spacing(region, n, a, o, margin, target), a, o) for a, o in placements),
@@ -133,7 +134,7 @@ def hex_packing(region: Region, n: int, rng: np.random.Generator, spacing_cap: f
     # allows and pairs keep the spacing the region allows, ``target``, which leaves the jitter room.
     floor = spacing_cap if spacing >= spacing_cap else min(spacing, target) if target > 0 else spacing
     if floor < min_spacing:
-        raise ValueError(
+        raise ConfigError(
             f"num_robots = {n} do not fit in the {region.shape} region at t = 0 with bodies "
             f"{min_spacing:.3f} m apart (best lattice spacing {spacing:.3f} m); use fewer robots or a bigger region"
         )
@@ -180,7 +181,7 @@ def scatter(region: Region, n: int, rng: np.random.Generator, enlarge: float, mi
     A fraction 1 − 1/enlarge² of them lands outside the region, whatever its shape.
 
     Raises:
-        ValueError: if n points do not fit after ``attempts`` rounds of draws.
+        ConfigError: if n points do not fit after ``attempts`` rounds of draws.
     """
     extent = max(float(np.abs(np.concatenate(region.boundaries)).max()), 1e-6) * enlarge
     chosen: list[np.ndarray] = []
@@ -194,5 +195,5 @@ def scatter(region: Region, n: int, rng: np.random.Generator, enlarge: float, mi
                 chosen.append(y)
                 if len(chosen) == n:
                     return np.asarray(chosen)
-    raise ValueError(f"num_robots = {n} do not fit {min_spacing:.3f} m apart in the {region.shape} region "
+    raise ConfigError(f"num_robots = {n} do not fit {min_spacing:.3f} m apart in the {region.shape} region "
                      f"enlarged {enlarge:g} times; use fewer robots or a smaller start.spacing")
