@@ -27,3 +27,29 @@ def test_penalties_and_reward_match_brute_force():
     expected = -env.config.control_dt * (2 * region + 3 * spacing + 0.01 * np.sum(u**2, axis=1) + 5 * contacts)
     np.testing.assert_allclose(res.rewards, expected, rtol=1e-12)
     assert spacing.sum() > 0 and region.sum() > 0
+
+
+def test_the_lost_penalty_is_derived_from_the_learners_discount_and_training_refuses_a_larger_one():
+    import pytest
+
+    from swarm_region_env.errors import ConfigError
+
+    def penalty(**learner):
+        return make("level0_static", learner=learner).interface.lost_penalty
+
+    bound = 1.0 + 1.0 + 0.5 + 0.4 + 0.1  # the default weights: one step costs at most this
+    assert penalty() == pytest.approx(bound / (1 - 0.99))
+    assert penalty(reward={"gamma": 0.995}) == pytest.approx(bound / (1 - 0.995))
+    assert penalty(lost_penalty=50.0) == 50.0
+    # staying forever costs at most bound / (1 − γ): with the default penalty, losing never pays
+    for gamma in (0.9, 0.98, 0.99):
+        stay = sum(gamma**t * bound for t in range(20_000))
+        assert penalty(reward={"gamma": gamma}) >= stay - 1e-6
+    from baselines.train import TrainConfig
+
+    smoke = "configs/train/smoke.yaml"
+    TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.99})
+    with pytest.raises(ConfigError, match=r"hyperparams.gamma: 0.995 exceeds .* learner.reward.gamma \(0.99\)"):
+        TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995})
+    TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "learner.reward.gamma": 0.995})
+    TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "learner.lost_penalty": 600.0})

@@ -26,7 +26,9 @@ region above spacing; sat(z) = z / (1 + z); d the distance outside (m); g_ij = r
 
 A robot more than ``lost_distance`` outside is lost: it is terminated (it leaves the swarm, as a
 PettingZoo agent that is done) and paid −``lost_penalty`` once. The default penalty is the
-per-step bound over (1 − 0.99), the most a robot could lose by staying, so being lost never pays.
+per-step bound over (1 − γ), γ = ``reward.gamma``: the most a robot could lose by staying, for a
+learner that discounts by γ or less, so being lost never pays it (``swarm-region train`` refuses a
+training discount above γ with the default penalty).
 The paper's cost is computed beside it and reported in infos and in every evaluation.
 """
 
@@ -51,6 +53,17 @@ def learner_layout(k: int) -> dict[str, tuple[slice, tuple[int, ...]]]:
              ("neighbor_position", (k, 2)), ("neighbor_velocity", (k, 2)), ("neighbor_mask", (k,)),
              ("wall_vector", (2,)), ("wall_distance", (1,))]
     return layout_from_sizes(sizes)
+
+
+def step_bound(w) -> float:
+    """The most one step's reward can take from a robot: the sum of the weights (each term is in [0, 1])."""
+    return w.w_region + w.w_outside + w.w_spacing + w.w_collision + w.w_effort
+
+
+def lost_penalty_bound(w, gamma: float) -> float:
+    """The penalty that makes being lost never pay a learner discounting by ``gamma``: staying costs at
+    most :func:`step_bound` per step, Σ_t γᵗ · bound = bound / (1 − γ) in all."""
+    return step_bound(w) / (1.0 - gamma)
 
 
 def saturate(z: np.ndarray) -> np.ndarray:
@@ -186,17 +199,15 @@ class LearnerInterface:
 
     @property
     def lost_penalty(self) -> float:
-        """What a lost robot is paid once, negated."""
+        """What a lost robot is paid once, negated: the config's, or the per-step bound / (1 − reward.gamma)."""
         s = self.settings
         if s.lost_penalty is not None:
             return s.lost_penalty
-        w = s.reward
-        bound = w.w_region + w.w_outside + w.w_spacing + w.w_collision + w.w_effort
-        return bound / (1.0 - 0.99)
+        return lost_penalty_bound(s.reward, s.reward.gamma)
 
     @property
     def reward_range(self) -> tuple[float, float]:
         """The bounds of one step's reward (without the lost penalty)."""
         w = self.settings.reward
-        low = -(w.w_region + w.w_outside + w.w_spacing + w.w_collision + w.w_effort) - w.shaping * (1 + w.gamma)
+        low = -step_bound(w) - w.shaping * (1 + w.gamma)
         return low, w.shaping * (1 + w.gamma)
