@@ -338,8 +338,10 @@ def _outside_distances(y, f, B, swarm, kind, size, out):
         if kind == 0:  # circle of radius ``size``: the nearest point is along the ray from the centre
             norm = math.sqrt(y0 * y0 + y1 * y1)
             q0, q1 = y0 * (size / norm), y1 * (size / norm)
-        else:  # square of half side ``size``, from outside: clamp into it
+        elif kind == 1:  # square of half side ``size``, from outside: clamp into it
             q0, q1 = min(max(y0, -size), size), min(max(y1, -size), size)
+        else:  # a code of no closed form (regions.CLOSED_FORMS): never a distance
+            q0, q1 = math.nan, math.nan
         g0, g1 = y0 - q0, y1 - q1
         sw = swarm[i]
         w0, w1 = B[sw, 0, 0] * g0 + B[sw, 0, 1] * g1, B[sw, 1, 0] * g0 + B[sw, 1, 1] * g1
@@ -350,9 +352,13 @@ def outside_distances(y: np.ndarray, f: np.ndarray, C_inv: np.ndarray, swarm: np
                       size: float) -> np.ndarray:
     """As :func:`metrics.outside_distances` for a circle (``size`` its radius) or a square
     (``size`` its half side), whose nearest boundary points have a closed form; C_inv (K, 2, 2)."""
+    from swarm_region_env.regions import CLOSED_FORMS
+
+    if shape not in CLOSED_FORMS:
+        raise ValueError(f"shape: {shape!r} has no closed-form nearest point; one of {sorted(CLOSED_FORMS)}")
     out = np.empty(y.shape[0])
     _outside_distances(np.ascontiguousarray(y), np.ascontiguousarray(f), np.ascontiguousarray(C_inv),
-                       np.ascontiguousarray(swarm, dtype=np.int64), 0 if shape == "circle" else 1, float(size), out)
+                       np.ascontiguousarray(swarm, dtype=np.int64), CLOSED_FORMS[shape], float(size), out)
     return out
 
 

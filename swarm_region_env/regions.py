@@ -120,15 +120,20 @@ class Region:
         if closed is None:
             return self._nearest_on_polylines(y)
         shape, size = closed
-        return _nearest_on_circle(y, size) if shape == "circle" else _nearest_on_square(y, size)
+        return _NEAREST[shape](y, size)
 
     @property
     def closed_form(self) -> tuple[str, float] | None:
-        """("circle", radius) or ("square", half side): the shapes whose nearest boundary point
-        has a closed form; None for the others."""
-        if self.shape in ("circle", "square"):
+        """(shape, size) for the shapes of :data:`CLOSED_FORMS`, whose nearest boundary point has a
+        closed form (a circle's radius, a square's half side); None for the others."""
+        if self.shape in CLOSED_FORMS:
             return self.shape, self.constraints[0].a
         return None
+
+    @property
+    def closed_form_kind(self) -> int:
+        """The compiled kernels' code of :attr:`closed_form` (:data:`CLOSED_FORMS`), −1 for none."""
+        return -1 if self.closed_form is None else CLOSED_FORMS[self.shape]
 
     def _nearest_on_polylines(self, y: np.ndarray) -> np.ndarray:
         tree, starts, edges = self._boundary_index
@@ -181,6 +186,12 @@ def _ellipse_curve(a: float, b: float, p: int = 2, n: int = 2048) -> np.ndarray:
     c, s = np.cos(phi), np.sin(phi)
     e = 2.0 / p
     return np.stack([a * np.sign(c) * np.abs(c) ** e, b * np.sign(s) * np.abs(s) ** e], axis=1)
+
+
+# The shapes whose nearest boundary point has a closed form, and their code in the compiled kernels
+# (kernels._outside_distances branches on it); every other shape takes the polyline path.
+CLOSED_FORMS = {"circle": 0, "square": 1}
+_NEAREST = {"circle": _nearest_on_circle, "square": _nearest_on_square}
 
 
 def _square_curve(c: float, n: int = 2048) -> np.ndarray:

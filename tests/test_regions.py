@@ -134,3 +134,21 @@ def test_inverse2_matches_numpy():
 
     m = np.random.default_rng(3).normal(size=(2, 2))
     np.testing.assert_allclose(inverse2(m), np.linalg.inv(m), rtol=1e-12)
+
+
+def test_only_shapes_with_their_own_nearest_point_formula_take_the_closed_form():
+    from swarm_region_env import kernels
+    from swarm_region_env.regions import CLOSED_FORMS
+
+    closed = {name for name, r in SHAPES.items() if r.closed_form is not None}
+    assert closed == set(CLOSED_FORMS) == {"circle", "square"}
+    for name, region in SHAPES.items():
+        assert region.closed_form_kind == CLOSED_FORMS.get(name, -1)
+    y = np.array([[3.0, 0.5]])
+    f = SHAPES["ellipse"].values(y)
+    with pytest.raises(ValueError, match="'ellipse' has no closed-form nearest point"):
+        kernels.outside_distances(y, f, np.eye(2)[None], np.zeros(1, dtype=np.int64), "ellipse", 1.0)
+    if kernels.AVAILABLE:  # the compiled branch of a code without a formula gives no distance, not a square's
+        out = np.empty(1)
+        kernels._outside_distances(y, f, np.eye(2)[None], np.zeros(1, dtype=np.int64), 7, 1.0, out)
+        assert np.isnan(out[0])
