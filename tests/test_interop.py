@@ -117,3 +117,36 @@ def test_human_rendering_shows_simulated_time():
         drawn.append(env._drawn_at != before)
     env.close()
     assert 5 <= sum(drawn) <= 7  # 0.2 s simulated at 30 frames per second
+
+
+def test_all_agents_gives_every_possible_agent_finite_values_through_a_departure_and_a_join():
+    from swarm_region_env.wrappers import all_agents
+
+    env = all_agents(swarm_region_v0.parallel_env(**SMALL, **EVENTS, max_cycles=8))
+    possible = env.possible_agents
+    assert len(possible) == 13  # 12 robots and one that joins
+    obs, infos = env.reset(seed=0)
+    assert list(obs) == possible and not infos["robot_12"]["active"] and infos["robot_0"]["active"]
+    steps = 0
+    while env.agents:
+        assert env.agents == possible
+        actions = {a: np.full(2, np.nan) if not infos[a]["active"] else np.zeros(2) for a in possible}
+        obs, rew, term, trunc, infos = env.step(actions)  # an absent agent's (NaN) action is dropped
+        steps += 1
+        for d in (obs, rew, term, trunc, infos):
+            assert list(d) == possible
+        assert all(np.isfinite(o).all() for o in obs.values()) and all(math.isfinite(r) for r in rew.values())
+        for a in possible:
+            if not infos[a]["active"]:  # zero, or the nearest value the space allows (constant fields)
+                space = env.observation_space(a)
+                assert term[a] and rew[a] == 0.0 and np.array_equal(obs[a], np.clip(0.0, space.low, space.high))
+        if steps == 2:  # robot_3 leaves at 4 ms: its last transition, then absent
+            assert infos["robot_3"]["active"] and term["robot_3"]
+        if steps == 3:
+            assert not infos["robot_3"]["active"] and term["robot_3"]
+        if steps == 4:
+            assert infos["robot_12"]["active"] and not term["robot_12"]  # joined at 8 ms
+    assert steps == 8 and all(trunc[a] for a in possible) and env.agents == []
+    with pytest.raises(KeyError, match="missing actions for live agents"):
+        env.reset(seed=1)
+        env.step({"robot_0": np.zeros(2)})
