@@ -189,3 +189,49 @@ class AnalyticController(Policy):
         return {"max_s": s_norm.max(initial=0.0), "mean_s": s_norm.mean() if s_norm.size else 0.0,
                 "max_delta_eps": de_norm.max(initial=0.0), "mean_delta_eps": de_norm.mean() if de_norm.size else 0.0,
                 "V": V, "control_time": env.time, "theta_hat": self.theta_hat[: self.track].copy()}
+
+
+def reference_velocity_actions(controller: AnalyticController, core) -> np.ndarray:
+    """(R, 2) ``flow_velocity`` actions that command the controller's reference velocity ẋ_r (eq. 11)
+    for every robot of ``core`` (a :class:`~swarm_region_env.core.SwarmBatch`), clipped to the action box.
+
+    ẋ_r − flow = −S⁻¹RᵀΔε: the controller's own velocity field, pulling a robot into the region
+    (α Δξ) and away from neighbours closer than r (γ Δρ), read from the paper's observation of the
+    current state; θ̂ plays no part in it. In the region's axes, over the action's speed bound.
+    """
+    from swarm_region_env import actions as act
+
+    snap = core.snapshot
+    paper = core.paper_observations()
+    terms = control_terms(paper, np.zeros((len(paper), 2)), controller.region, controller.gains,
+                          controller.cfg.spacing_radius, controller.cfg.k_region, controller.cfg.k_spacing,
+                          controller.cfg.sensing.k_neighbors, controller.compiled)
+    relative = terms.xr_dot - act.flow_velocity(snap)
+    action = np.einsum("nji,nj->ni", act.region_axes(snap), relative)
+    cfg = core.config.action
+    if cfg.scale == "normalized":
+        action = action / cfg.v_max
+    bound = act.bound(cfg)
+    return np.clip(action, -bound, bound)
+
+
+class ReferenceVelocityPolicy(Policy):
+    """The analytic controller's reference velocity ẋ_r (eq. 11) as the level's own action: a
+    ``flow_velocity`` command every control period, tracked by each robot's P loop (no force law, no
+    adaptation). The expert that imitation learns from, and a reference row of what the level's
+    actuation allows the paper's velocity field to do."""
+
+    name = "analytic-velocity"
+
+    def reset(self, env, seed: int | None = None) -> None:
+        from baselines.evaluate import analytic_config
+
+        if env.config.action.kind != "flow_velocity":
+            raise ConfigError(f"the reference-velocity policy commands flow_velocity actions: action.kind must be "
+                              f"'flow_velocity', got {env.config.action.kind!r}")
+        self._core = env.core
+        self.controller = AnalyticController()
+        self.controller.configure(analytic_config(env.config, None), len(env.possible_agents))
+
+    def act(self, obs: np.ndarray, agent_indices: np.ndarray) -> np.ndarray:
+        return reference_velocity_actions(self.controller, self._core)

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from baselines.analytic import AnalyticController
+from baselines.analytic import AnalyticController, ReferenceVelocityPolicy
 from baselines.learned import LearnedPolicy
 from baselines.policy import Policy
 from swarm_region_env.errors import UsageError
@@ -41,17 +41,20 @@ class RandomPolicy(Policy):
         return self._rng.uniform(self._low, self._high, size=(obs.shape[0], 2))
 
 
-POLICIES = ("analytic", "zero", "random")
+POLICIES = ("analytic", "analytic-velocity", "zero", "random")
 
 
 def make_policy(name: str) -> Policy:
-    """A built-in policy by name (``analytic``, ``zero``, ``random``), or a saved model (a path to a .zip).
+    """A built-in policy by name (``analytic``, ``analytic-velocity``, ``zero``, ``random``), or a saved model
+    (a path to a .zip).
 
     Raises:
         UsageError: (a ValueError) an unknown name or a missing model file.
     """
     if name == "analytic":
         return AnalyticController()
+    if name == "analytic-velocity":
+        return ReferenceVelocityPolicy()
     if name == "zero":
         return ZeroPolicy()
     if name == "random":

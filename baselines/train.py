@@ -27,7 +27,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from baselines.algorithms import ALGORITHMS, algorithm
 from swarm_region_env.config import ConfigError, deep_merge, load_config, load_yaml, scenario_names
 
-CURVE_KEYS = ("time_avg_fraction_inside", "return_per_robot", "paper_return_per_robot", "collisions_per_robot",
+CURVE_KEYS = ("time_avg_fraction_in_formation", "time_avg_fraction_inside", "return_per_robot",
+              "paper_return_per_robot", "collisions_per_robot",
               "lost_per_robot", "min_pair_distance_over_rs")
 
 
@@ -48,11 +49,21 @@ class TrainConfig(BaseModel):
     total_timesteps: int = Field(200_000, ge=1, description="agent-steps, met to within one rollout")
     seed: int = Field(0, ge=0)
     num_swarms: int = Field(16, ge=1, description="swarms stepped together (each robot a sample)")
+    mixed_sizes: dict[int, int] | None = Field(
+        None, description="train over mixed swarm sizes: {num_robots: swarms of that size}, e.g. {10: 16, 20: 8, "
+        "50: 4, 100: 2}; each size a batch of its own geometry (scale_geometry), all in one VecEnv; replaces "
+        "num_swarms, and env's num_robots is the size the model is evaluated at by default")
     workers: int = Field(1, ge=1, description="processes sharing the swarms (1: in this process)")
     env: dict[str, Any] = Field(default_factory=dict, description="task overrides, kept at evaluation")
     train_env: dict[str, Any] = Field(default_factory=dict, description="overrides for training only")
     curriculum: list[Stage] = Field(default_factory=list)
     normalize: bool = Field(True, description="VecNormalize observations and rewards")
+    normalize_obs: bool | None = Field(None, description="VecNormalize the observations (None: as normalize); "
+                                       "false for the neighbor_set extractor, which reads the mask as 0/1")
+    extractor: Literal["flat", "neighbor_set"] = Field(
+        "flat", description="the policy's input: the flat observation (an MLP), or Deep Sets over the neighbour "
+        "slots (baselines.extractors.NeighborSetExtractor), then the MLP of policy_net")
+    extractor_kwargs: dict[str, Any] = Field(default_factory=dict, description="keywords of the extractor")
     residual: bool = Field(False, description="learn a correction added to the analytic controller's force")
     residual_scale: float = Field(0.25, gt=0, description="the learned action's share of the force bound")
     hyperparams: dict[str, Any] = Field(default_factory=dict, description="SB3 keyword arguments")
@@ -90,6 +101,12 @@ class TrainConfig(BaseModel):
         scenario_names(cfg.scenario)
         for stage in cfg.curriculum or [Stage(fraction=1.0)]:
             cfg.check_discount(load_config(cfg.scenario, **cfg.stage_env(stage)))  # now, not after the first stage
+        for n, k in (cfg.mixed_sizes or {}).items():
+            if n < 1 or k < 1:
+                raise ConfigError(f"mixed_sizes: expected positive sizes and swarm counts, got {n}: {k}")
+            load_config(cfg.scenario, **{**cfg.stage_env(), "num_robots": n})
+        if cfg.mixed_sizes and cfg.workers > 1:
+            raise ConfigError("workers: mixed_sizes runs its batches in one process; use workers: 1")
         if cfg.workers > cfg.num_swarms:
             raise ConfigError(f"workers: {cfg.workers} workers need at least as many swarms (num_swarms = "
                               f"{cfg.num_swarms})")
@@ -116,6 +133,11 @@ class TrainConfig(BaseModel):
             f"is set: being lost would pay. Set env.learner.reward.gamma to {self.gamma:g} (penalty {need:.4g}) "
             f"or env.learner.lost_penalty to at least {need:.4g}")
 
+    @property
+    def norm_obs(self) -> bool:
+        """Whether VecNormalize normalises the observations."""
+        return self.normalize and (self.normalize_obs if self.normalize_obs is not None else True)
+
     def stage_env(self, stage: Stage | None = None) -> dict[str, Any]:
         """The environment overrides a stage trains on: task, then training-only, then the stage's."""
         return {**self.env, **self.train_env, **(stage.overrides if stage else {})}
@@ -132,8 +154,11 @@ def plan_rollout(total: int, slots: int, n_steps: int, batch_size: int) -> tuple
 
 
 def make_vec_env(cfg: TrainConfig, env_overrides: dict[str, Any]):
-    from baselines.sb3_vec_env import make_sb3_env
+    from baselines.sb3_vec_env import SwarmVecEnv, VectorFactory, make_sb3_env
 
+    if cfg.mixed_sizes:
+        fns = [VectorFactory(cfg.scenario, k, {**env_overrides, "num_robots": n}) for n, k in cfg.mixed_sizes.items()]
+        return SwarmVecEnv(fns, residual=cfg.residual, residual_scale=cfg.residual_scale)
     return make_sb3_env(cfg.scenario, cfg.num_swarms, cfg.workers, cfg.residual, cfg.residual_scale,
                         **env_overrides)
 
@@ -166,6 +191,11 @@ def build_model(cfg: TrainConfig, venv, tb_dir: Path | None, timesteps: int):
     params = dict(cfg.hyperparams)
     policy_kwargs = dict(params.pop("policy_kwargs", {}))
     policy_kwargs.setdefault("net_arch", list(cfg.policy_net))
+    if cfg.extractor != "flat":
+        from baselines.extractors import EXTRACTORS
+
+        policy_kwargs.update(features_extractor_class=EXTRACTORS[cfg.extractor],
+                             features_extractor_kwargs=dict(cfg.extractor_kwargs))
     planned = timesteps
     if cfg.algo == "ppo":
         n_steps, batch, planned = plan_rollout(timesteps, venv.num_envs, params.pop("n_steps", 64),
@@ -190,14 +220,14 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
     stages = cfg.curriculum or [Stage(fraction=1.0)]
     venv = make_vec_env(cfg, cfg.stage_env(stages[0]))
     if cfg.normalize:
-        venv = VecNormalize(venv, norm_obs=True, norm_reward=True, gamma=cfg.hyperparams.get("gamma", 0.99))
+        venv = VecNormalize(venv, norm_obs=cfg.norm_obs, norm_reward=True, gamma=cfg.gamma)
     model = None
     for i, stage in enumerate(stages):
         if i > 0:
             new = make_vec_env(cfg, cfg.stage_env(stage))
             if cfg.normalize:
                 stats = venv
-                new = VecNormalize(new, norm_obs=True, norm_reward=True, gamma=stats.gamma)
+                new = VecNormalize(new, norm_obs=cfg.norm_obs, norm_reward=True, gamma=stats.gamma)
                 new.obs_rms, new.ret_rms = stats.obs_rms, stats.ret_rms
             venv.close()
             venv = new
@@ -213,7 +243,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
                     reset_num_timesteps=(i == 0), tb_log_name=cfg.algo)
     path = out / "model.zip"
     model.save(path)
-    if cfg.normalize:
+    if cfg.norm_obs:
         np.savez(out / "obs_rms.npz", mean=venv.obs_rms.mean, var=venv.obs_rms.var, clip=venv.clip_obs,
                  epsilon=venv.epsilon)
     venv.close()

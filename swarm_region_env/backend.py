@@ -107,10 +107,10 @@ class NumpyBackend:
     track_velocity = staticmethod(physics_track_velocity)
 
     def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
-                     lost) -> np.ndarray:
+                     lost, formation_d2=0.0) -> np.ndarray:
         """One step's metrics of K swarms, (K, len(STEP_KEYS)) (:func:`metrics.step_metrics`)."""
         return metrics.step_metrics(snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions,
-                                    new_wall_hits, lost)
+                                    new_wall_hits, lost, formation_d2)
 
 
 class NumbaBackend(NumpyBackend):
@@ -192,11 +192,12 @@ class NumbaBackend(NumpyBackend):
                                                                 motion.compiled_schedules))
 
     def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
-                     lost):
+                     lost, formation_d2=0.0):
         out = np.empty((len(snap.region), len(STEP_KEYS)))
         kernels._step_metrics(snap.swarm, snap.outside, snap.f, snap.neighbor_distance, snap.spacing_pairs,
                               snap.spacing_d2, snap.wall_distance, snap.x, snap.region.xo, forces, snap.region.t, dt,
-                              r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits, lost, out)
+                              r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits, lost,
+                              snap.contacts_robot, float(formation_d2), out)
         return out
 
 

@@ -313,6 +313,11 @@ class SwarmConfig(_Strict):
     k_region: float = Field(1.0, ge=0, description="k_l, weight of each region constraint")
     k_spacing: float = Field(1.0, ge=0, description="k_ij, weight of each spacing pair")
     inside_tolerance: float = Field(0.02, ge=0, description="'inside' counts robots within this distance, m")
+    formation_spacing: float = Field(
+        0.9, gt=0, le=1, description="a robot is in formation (the benchmark's primary score) when within "
+        "inside_tolerance of the region, touching no robot, and no neighbour closer than this × r·s (region "
+        "frame: × r). Chosen: the paper's rule (≥ r·s) is soft and the controller's own rest state at capacity "
+        "holds pairs at 0.87–0.98 r·s; 0.9 is the spacing every scenario is guaranteed room for (capacity_spacing)")
     capacity_spacing: float = Field(
         0.9, gt=0, le=1, description="the capacity counts robots kept at least this × r·s apart (chosen: the "
         "spacing is soft, and the paper's full regions settle at 0.88–0.98 r·s)")
@@ -321,6 +326,11 @@ class SwarmConfig(_Strict):
         "the paper's density for any N; applied when the config is loaded")
     reference_robots: int = Field(100, ge=1, description="the number of robots the scenario's geometry is for")
     geometry_scale: float = Field(1.0, gt=0, description="the factor scale_geometry applied (1: none); set by it")
+    learner_reference_robots: int | None = Field(
+        None, ge=1, description="with scale_geometry, the swarm size the learner's speeds and lengths are given "
+        "for (action.v_max, learner.velocity_scale, learner.lost_distance, learner.reward.region_scale): they "
+        "scale by √(num_robots / this), as the region's size and speed do, so that the task is the same at every "
+        "N in the region's units; None: they stay as given")
     kernels: Literal["auto", "numba", "numpy"] = Field(
         "auto", description="compiled numba kernels for the step's hot loops; auto: when numba is installed"
     )
@@ -396,7 +406,9 @@ class SwarmConfig(_Strict):
         """The config with ``scale_geometry`` applied: lengths of the region, the walls and their
         openings, the start, the path and joining positions times c = √(num_robots / reference_robots).
         Times, the spacing r, the robots and their sensing stay as they are, so the region reaches the
-        walls at the same times, c times faster, holding the same density of robots."""
+        walls at the same times, c times faster, holding the same density of robots. With
+        ``learner_reference_robots`` set, the learner's speed bound, velocity scale, lost distance and
+        reward length scale too, by √(num_robots / learner_reference_robots)."""
         if not self.scale_geometry:
             return self
         c = math.sqrt(self.num_robots / self.reference_robots)
@@ -411,6 +423,13 @@ class SwarmConfig(_Strict):
         for ev in data["events"]:
             if ev["position"] is not None:
                 ev["position"] = [c * v for v in ev["position"]]
+        if self.learner_reference_robots is not None:
+            # the learner's actuation and scales, given at learner_reference_robots (a factor of exactly 1 there)
+            q = math.sqrt(self.num_robots / self.learner_reference_robots)
+            data["action"]["v_max"] *= q
+            for key in ("velocity_scale", "lost_distance"):
+                data["learner"][key] *= q
+            data["learner"]["reward"]["region_scale"] *= q
         data.update(scale_geometry=False, geometry_scale=self.geometry_scale * c)
         return SwarmConfig.model_validate(data)
 

@@ -93,6 +93,7 @@ class SwarmBatch:
         self.slots = cfg.num_robots + len(self.joins)
         self.max_steps = cfg.num_steps
         self.control_dt = cfg.control_dt  # s; read a few times a step (a property of the config)
+        self._formation_d2 = (cfg.formation_spacing * cfg.spacing_radius) ** 2
         self.view = scenario_view(cfg)
         band = self.view[3] - self.view[2] + _SWARM_GAP
         self.offsets = np.column_stack([np.zeros(K), band * np.arange(K)])
@@ -294,7 +295,7 @@ class SwarmBatch:
             snap.contacts_wall, snap.outside, cfg.inside_tolerance)
         row = self.backend.step_metrics(snap, forces, self.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
                                         bool(self.walls), self.wall_far_side, contacts.new_robot_pairs,
-                                        contacts.new_wall_hits, self.lost)
+                                        contacts.new_wall_hits, self.lost, self._formation_d2)
         self.record.add(row)
         any_leaving = any_lost or (events is not None and leaving.any())
         if any_leaving:
@@ -306,7 +307,8 @@ class SwarmBatch:
             ended, any_ended = time_up, any_up
         if any_ended:
             for k in np.flatnonzero(ended):
-                self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])
+                self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k],
+                                             self._formation_d2)
             self.done |= ended
         obs = interface.observe(snap)
         infos = dict(zip(INFO_KEYS, (snap.region_penalty, snap.spacing_penalty, contacts_all, snap.contacts_wall,
@@ -405,7 +407,7 @@ class SwarmBatch:
     def metrics(self, k: int = 0) -> dict[str, float]:
         """Swarm k's metrics of the current state (see :mod:`swarm_region_env.metrics`)."""
         cfg = self.config
-        m = full_metrics(self.snapshot, k, cfg.spacing_radius, cfg.inside_tolerance, self.lost[k])
+        m = full_metrics(self.snapshot, k, cfg.spacing_radius, cfg.inside_tolerance, self.lost[k], self._formation_d2)
         rows = self.snapshot.rows_of(k)
         x = self.snapshot.x[rows]
         m["time"] = float(self.time[k])

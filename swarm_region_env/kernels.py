@@ -462,10 +462,16 @@ def region_states(t: np.ndarray, start: np.ndarray, velocity: np.ndarray, schedu
 
 @jit
 def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x, xo, forces, t, dt, r, tol,
-                  walls, far_side, new_pairs, new_walls, lost, out):
+                  walls, far_side, new_pairs, new_walls, lost, contacts, formation_d2, out):
     """:func:`metrics.step_metrics` in one pass (columns in STEP_KEYS order; sums run in row order);
     the nearest neighbour is column 0 of neighbor_distance (R, K_nb), inf without slots."""
     K = out.shape[0]
+    bad = np.zeros(swarm.shape[0], np.bool_)  # out of formation (metrics.out_of_formation)
+    for p in range(pairs.shape[0]):
+        if d2[p] < formation_d2:
+            bad[pairs[p, 0]] = True
+            bad[pairs[p, 1]] = True
+    formed = np.zeros(K)
     robots, inside, strict, sum_x = np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K)
     max_out, min_near, min_d2 = np.zeros(K), np.full(K, np.inf), np.full(K, np.inf)
     in_walls, before, max_f, sum_f, sum_f2 = np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K)
@@ -473,6 +479,7 @@ def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x,
         k = swarm[i]
         robots[k] += 1.0
         inside[k] += 1.0 if outside[i] <= tol else 0.0
+        formed[k] += 1.0 if not (bad[i] or outside[i] > tol or contacts[i] > 0) else 0.0
         fmax = -np.inf
         for c in range(f.shape[1]):
             fmax = max(fmax, f[i, c])
@@ -501,6 +508,7 @@ def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x,
         out[k, 9] = xo[k, 0] - sum_x[k] / n if robots[k] > 0 else 0.0
         out[k, 10], out[k, 11], out[k, 12] = before[k], max_f[k], sum_f[k] / n
         out[k, 13], out[k, 14], out[k, 15] = sum_f2[k] * dt, new_pairs[k], new_walls[k]
+        out[k, 16] = formed[k] / denom
 
 
 @jit

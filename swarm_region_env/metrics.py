@@ -20,6 +20,10 @@ Names (keys of the dicts returned; per step unless said):
     max_force, mean_force  of ‖u_i‖ over the step
     effort                Σ_i ‖u_i‖² dt over the step
     collisions_began, wall_hits_began  robot–robot and robot–wall contacts that began in the step
+    fraction_in_formation  robots in formation, over robots + lost: within ``inside_tolerance`` of the
+                          region, touching no robot, and no neighbour closer than ``formation_spacing``·r
+                          in the region frame (‖y_i − y_j‖, i.e. formation_spacing·r·s apart); the
+                          benchmark's primary score is its time average
   and of the final state only (:func:`full_metrics`):
     mean_outside_distance, outside_distance_p50/p90/p99  distribution of the outside distance
     spacing_violations    pairs with g_ij > 0
@@ -35,7 +39,8 @@ import numpy as np
 
 STEP_KEYS = ("time", "robots", "lost", "fraction_inside", "fraction_strictly_inside", "max_outside_distance",
              "min_pair_distance", "min_pair_distance_over_rs", "robots_inside_walls", "centroid_lag",
-             "robots_before_obstacle", "max_force", "mean_force", "effort", "collisions_began", "wall_hits_began")
+             "robots_before_obstacle", "max_force", "mean_force", "effort", "collisions_began", "wall_hits_began",
+             "fraction_in_formation")
 _COL = {k: i for i, k in enumerate(STEP_KEYS)}
 
 
@@ -74,9 +79,20 @@ def _extreme(values: np.ndarray, swarm: np.ndarray, K: int, op, initial: float) 
     return out
 
 
+def out_of_formation(snap, tolerance: float, formation_d2: float) -> np.ndarray:
+    """(R,) bool: robots not in formation: farther than ``tolerance`` (m) outside, touching a robot, or
+    with a neighbour closer than √formation_d2 in the region frame (a spacing pair, ‖y_i − y_j‖ < r)."""
+    bad = (snap.outside > tolerance) | (snap.contacts_robot > 0)
+    if len(snap.spacing_pairs):
+        close = snap.spacing_pairs[snap.spacing_d2 < formation_d2]
+        bad[close[:, 0]] = True
+        bad[close[:, 1]] = True
+    return bad
+
+
 def step_metrics(snap, forces: np.ndarray, dt: float, r: float, tolerance: float, walls: bool,
                  wall_far_side: float, new_collisions: np.ndarray, new_wall_hits: np.ndarray,
-                 lost: np.ndarray) -> np.ndarray:
+                 lost: np.ndarray, formation_d2: float = 0.0) -> np.ndarray:
     """One step's metrics of K swarms, (K, len(STEP_KEYS)) in :data:`STEP_KEYS` order.
 
     Args:
@@ -85,6 +101,8 @@ def step_metrics(snap, forces: np.ndarray, dt: float, r: float, tolerance: float
         r: spacing radius. tolerance: the inside tolerance, m.
         walls: whether the scenario has walls; wall_far_side: their largest x1, m.
         new_collisions, new_wall_hits: (K,) contacts that began. lost: (K,) robots lost so far.
+        formation_d2: (formation_spacing · r)², the squared region-frame distance a robot's neighbours
+            must keep for it to be in formation.
     """
     K = len(snap.region)
     sw = snap.swarm
@@ -115,12 +133,16 @@ def step_metrics(snap, forces: np.ndarray, dt: float, r: float, tolerance: float
     out[:, c["effort"]] = _sum(norms**2, sw, K) * dt
     out[:, c["collisions_began"]] = new_collisions
     out[:, c["wall_hits_began"]] = new_wall_hits
+    good = (~out_of_formation(snap, tolerance, formation_d2)).astype(float)
+    out[:, c["fraction_in_formation"]] = _sum(good, sw, K) / denom
     return out
 
 
-def full_metrics(snap, k: int, r: float, tolerance: float, lost: float = 0.0) -> dict[str, float]:
+def full_metrics(snap, k: int, r: float, tolerance: float, lost: float = 0.0, formation_d2: float = 0.0
+                 ) -> dict[str, float]:
     """Swarm k's metrics of the current state, with the distribution of the outside distance."""
     rows = snap.rows_of(k)
+    in_formation = ~out_of_formation(snap, tolerance, formation_d2)[rows]
     outside, f = snap.outside[rows], snap.f[rows]
     n = outside.size
     denom = max(n + lost, 1)
@@ -131,6 +153,7 @@ def full_metrics(snap, k: int, r: float, tolerance: float, lost: float = 0.0) ->
     nearest = snap.neighbor_distance[rows, 0] if snap.neighbor_distance.shape[1] else np.full(n, np.inf)
     return {
         "fraction_inside": float(np.count_nonzero(outside <= tolerance) / denom),
+        "fraction_in_formation": float(np.count_nonzero(in_formation) / denom),
         "fraction_strictly_inside": float(np.count_nonzero(f.max(axis=1, initial=-np.inf) <= 0.0) / denom),
         "max_outside_distance": float(outside.max(initial=0.0)),
         "min_pair_distance": float(nearest.min(initial=np.inf)),
@@ -233,6 +256,7 @@ class EpisodeMetrics:
         out.update(
             duration=float(times[-1]),
             steps=int(self.data.shape[0]),
+            time_avg_fraction_in_formation=float(self.series("fraction_in_formation").mean()),
             time_avg_fraction_inside=float(frac.mean()),
             min_fraction_inside=float(frac.min()),
             min_pair_distance=float(self.series("min_pair_distance").min()),
