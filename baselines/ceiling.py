@@ -23,13 +23,15 @@ from swarm_region_env.metrics import outside_distances
 from swarm_region_env.motion import inverse2, to_region_frame
 
 
-def ceiling_episode(scenario: str | None, seed: int, config: Any = None, **overrides: Any) -> float:
-    """The kinematic ceiling of ``time_avg_fraction_inside`` for one episode (seed) of a level."""
+def ceiling_episode(scenario: str | None, seed: int, config: Any = None, positions: np.ndarray | None = None,
+                    **overrides: Any) -> float:
+    """The kinematic ceiling of ``time_avg_fraction_inside`` for one episode (seed) of a level, from the
+    start the seed places (or from ``positions`` (N, 2), m)."""
     env = make(scenario, config=config, **overrides)
     cfg = env.config
     if cfg.action.kind != "flow_velocity":
         raise ValueError(f"action.kind: the ceiling is for flow_velocity actions, got {cfg.action.kind!r}")
-    env.reset_arrays(seed=seed)
+    env.reset_arrays(seed=seed, options=None if positions is None else {"positions": positions})
     region, motion = env.region, env.motion
     v, dt, tol = cfg.action.v_max, cfg.control_dt, cfg.inside_tolerance
     state = env.region_state

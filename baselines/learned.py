@@ -60,7 +60,7 @@ class LearnedPolicy(Policy):
         the actor network's mean (SB3's predict builds a distribution object per call, which costs
         more than the network at these sizes); other algorithms go through their ``_predict``."""
         policy = self.model.policy
-        if self.train_config.get("algo", "ppo") == "ppo" and hasattr(policy, "mlp_extractor"):
+        if self.train_config.get("algo", "ppo") in ("ppo", "imitation") and hasattr(policy, "mlp_extractor"):
             features = policy.extract_features(obs, policy.pi_features_extractor)
             return policy.action_net(policy.mlp_extractor.forward_actor(features))
         return policy._predict(obs, deterministic=True)

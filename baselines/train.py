@@ -25,6 +25,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from baselines.algorithms import ALGORITHMS, algorithm
+from baselines.imitation import ImitationSettings
 from swarm_region_env.config import ConfigError, deep_merge, load_config, load_yaml, scenario_names
 
 CURVE_KEYS = ("time_avg_fraction_in_formation", "time_avg_fraction_inside", "return_per_robot",
@@ -45,7 +46,9 @@ class TrainConfig(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
     scenario: str = Field("level0_static", description="a scenario name (swarm-region scenarios)")
-    algo: Literal["ppo", "sac", "td3"] = "ppo"
+    algo: Literal["ppo", "sac", "td3", "imitation"] = Field(
+        "ppo", description="an SB3 algorithm, or imitation (behaviour cloning / DAgger of the analytic "
+        "controller's reference velocity; baselines.imitation), saved as a PPO model")
     total_timesteps: int = Field(200_000, ge=1, description="agent-steps, met to within one rollout")
     seed: int = Field(0, ge=0)
     num_swarms: int = Field(16, ge=1, description="swarms stepped together (each robot a sample)")
@@ -69,6 +72,7 @@ class TrainConfig(BaseModel):
     hyperparams: dict[str, Any] = Field(default_factory=dict, description="SB3 keyword arguments")
     checkpoint_every: int = Field(1_000_000, ge=1, description="agent-steps between checkpoints")
     policy_net: list[int] = Field(default_factory=lambda: [64, 64])
+    imitation: ImitationSettings = Field(default_factory=ImitationSettings, description="algo imitation's settings")
 
     @classmethod
     def from_sources(cls, path: Path | None = None, overrides: dict[str, Any] | None = None,
@@ -105,6 +109,9 @@ class TrainConfig(BaseModel):
             if n < 1 or k < 1:
                 raise ConfigError(f"mixed_sizes: expected positive sizes and swarm counts, got {n}: {k}")
             load_config(cfg.scenario, **{**cfg.stage_env(), "num_robots": n})
+        if cfg.algo == "imitation" and (cfg.norm_obs or cfg.workers > 1 or cfg.curriculum or cfg.residual):
+            raise ConfigError("algo imitation: learns from raw observations in one process, without curriculum or "
+                              "residual; set normalize_obs: false (or normalize: false), workers: 1")
         if cfg.mixed_sizes and cfg.workers > 1:
             raise ConfigError("workers: mixed_sizes runs its batches in one process; use workers: 1")
         if cfg.workers > cfg.num_swarms:
@@ -197,6 +204,8 @@ def build_model(cfg: TrainConfig, venv, tb_dir: Path | None, timesteps: int):
         policy_kwargs.update(features_extractor_class=EXTRACTORS[cfg.extractor],
                              features_extractor_kwargs=dict(cfg.extractor_kwargs))
     planned = timesteps
+    if cfg.algo == "imitation":  # only its policy network is trained (baselines.imitation): a small buffer
+        params = {"n_steps": 2, "batch_size": 2 * venv.num_envs}
     if cfg.algo == "ppo":
         n_steps, batch, planned = plan_rollout(timesteps, venv.num_envs, params.pop("n_steps", 64),
                                                params.pop("batch_size", 2048))
@@ -217,6 +226,16 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
     (out / "train_config.yaml").write_text(yaml.safe_dump(cfg.model_dump(), sort_keys=False))
     curve = out / "curve.csv"
     curve.unlink(missing_ok=True)
+    if cfg.algo == "imitation":
+        from baselines.imitation import train_imitation
+
+        venv = make_vec_env(cfg, cfg.stage_env())
+        model, _ = build_model(cfg, venv, None, cfg.total_timesteps)
+        train_imitation(cfg, out, venv, model, progress)
+        path = out / "model.zip"
+        model.save(path)
+        venv.close()
+        return path
     stages = cfg.curriculum or [Stage(fraction=1.0)]
     venv = make_vec_env(cfg, cfg.stage_env(stages[0]))
     if cfg.normalize:

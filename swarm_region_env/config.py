@@ -224,7 +224,8 @@ class RewardConfig(_Strict):
 
 class LearnerRewardConfig(_Strict):
     """Weights and scales of the learner's bounded reward (see :mod:`interfaces.learner`); each term is
-    in [0, 1], so one step's reward is in [−(w_region + w_outside + w_spacing + w_collision + w_effort), 0]."""
+    in [0, 1], so one step's reward is in [−(w_region + w_outside + w_spacing + w_collision + w_effort +
+    w_formation), 0]."""
 
     w_region: float = Field(1.0, ge=0, description="saturating distance outside, sat(d / region_scale)")
     region_scale: float = Field(0.1, gt=0, description="d0: the distance outside (m) at which that term is ½")
@@ -233,6 +234,8 @@ class LearnerRewardConfig(_Strict):
     spacing_scale: float = Field(0.1, gt=0, description="g0 of the spacing term")
     w_collision: float = Field(0.4, ge=0, description="1 while the robot touches a robot or a wall")
     w_effort: float = Field(0.1, ge=0, description="‖u‖² / u_max²")
+    w_formation: float = Field(1.0, ge=0, description="1 while a neighbour is closer than formation_spacing·r·s "
+                               "(with w_outside, the two ways of being out of formation)")
     shaping: float = Field(0.0, ge=0, description="weight of potential-based shaping γΦ(s') − Φ(s), Φ = −sat(d/d0)")
     gamma: float = Field(0.99, gt=0, lt=1, description="the learner's discount: the shaping's γ, and the default "
                          "lost penalty is the per-step bound / (1 − γ); train with a discount ≤ this")

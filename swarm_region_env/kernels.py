@@ -769,11 +769,18 @@ def flow_velocity_targets(a, xo_dot, C_inv, C_dot, rel, swarm, cos_th, sin_th):
 @jit
 def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wall, prev_potential, tolerance,
                    region_scale, spacing_denominator, spacing_scale, u_max2, w_region, w_outside, w_spacing,
-                   w_collision, w_effort, shaping, gamma):
+                   w_collision, w_effort, shaping, gamma, pairs, d2, formation_d2, w_formation):
     """:meth:`interfaces.learner.LearnerInterface.reward` in one pass, term by term in the same order;
-    ``prev_potential`` (R,) or empty for no shaping this step."""
+    ``prev_potential`` (R,) or empty for no shaping this step; ``pairs`` (Q, 2) and ``d2`` (Q,) the
+    spacing pairs, a robot in one closer than √formation_d2 is crowded."""
     n = outside.shape[0]
     out = np.empty(n)
+    crowded = np.zeros(n, np.bool_)
+    if w_formation != 0.0:
+        for p in range(pairs.shape[0]):
+            if d2[p] < formation_d2:
+                crowded[pairs[p, 0]] = True
+                crowded[pairs[p, 1]] = True
     shaped = shaping != 0.0 and prev_potential.shape[0] == n
     for i in range(n):
         z = outside[i] / region_scale
@@ -785,6 +792,8 @@ def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wa
         t_effort = min((forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]) / u_max2, 1.0)
         r = -(w_region * t_region + w_outside * t_outside + w_spacing * t_spacing + w_collision * t_collision
               + w_effort * t_effort)
+        if w_formation != 0.0:
+            r -= w_formation * (1.0 if crowded[i] else 0.0)
         if shaped:
             r += shaping * (gamma * -t_region - prev_potential[i])
         out[i] = r

@@ -166,6 +166,11 @@ class SwarmVectorEnv:
         self._active = active
         self._all_active = bool(active.all())
 
+    def to_slots(self, values: np.ndarray) -> np.ndarray:
+        """Values (R, ...) of the core's rows (robots now present, in the core's order) as (K·P, ...) rows
+        of the slots they hold, zeros in empty slots."""
+        return self._scatter(np.asarray(values), self._rows())
+
     def paper_observations(self) -> np.ndarray:
         """(K·P, D) the paper interface's observation of every row (for the analytic controller)."""
         return self._scatter(self.core.paper_observations(), self._rows())

@@ -37,7 +37,7 @@ def test_the_lost_penalty_is_derived_from_the_learners_discount_and_training_ref
     def penalty(**learner):
         return make("level0_static", learner=learner).interface.lost_penalty
 
-    bound = 1.0 + 1.0 + 0.5 + 0.4 + 0.1  # the default weights: one step costs at most this
+    bound = 1.0 + 1.0 + 0.5 + 0.4 + 0.1 + 1.0  # the default weights: one step costs at most this
     assert penalty() == pytest.approx(bound / (1 - 0.99))
     assert penalty(reward={"gamma": 0.995}) == pytest.approx(bound / (1 - 0.995))
     assert penalty(lost_penalty=50.0) == 50.0
@@ -52,4 +52,4 @@ def test_the_lost_penalty_is_derived_from_the_learners_discount_and_training_ref
     with pytest.raises(ConfigError, match=r"hyperparams.gamma: 0.995 exceeds .* learner.reward.gamma \(0.99\)"):
         TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995})
     TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "learner.reward.gamma": 0.995})
-    TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "learner.lost_penalty": 600.0})
+    TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "learner.lost_penalty": 800.0})

@@ -10,7 +10,7 @@ train_env: {duration: 4.0, start_time: [0.0, 12.0]}
 normalize: true
 normalize_obs: false
 extractor: neighbor_set
-extractor_kwargs: {hidden: 64, layers: 2}
+extractor_kwargs: {hidden: 32, layers: 2}
 policy_net: [64, 64]
 hyperparams:
   n_steps: 32

@@ -17,11 +17,13 @@ L is the region's half extent in its own frame, r the spacing radius, v the velo
     wall_vector          2    R · (nearest wall point − x_i) / wall range, in the region's axes
     wall_distance        1    its length / wall range, 1 if none in range
 
-Reward per robot and step, every term in [0, 1] and the total in [−Σ w, 0] (−3 by default),
-region above spacing; sat(z) = z / (1 + z); d the distance outside (m); g_ij = r² − ‖y_i − y_j‖²:
+Reward per robot and step, every term in [0, 1] and the total in [−Σ w, 0] (−4 by default). The two
+indicator terms are the two halves of the benchmark's formation score (beyond the tolerance; a
+neighbour too close), with equal weights; sat(z) = z / (1 + z); d the distance outside (m); g_ij = r² − ‖y_i − y_j‖²:
 
     r_i = −( w_region sat(d / d0) + w_outside [d > tolerance] + w_spacing sat(Σ_j (g_ij⁺/r²)² / g0)
-             + w_collision [robot in contact] + w_effort ‖u_i‖² / u_max² )
+             + w_collision [robot in contact] + w_effort ‖u_i‖² / u_max²
+             + w_formation [a neighbour closer than formation_spacing · r·s] )
           + shaping (γ Φ(s') − Φ(s)),   Φ = −sat(d / d0)   (potential-based: it changes no optimal policy)
 
 A robot more than ``lost_distance`` outside is lost: it is terminated (it leaves the swarm, as a
@@ -57,7 +59,7 @@ def learner_layout(k: int) -> dict[str, tuple[slice, tuple[int, ...]]]:
 
 def step_bound(w) -> float:
     """The most one step's reward can take from a robot: the sum of the weights (each term is in [0, 1])."""
-    return w.w_region + w.w_outside + w.w_spacing + w.w_collision + w.w_effort
+    return w.w_region + w.w_outside + w.w_spacing + w.w_collision + w.w_effort + w.w_formation
 
 
 def lost_penalty_bound(w, gamma: float) -> float:
@@ -94,6 +96,7 @@ class LearnerInterface:
         # what Σ_j k g_ij⁺² and ‖u‖² are divided by for their terms: Σ_j (g_ij⁺ / r²)² and ‖u‖² / u_max²
         self._spacing_unit = max(cfg.k_spacing, 1e-12) * cfg.spacing_radius**2 * cfg.spacing_radius**2
         self._effort_unit = cfg.action.u_max**2
+        self._formation_d2 = (cfg.formation_spacing * cfg.spacing_radius) ** 2
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Low and high (D,): ±clip, [0, clip] for the outside distance, [0, 1] for mask and wall distance."""
@@ -165,7 +168,18 @@ class LearnerInterface:
             "spacing": saturate(spacing / w.spacing_scale),
             "collision": ((snap.contacts_robot + snap.contacts_wall) > 0).astype(float),
             "effort": np.minimum(effort, 1.0),
+            "formation": self.crowded(snap).astype(float),
         }
+
+    def crowded(self, snap: Snapshot) -> np.ndarray:
+        """(R,) bool: a neighbour closer than formation_spacing · r (region frame), which puts the robot out
+        of formation (:func:`metrics.out_of_formation`)."""
+        out = np.zeros(len(snap.outside), dtype=bool)
+        if len(snap.spacing_pairs):
+            close = snap.spacing_pairs[snap.spacing_d2 < self._formation_d2]
+            out[close[:, 0]] = True
+            out[close[:, 1]] = True
+        return out
 
     def potential(self, snap: Snapshot) -> np.ndarray:
         """Φ (R,) = −sat(d / d0) of the shaping term."""
@@ -180,6 +194,8 @@ class LearnerInterface:
         t = self.terms(snap, forces)
         r = -(w.w_region * t["region"] + w.w_outside * t["outside"] + w.w_spacing * t["spacing"]
               + w.w_collision * t["collision"] + w.w_effort * t["effort"])
+        if w.w_formation != 0.0:
+            r -= w.w_formation * t["formation"]
         if w.shaping and prev_potential is not None:
             r += w.shaping * (w.gamma * self.potential(snap) - prev_potential)
         return r
@@ -191,7 +207,8 @@ class LearnerInterface:
             snap.outside, snap.spacing_penalty, forces, snap.contacts_robot, snap.contacts_wall, prev,
             float(cfg.inside_tolerance), float(w.region_scale), float(self._spacing_unit),
             float(w.spacing_scale), float(self._effort_unit), float(w.w_region), float(w.w_outside), float(w.w_spacing),
-            float(w.w_collision), float(w.w_effort), float(w.shaping), float(w.gamma))
+            float(w.w_collision), float(w.w_effort), float(w.shaping), float(w.gamma), snap.spacing_pairs,
+            snap.spacing_d2, float(self._formation_d2), float(w.w_formation))
 
     def lost(self, snap: Snapshot) -> np.ndarray:
         """(R,) robots more than ``lost_distance`` outside the region."""
