@@ -1,0 +1,78 @@
+"""Train and evaluate the learning-at-scale runs: training YAMLs × seeds, each evaluated at several N.
+
+    python scripts/scale_runs.py --configs level3_door_n100_ppo level3_door_n100_set --seeds 0 --out runs/scale
+    python scripts/scale_runs.py --configs level3_door_n100_ppo --seeds 0 1 2 3 4 --sizes 100 --parallel 2
+    python scripts/scale_runs.py --references level3_door --sizes 10 20 50 100 200 --out runs/scale
+
+Per run: ``swarm-region train --config configs/train/<name>.yaml --seed S --out OUT/<name>/seed<S>``
+(its log in ``train.log``), then ``swarm-region evaluate`` of its model on the held-out seeds
+1000..1000+episodes−1 at each ``--sizes`` N (``eval_n<N>/``; the model's own task, with num_robots
+set). ``--references LEVEL``: the reference rows of a level (analytic at 2 ms and at the level's
+period, analytic-velocity, zero, random) at each N, in ``OUT/<level>/reference/eval_n<N>/``. Jobs run
+``--parallel`` at a time, each its own process; a model or an evaluation already in place is kept,
+so an interrupted batch resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+REFERENCE_POLICIES = ["analytic-velocity", "zero", "random"]
+
+
+def run_job(job: tuple) -> str:
+    kind, name, seed, out, episodes, sizes = job
+    from baselines.evaluate import evaluate
+    from baselines.train import TrainConfig, train
+
+    start = time.perf_counter()
+    if kind == "reference":
+        for n in sizes:
+            if not (out / f"eval_n{n}" / "metrics.json").is_file():
+                evaluate([], REFERENCE_POLICIES, name, episodes, out / f"eval_n{n}", seed=1000,
+                         overrides={"num_robots": n})
+        return f"reference {name}: {time.perf_counter() - start:.0f} s"
+    model = out / "model.zip"
+    if not model.is_file():
+        cfg = TrainConfig.from_sources(Path(f"configs/train/{name}.yaml"), seed=seed)
+        out.mkdir(parents=True, exist_ok=True)
+        train(cfg, out, progress=False)
+    trained = time.perf_counter() - start
+    for n in sizes:
+        if not (out / f"eval_n{n}" / "metrics.json").is_file():
+            evaluate([str(model)], [], None, episodes, out / f"eval_n{n}", seed=1000, overrides={"num_robots": n},
+                     analytic=False)
+    return f"train {name} seed {seed}: {trained:.0f} s training, {time.perf_counter() - start:.0f} s in all"
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--configs", nargs="*", default=[], help="training YAML names in configs/train/")
+    p.add_argument("--references", nargs="*", default=[], help="levels whose reference rows to evaluate")
+    p.add_argument("--seeds", type=int, nargs="+", default=[0], help="training seeds (default 0)")
+    p.add_argument("--episodes", type=int, default=20, help="evaluation episodes per run and size (default 20)")
+    p.add_argument("--sizes", type=int, nargs="+", default=[100], help="robots N to evaluate at (default 100)")
+    p.add_argument("--parallel", type=int, default=2)
+    p.add_argument("--out", type=Path, default=Path("runs/scale"))
+    args = p.parse_args(argv)
+    jobs = [("reference", lv, 0, args.out / lv / "reference", args.episodes, args.sizes) for lv in args.references]
+    jobs += [("train", name, s, args.out / name / f"seed{s}", args.episodes, args.sizes)
+             for s in args.seeds for name in args.configs]
+    with ProcessPoolExecutor(args.parallel) as pool:
+        futures = {pool.submit(run_job, j): j for j in jobs}
+        for done in as_completed(futures):
+            try:
+                print(done.result(), flush=True)
+            except Exception as err:  # one failed run does not stop the batch; it is reported
+                print(f"FAILED {futures[done][:3]}: {type(err).__name__}: {err}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
