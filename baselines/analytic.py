@@ -191,13 +191,24 @@ class AnalyticController(Policy):
                 "V": V, "control_time": env.time, "theta_hat": self.theta_hat[: self.track].copy()}
 
 
-def reference_velocity_actions(controller: AnalyticController, core) -> np.ndarray:
-    """(R, 2) ``flow_velocity`` actions that command the controller's reference velocity ẋ_r (eq. 11)
-    for every robot of ``core`` (a :class:`~swarm_region_env.core.SwarmBatch`), clipped to the action box.
+def velocity_gain(controller: AnalyticController, action) -> float:
+    """κ = k_p / gain: the force law's Δε gain (eq. 16's k_p, N per unit of Δε) over the P loop's velocity
+    gain (N·s/m), the factor that turns the force law's pull on Δε into a commanded velocity (5 by default)."""
+    return float(controller.gains.k_p / action.gain)
 
-    ẋ_r − flow = −S⁻¹RᵀΔε: the controller's own velocity field, pulling a robot into the region
+
+def reference_velocity_actions(controller: AnalyticController, core, gain: float | None = None) -> np.ndarray:
+    """(R, 2) ``flow_velocity`` actions that command the controller's velocity field for every robot of
+    ``core`` (a :class:`~swarm_region_env.core.SwarmBatch`), clipped to the action box.
+
+    ẋ_r − flow = −S⁻¹RᵀΔε (eq. 11): the controller's own velocity field, pulling a robot into the region
     (α Δξ) and away from neighbours closer than r (γ Δρ), read from the paper's observation of the
-    current state; θ̂ plays no part in it. In the region's axes, over the action's speed bound.
+    current state; θ̂ plays no part in it. The command is flow + κ (ẋ_r − flow), κ = ``gain`` or
+    :func:`velocity_gain` (5): the reference velocity alone (κ = 1) leaves out the force law's own pull
+    k_p SᵀRᵀΔε, which the P loop can only give through the commanded velocity. (``scripts/velocity_gain.py``:
+    on level 3 at N = 100, training seeds 0–3, κ = 1 keeps 0.61 of the robot-steps in formation, κ = 5
+    0.94, the best of κ ∈ {1, 2, 3, 4, 5, 6, 10}; docs/results/velocity_gain_level3_n100.md.) In the
+    region's axes, over the speed bound.
     """
     from swarm_region_env import actions as act
 
@@ -206,7 +217,8 @@ def reference_velocity_actions(controller: AnalyticController, core) -> np.ndarr
     terms = control_terms(paper, np.zeros((len(paper), 2)), controller.region, controller.gains,
                           controller.cfg.spacing_radius, controller.cfg.k_region, controller.cfg.k_spacing,
                           controller.cfg.sensing.k_neighbors, controller.compiled)
-    relative = terms.xr_dot - act.flow_velocity(snap)
+    kappa = velocity_gain(controller, core.config.action) if gain is None else float(gain)
+    relative = kappa * (terms.xr_dot - act.flow_velocity(snap))
     action = np.einsum("nji,nj->ni", act.region_axes(snap), relative)
     cfg = core.config.action
     if cfg.scale == "normalized":
@@ -216,12 +228,19 @@ def reference_velocity_actions(controller: AnalyticController, core) -> np.ndarr
 
 
 class ReferenceVelocityPolicy(Policy):
-    """The analytic controller's reference velocity ẋ_r (eq. 11) as the level's own action: a
-    ``flow_velocity`` command every control period, tracked by each robot's P loop (no force law, no
-    adaptation). The expert that imitation learns from, and a reference row of what the level's
-    actuation allows the paper's velocity field to do."""
+    """The analytic controller's velocity field as the level's own action: flow + κ (ẋ_r − flow), ẋ_r of
+    eq. 11, a ``flow_velocity`` command every control period, tracked by each robot's P loop (no force law,
+    no adaptation; :func:`reference_velocity_actions`). The expert that imitation learns from, and a
+    reference row of what the level's actuation allows the paper's controller to do.
+
+    Args:
+        gain: κ (default :func:`velocity_gain`, k_p / the P loop's gain = 5).
+    """
 
     name = "analytic-velocity"
+
+    def __init__(self, gain: float | None = None) -> None:
+        self.gain = gain
 
     def reset(self, env, seed: int | None = None) -> None:
         from baselines.evaluate import analytic_config
@@ -234,4 +253,4 @@ class ReferenceVelocityPolicy(Policy):
         self.controller.configure(analytic_config(env.config, None), len(env.possible_agents))
 
     def act(self, obs: np.ndarray, agent_indices: np.ndarray) -> np.ndarray:
-        return reference_velocity_actions(self.controller, self._core)
+        return reference_velocity_actions(self.controller, self._core, self.gain)

@@ -1,6 +1,9 @@
 """The kinematic ceiling of a learning level: how much of the region score any policy of its action
 box could reach, from the real start positions.
 
+    python -m baselines.ceiling --levels level1_translating level3_door level4_tunnel --sizes 10 100 \
+        --out docs/leaderboard/ceiling.json
+
 Every robot moves without inertia, collisions or walls, at the top speed its action allows: the
 ``flow_velocity`` action is the region's flow plus v_max·Rᵀa with a in the box [−1, 1]², so
 relative to the region the robot moves at up to v_max per axis. A robot outside heads straight for
@@ -68,4 +71,39 @@ def ceiling(scenario: str | None, seeds: list[int], config: Any = None, **overri
     return np.array([ceiling_episode(scenario, s, config, **overrides) for s in seeds])
 
 
-__all__ = ["ceiling", "ceiling_episode"]
+def main(argv: list[str] | None = None) -> int:
+    """Each (level, N)'s ceiling over the held-out seeds, printed and written as JSON rows."""
+    import argparse
+    import json
+    from concurrent.futures import ProcessPoolExecutor
+    from pathlib import Path
+
+    from swarm_region_env import list_scenarios
+
+    p = argparse.ArgumentParser(description="The kinematic ceiling of the learning levels (see the module docstring).")
+    p.add_argument("--levels", nargs="+", default=list_scenarios("learner"))
+    p.add_argument("--sizes", type=int, nargs="+", default=[10, 100], help="robots N (default 10 100)")
+    p.add_argument("--episodes", type=int, default=20, help="the held-out seeds 1000.. (default 20)")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--out", type=Path, default=Path("runs/ceiling.json"))
+    args = p.parse_args(argv)
+    cases = [(lv, n) for lv in args.levels for n in args.sizes]
+    seeds = list(range(1000, 1000 + args.episodes))
+    with ProcessPoolExecutor(args.workers) as pool:
+        futures = {c: [pool.submit(ceiling_episode, c[0], s, num_robots=c[1]) for s in seeds] for c in cases}
+        rows = []
+        for (level, n), parts in futures.items():
+            values = np.array([f.result() for f in parts])
+            rows.append({"scenario": level, "num_robots": n, "episodes": len(values), "mean": float(values.mean()),
+                         "min": float(values.min()), "max": float(values.max())})
+            print(f"{level:20s} N = {n:4d}: ceiling {values.mean():.4f} [{values.min():.4f}, {values.max():.4f}]",
+                  flush=True)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(rows, indent=1) + "\n")
+    return 0
+
+
+__all__ = ["ceiling", "ceiling_episode", "main"]
+
+if __name__ == "__main__":
+    raise SystemExit(main())

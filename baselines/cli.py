@@ -257,7 +257,7 @@ def build_parser() -> Parser:
 
     p = sub.add_parser("evaluate", help="saved models and reference policies on the same held-out seeds")
     p.add_argument("--model", action="append", default=[], metavar="PATH", help="a saved model .zip, repeatable")
-    p.add_argument("--policy", action="append", default=[], choices=("zero", "random"),
+    p.add_argument("--policy", action="append", default=[], choices=("analytic-velocity", "zero", "random"),
                    help="also a reference policy, repeatable (the analytic rows are always there)")
     scenario(p, None)
     p.add_argument("--episodes", type=POSITIVE, default=20, help="episodes, seeds seed..seed+episodes−1 (default 20)")

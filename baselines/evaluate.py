@@ -6,7 +6,9 @@
 The task (scenario and the overrides that define it) comes from the models' saved configs, or from
 ``--scenario``. Rows, one per (policy, episode), all on seeds seed..seed+episodes−1: ``analytic`` (the
 paper's controller on the paper's interface at its 2 ms period), ``analytic@<period>`` (the same at
-the task's control period, when that differs), the ``--policy`` names (zero, random) and each model.
+the task's control period, when that differs), the ``--policy`` names (analytic-velocity, zero,
+random) and each model. Every row has the primary score ``time_avg_fraction_in_formation`` and
+``time_avg_fraction_inside`` beside it.
 Writes ``metrics.json`` (:mod:`baselines.results`' schema; a ``policy`` name per row) and ``table.md``.
 """
 
@@ -24,6 +26,7 @@ from swarm_region_env import SwarmRegionEnv
 from swarm_region_env.config import ConfigError, SwarmConfig, load_config
 
 COLUMNS = [
+    ("time_avg_fraction_in_formation", "time-avg in formation", "{:.3f}"),
     ("time_avg_fraction_inside", "time-avg within 2 cm", "{:.3f}"),
     ("final_fraction_inside", "within 2 cm at end", "{:.0%}"),
     ("min_pair_distance_over_rs", "min dist/(r·s)", "{:.2f}"),

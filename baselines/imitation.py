@@ -1,8 +1,9 @@
 """Imitation of the analytic controller: behaviour cloning and DAgger, a short torch loop.
 
-The expert is the controller's reference velocity ẋ_r (eq. 11) commanded as the level's own
-``flow_velocity`` action (:class:`baselines.analytic.ReferenceVelocityPolicy`): the paper's velocity
-field, computed from the paper's observation of the same state. The student is the policy network
+The expert is the controller's velocity field, flow + κ (ẋ_r − flow) with ẋ_r of eq. 11 and κ = k_p /
+the P loop's gain = 5, commanded as the level's own ``flow_velocity`` action
+(:class:`baselines.analytic.ReferenceVelocityPolicy`), computed from the paper's observation of the
+same state. The student is the policy network
 of an SB3 PPO model (the same ``MlpPolicy``, extractor and ``net_arch`` as PPO), so the result is
 saved as a PPO ``model.zip`` that ``swarm-region evaluate --model`` runs and that PPO could go on
 training. (The ``imitation`` package 1.0.1 pins Stable-Baselines3 2.2, gymnasium 0.29 and pygame,

@@ -1,14 +1,20 @@
 """The leaderboard: evaluations of many training runs, aggregated as interquartile means with 95 %
-stratified-bootstrap confidence intervals over runs (Agarwal et al. 2021, the ``rliable`` package).
+stratified-bootstrap confidence intervals over runs (Agarwal et al. 2021, the ``rliable`` package),
+with the tail beside them.
 
     swarm-region leaderboard --runs runs/leaderboard --out docs/leaderboard
 
-Reads every ``metrics.json`` written by ``swarm-region evaluate`` under ``--runs`` and every
-``curve.csv`` written by ``swarm-region train``. A run's score on a metric is the mean over its
-evaluation episodes; a row (scenario, robots, policy) aggregates its runs (training seeds): the
-IQM and its interval. Reference policies (analytic, zero, random) are evaluated once per task on
-the same seeds and aggregate over their episodes instead. Writes ``leaderboard.md``,
-``leaderboard.json`` and ``curves.png`` (learning curves: IQM over seeds with the 95 % band).
+Reads every ``metrics.json`` written by ``swarm-region evaluate`` under ``--runs``, the
+``train_config.yaml`` beside each model and every ``curve.csv`` written by ``swarm-region train``.
+A run's score on a metric is the mean over its evaluation episodes; a row (scenario, policy,
+train_num_robots, eval_num_robots) aggregates its runs (training seeds): the IQM and its interval.
+Reference policies (analytic, analytic-velocity, zero, random) are evaluated once per task on the
+same seeds and aggregate over their episodes instead. Beside the IQM, every metric has ``worst``
+(the worst episode of the row) and ``tail`` (over the row's episodes, the 10th percentile of a score,
+the 90th of a count such as collisions). The primary score is ``time_avg_fraction_in_formation``.
+Writes ``leaderboard.md``, ``leaderboard.json`` (a list of those rows) and ``curves.png`` (learning
+curves: IQM over seeds with the 95 % band). With ``ceiling.json`` (``python -m baselines.ceiling``)
+in ``--runs`` or ``--out``, each task's kinematic ceiling is printed beside its rows.
 """
 
 from __future__ import annotations
@@ -25,15 +31,18 @@ import numpy as np
 from baselines.results import fmt, jsonable
 from swarm_region_env.errors import UsageError
 
+# (key, column head, format, higher is better)
 METRICS = [
-    ("time_avg_fraction_inside", "time-avg within 2 cm", "{:.3f}"),
-    ("min_pair_distance_over_rs", "min dist/(r·s)", "{:.2f}"),
-    ("collisions_per_robot", "collisions/robot", "{:.2f}"),
-    ("lost_per_robot", "lost/robot", "{:.2f}"),
-    ("paper_return_per_robot", "paper return/robot", "{:.3g}"),
+    ("time_avg_fraction_in_formation", "in formation (time-avg)", "{:.3f}", True),
+    ("time_avg_fraction_inside", "within 2 cm (time-avg)", "{:.3f}", True),
+    ("min_pair_distance_over_rs", "min dist/(r·s)", "{:.2f}", True),
+    ("collisions_per_robot", "collisions/robot", "{:.2f}", False),
+    ("lost_per_robot", "lost/robot", "{:.2f}", False),
+    ("paper_return_per_robot", "paper return/robot", "{:.3g}", True),
 ]
-REFERENCES = ("analytic", "zero", "random")
-CURVE_METRIC = "time_avg_fraction_inside"
+PRIMARY = "time_avg_fraction_in_formation"
+REFERENCES = ("analytic", "analytic-velocity", "zero", "random")
+CURVE_METRIC = "time_avg_fraction_in_formation"
 
 
 def iqm_interval(scores: np.ndarray, reps: int = 2000, seed: int = 0) -> tuple[float, float, float]:
@@ -61,72 +70,167 @@ def _is_reference(policy: str) -> bool:
     return policy.split("@")[0] in REFERENCES
 
 
+def policy_family(train_config: dict[str, Any], folder: str) -> str:
+    """A trained run's row name: its algorithm, ``-set`` for the Deep Sets extractor, ``residual`` for
+    residual PPO; the folder's name when there is no training config (BenchMARL's runs: mappo, ippo)."""
+    if not train_config:
+        return folder
+    algo = train_config.get("algo", "ppo")
+    if train_config.get("residual"):
+        return "residual"
+    if train_config.get("extractor", "flat") == "neighbor_set":
+        return f"{algo}-set"
+    return algo
+
+
+def _train_size(train_config: dict[str, Any], sizes: dict[str, int]) -> int | str | None:
+    """The swarm size a run was trained at: ``env.num_robots`` or the scenario's own, ``"mixed"``."""
+    if not train_config:
+        return None
+    if train_config.get("mixed_sizes"):
+        return "mixed"
+    n = (train_config.get("env") or {}).get("num_robots")
+    if n is None:
+        scenario = train_config.get("scenario", "door_circle")
+        if scenario not in sizes:
+            from swarm_region_env.config import load_config
+
+            sizes[scenario] = load_config(scenario).num_robots
+        n = sizes[scenario]
+    return int(n)
+
+
 def collect(runs: Path) -> list[dict[str, Any]]:
-    """Every evaluation episode under ``runs``, each tagged with its run (folder) and algorithm."""
-    rows = []
+    """Every evaluation episode under ``runs``, each tagged with its run (folder), its row's policy name,
+    the swarm size it was trained at and its agent-step budget (None for the reference policies)."""
+    from swarm_region_env.config import load_yaml
+
+    rows, sizes = [], {}
     for path in sorted(runs.rglob("metrics.json")):
         data = json.loads(path.read_text())
         if data.get("command") != "evaluate":
             continue
         run = path.parent.parent if path.parent.name.startswith("eval") else path.parent
+        cfg_path = run / "train_config.yaml"
+        train_config = load_yaml(cfg_path.read_text()) if cfg_path.is_file() else {}
         for ep in data["episodes"]:
             ep = dict(ep)
-            ep["run"] = str(run.relative_to(runs)) if not _is_reference(ep["policy"]) else "reference"
-            ep["algo"] = ep["policy"] if _is_reference(ep["policy"]) else run.parent.name
+            reference = _is_reference(ep["policy"])
+            ep["run"] = "reference" if reference else str(run.relative_to(runs))
+            ep["algo"] = ep["policy"] if reference else policy_family(train_config, run.parent.name)
+            ep["train_num_robots"] = None if reference else _train_size(train_config, sizes)
+            ep["agent_steps"] = None if reference else train_config.get("total_timesteps")
             rows.append(ep)
     return rows
 
 
+def tail(values: np.ndarray, higher_is_better: bool) -> tuple[float, float]:
+    """(worst, tail) of episode values: the worst episode, and the 10th percentile of a score (90th of a count)."""
+    values = np.asarray(values, dtype=float)
+    if higher_is_better:
+        return float(values.min()), float(np.percentile(values, 10))
+    return float(values.max()), float(np.percentile(values, 90))
+
+
 def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """One entry per (scenario, num_robots, algo): per metric the IQM and 95 % CI over runs (or, for the
-    reference policies, over their episodes, deduplicated by seed)."""
+    """One row per (scenario, policy, train_num_robots, eval_num_robots): per metric the IQM and 95 % CI over
+    runs (or, for the reference policies, over their episodes, deduplicated by seed), the worst episode and
+    the tail; with the runs, the episodes and the agent-step budget (None for references)."""
     groups: dict[tuple, dict[str, list[dict]]] = defaultdict(lambda: defaultdict(list))
     for r in rows:
-        key = (r["scenario"], r["num_robots"], r["algo"])
+        key = (r["scenario"], r["algo"], r.get("train_num_robots"), r["num_robots"])
         if _is_reference(r["algo"]):
             groups[key][f"seed{r['seed']}"] = [r]  # the same episode evaluated beside several runs: once
         else:
             groups[key][r["run"]].append(r)
     out = []
-    for (scenario, n, algo), runs in groups.items():
-        entry: dict[str, Any] = {"scenario": scenario, "num_robots": n, "algo": algo, "runs": len(runs),
-                                 "episodes": sum(len(v) for v in runs.values())}
-        for key, _, _ in METRICS:
-            scores = [np.mean([e[key] for e in eps if e.get(key) is not None]) for eps in runs.values()]
+    for (scenario, algo, train_n, n), runs in groups.items():
+        episodes = [e for eps in runs.values() for e in eps]
+        budgets = sorted({e.get("agent_steps") for e in episodes if e.get("agent_steps") is not None})
+        entry: dict[str, Any] = {"scenario": scenario, "policy": algo, "train_num_robots": train_n,
+                                 "eval_num_robots": n, "agent_steps": budgets[0] if len(budgets) == 1 else
+                                 (budgets or None), "runs": len(runs), "episodes": len(episodes)}
+        for key, _, _, higher in METRICS:
+            scores = [np.mean([e[key] for e in eps if e.get(key) is not None]) for eps in runs.values()
+                      if any(e.get(key) is not None for e in eps)]
             scores = [s for s in scores if np.isfinite(s)]
             est, lo, hi = iqm_interval(np.array(scores)) if scores else (np.nan, np.nan, np.nan)
-            entry[key] = {"iqm": est, "ci_low": lo, "ci_high": hi}
+            values = [e[key] for e in episodes if e.get(key) is not None and np.isfinite(e[key])]
+            worst, low_tail = tail(values, higher) if values else (np.nan, np.nan)
+            entry[key] = {"iqm": est, "ci_low": lo, "ci_high": hi, "worst": worst, "tail": low_tail}
         out.append(entry)
     order = {a: i for i, a in enumerate(REFERENCES)}
-    out.sort(key=lambda e: (e["scenario"], e["num_robots"], order.get(e["algo"].split("@")[0], 9), e["algo"]))
+
+    def sort_key(e):
+        t = e["train_num_robots"]
+        return (e["scenario"], e["eval_num_robots"], order.get(e["policy"].split("@")[0], 9),
+                -1 if t is None else (10**9 if t == "mixed" else t), e["policy"])
+
+    out.sort(key=sort_key)
     return out
 
 
-def table(entries: list[dict[str, Any]], num_robots: int | None = None, policies: tuple[str, ...] | None = None
-          ) -> str:
-    """Markdown of the entries (those with ``num_robots`` robots and ``policies`` only, if given):
-    IQM [95 % CI] per metric."""
-    head = "| scenario | N | policy | runs × episodes | " + " | ".join(h for _, h, _ in METRICS) + " |"
-    lines = [head, "|" + "---|" * (len(METRICS) + 4)]
+def _cell(v: dict[str, float], spec: str) -> str:
+    if v["ci_low"] == v["ci_high"]:
+        return fmt(v["iqm"], spec)
+    return f"{fmt(v['iqm'], spec)} [{fmt(v['ci_low'], spec)}, {fmt(v['ci_high'], spec)}]"
+
+
+def _steps(n: Any) -> str:
+    if n is None:
+        return "–"
+    if isinstance(n, list):
+        return ", ".join(_steps(x) for x in n)
+    return f"{n / 1e6:g} M"
+
+
+def table(entries: list[dict[str, Any]], num_robots: int | None = None, policies: tuple[str, ...] | None = None,
+          ceilings: dict[tuple[str, int], float] | None = None) -> str:
+    """Markdown of the entries (those evaluated with ``num_robots`` robots and ``policies`` only, if given):
+    IQM [95 % CI] per metric, the worst episode and 10th percentile of the formation score, the 90th
+    percentile of collisions per robot, and (with ``ceilings``) the task's kinematic ceiling."""
+    heads = [h for _, h, _, _ in METRICS]
+    heads.insert(1, "formation: worst, p10")
+    heads.insert(5, "collisions p90")
+    extra = ["ceiling (within 2 cm)"] if ceilings else []
+    head = ("| scenario | N | policy | trained at N | agent-steps | runs × episodes | " + " | ".join(heads + extra)
+            + " |")
+    lines = [head, "|" + "---|" * (len(heads) + len(extra) + 6)]
     for e in entries:
-        if (num_robots is not None and e["num_robots"] != num_robots) or (policies and e["algo"] not in policies):
+        if num_robots is not None and e["eval_num_robots"] != num_robots:
             continue
-        cells = []
-        for key, _, spec in METRICS:
-            v = e[key]
-            cells.append(fmt(v["iqm"], spec) if v["ci_low"] == v["ci_high"] else
-                         f"{fmt(v['iqm'], spec)} [{fmt(v['ci_low'], spec)}, {fmt(v['ci_high'], spec)}]")
-        runs = f"{e['runs']} × {e['episodes'] // max(e['runs'], 1)}" if not _is_reference(e["algo"]) else \
+        if policies and e["policy"] not in policies:
+            continue
+        cells = [_cell(e[key], spec) for key, _, spec, _ in METRICS]
+        primary, collisions = e[PRIMARY], e["collisions_per_robot"]
+        cells.insert(1, f"{fmt(primary['worst'], '{:.3f}')}, {fmt(primary['tail'], '{:.3f}')}")
+        cells.insert(5, fmt(collisions["tail"], "{:.2f}"))
+        if ceilings:
+            c = ceilings.get((e["scenario"], e["eval_num_robots"]))
+            cells.append("–" if c is None else fmt(c, "{:.3f}"))
+        runs = f"{e['runs']} × {e['episodes'] // max(e['runs'], 1)}" if not _is_reference(e["policy"]) else \
             f"{e['episodes']} episodes"
-        lines.append(f"| {e['scenario']} | {e['num_robots']} | {e['algo']} | {runs} | " + " | ".join(cells) + " |")
+        trained = "–" if e["train_num_robots"] is None else e["train_num_robots"]
+        lines.append(f"| {e['scenario']} | {e['eval_num_robots']} | {e['policy']} | {trained} | "
+                     f"{_steps(e['agent_steps'])} | {runs} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
+def read_ceilings(*folders: Path) -> dict[tuple[str, int], float]:
+    """(scenario, N) → the kinematic ceiling's mean over episodes, from the first ``ceiling.json`` found."""
+    for folder in folders:
+        path = folder / "ceiling.json"
+        if path.is_file():
+            return {(r["scenario"], int(r["num_robots"])): float(r["mean"]) for r in json.loads(path.read_text())}
+    return {}
+
+
 def curves(runs: Path) -> dict[tuple[str, str], list[tuple[np.ndarray, np.ndarray]]]:
-    """(scenario, algo) → per run (timesteps, metric) of its training curve (curve.csv)."""
+    """(scenario, policy at its training size) → per run (timesteps, metric) of its training curve (curve.csv)."""
     from swarm_region_env.config import load_yaml
 
     found: dict[tuple[str, str], list] = defaultdict(list)
+    sizes: dict[str, int] = {}
     for path in sorted(runs.rglob("curve.csv")):
         with open(path) as fh:
             rows = list(csv.DictReader(fh))
@@ -134,12 +238,15 @@ def curves(runs: Path) -> dict[tuple[str, str], list[tuple[np.ndarray, np.ndarra
             continue
         cfg_path = path.parent / "train_config.yaml"
         cfg = load_yaml(cfg_path.read_text()) if cfg_path.is_file() else {}
+        if CURVE_METRIC not in rows[0]:  # a curve of an earlier version, without the formation score
+            continue
         t = np.array([float(r["timesteps"]) for r in rows])
         v = np.array([float(r[CURVE_METRIC]) for r in rows])
         if not np.isfinite(v).any():  # a log without the metric (BenchMARL's has returns only)
             continue
         scenario = cfg.get("scenario") or path.parent.parent.parent.name
-        found[(scenario, path.parent.parent.name)].append((t, v))
+        label = f"{policy_family(cfg, path.parent.parent.name)} N={_train_size(cfg, sizes)}"
+        found[(scenario, label)].append((t, v))
     return found
 
 
@@ -173,7 +280,7 @@ def plot_curves(found: dict, path: Path, bins: int = 25) -> None:
             ax.fill_between(centres, lo, hi, alpha=0.25)
         ax.set_title(scenario, fontsize=9)
         ax.set_xlabel("agent-steps", fontsize=8)
-        ax.set_ylabel("time-avg within 2 cm (training episodes)", fontsize=8)
+        ax.set_ylabel("time-avg in formation (training episodes)", fontsize=8)
         ax.set_ylim(0, 1.02)
         ax.tick_params(labelsize=7)
         ax.legend(fontsize=7)
@@ -182,22 +289,130 @@ def plot_curves(found: dict, path: Path, bins: int = 25) -> None:
     plt.close(fig)
 
 
+def transfer_matrix(entries: list[dict[str, Any]], scenario: str, policies: tuple[str, ...] = ("ppo", "ppo-set")
+                    ) -> tuple[list[tuple[str, Any]], list[int], np.ndarray]:
+    """The IQM formation score of the ``policies`` rows of a scenario as a matrix: rows (policy, trained at N)
+    (N = 10, 100, mixed where present), columns the evaluation sizes; NaN where not evaluated."""
+    rows = sorted({(e["policy"], e["train_num_robots"]) for e in entries
+                   if e["scenario"] == scenario and e["policy"] in policies and e["train_num_robots"] is not None},
+                  key=lambda r: (policies.index(r[0]), 10**9 if r[1] == "mixed" else r[1]))
+    sizes = sorted({e["eval_num_robots"] for e in entries if e["scenario"] == scenario})
+    values = np.full((len(rows), len(sizes)), np.nan)
+    for e in entries:
+        key = (e["policy"], e["train_num_robots"])
+        if e["scenario"] == scenario and key in rows:
+            values[rows.index(key), sizes.index(e["eval_num_robots"])] = e[PRIMARY]["iqm"]
+    return rows, sizes, values
+
+
+def transfer_table(entries: list[dict[str, Any]], scenario: str) -> str:
+    """Markdown of :func:`transfer_matrix` with the analytic controller's row (its score at each N) below."""
+    rows, sizes, values = transfer_matrix(entries, scenario)
+    lines = [f"| {scenario}: trained on ↓, evaluated at N → | " + " | ".join(str(n) for n in sizes) + " |",
+             "|" + "---|" * (len(sizes) + 1)]
+    for (policy, train_n), vals in zip(rows, values, strict=True):
+        lines.append(f"| {policy}, N = {train_n} | " + " | ".join(fmt(v, "{:.3f}") for v in vals) + " |")
+    ref = {e["eval_num_robots"]: e[PRIMARY]["iqm"] for e in entries if e["scenario"] == scenario and
+           e["policy"] == "analytic"}
+    if ref:
+        lines.append("| analytic (2 ms) | " + " | ".join(fmt(ref.get(n), "{:.3f}") for n in sizes) + " |")
+    return "\n".join(lines)
+
+
+def plot_transfer(entries: list[dict[str, Any]], scenarios: list[str], path: Path) -> None:
+    """Heat-maps of :func:`transfer_matrix`, one per scenario, each cell the IQM formation score."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(scenarios), figsize=(4.6 * len(scenarios), 3.2), squeeze=False)
+    for ax, scenario in zip(axes[0], scenarios, strict=True):
+        rows, sizes, values = transfer_matrix(entries, scenario)
+        im = ax.imshow(values, vmin=0.0, vmax=1.0, cmap="viridis", aspect="auto")
+        ax.set_xticks(range(len(sizes)), [str(n) for n in sizes], fontsize=8)
+        ax.set_yticks(range(len(rows)), [f"{p}, N={n}" for p, n in rows], fontsize=8)
+        for i in range(len(rows)):
+            for j in range(len(sizes)):
+                if np.isfinite(values[i, j]):
+                    ax.text(j, i, f"{values[i, j]:.2f}", ha="center", va="center", fontsize=7,
+                            color="white" if values[i, j] < 0.6 else "black")
+        ax.set_xlabel("evaluated at N", fontsize=8)
+        ax.set_title(f"{scenario}: in formation (IQM)", fontsize=9)
+    fig.colorbar(im, ax=axes[0].tolist(), shrink=0.8)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def plot_profiles(rows: list[dict[str, Any]], scenarios: list[str], n: int, path: Path) -> list[str]:
+    """rliable's performance profiles of the formation score over the ``scenarios`` at N = ``n``: for each
+    policy trained at n (and the analytic controller), the fraction of runs (episodes, for references)
+    scoring above τ, with 95 % bootstrap bands. Returns the policies drawn."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from rliable import library as rly
+    from rliable import plot_utils
+
+    per: dict[str, dict[str, dict[str, list[float]]]] = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
+    for r in rows:
+        if r["num_robots"] != n or r["scenario"] not in scenarios or r.get(PRIMARY) is None:
+            continue
+        if not _is_reference(r["algo"]) and r.get("train_num_robots") != n:
+            continue
+        if _is_reference(r["algo"]) and r["algo"] != "analytic":
+            continue
+        unit = f"seed{r['seed']}" if _is_reference(r["algo"]) else r["run"]
+        per[r["algo"]][r["scenario"]][unit].append(r[PRIMARY])
+    scores = {}
+    for policy, tasks in per.items():
+        if set(tasks) != set(scenarios):
+            continue  # a profile needs every task
+        runs = min(len(u) for u in tasks.values())
+        scores[policy] = np.array([[np.mean(v) for v in list(tasks[s].values())[:runs]] for s in scenarios]).T
+    if not scores:
+        return []
+    taus = np.linspace(0.0, 1.0, 101)
+    saved = np.random.get_state()
+    np.random.seed(0)
+    try:
+        profiles, cis = rly.create_performance_profile(scores, taus, reps=500)
+    finally:
+        np.random.set_state(saved)
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    plot_utils.plot_performance_profiles(profiles, taus, performance_profile_cis=cis, ax=ax,
+                                         xlabel="time-avg in formation (τ)",
+                                         ylabel="fraction of runs scoring > τ")
+    ax.set_title(f"performance profiles at N = {n}: {', '.join(scenarios)}", fontsize=9)
+    ax.legend(list(profiles), fontsize=7, loc="lower left")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return sorted(scores)
+
+
 def build(runs: Path, out: Path) -> str:
-    """Collect, aggregate, write the table, JSON and curves; return the table."""
+    """Collect, aggregate, write the tables (all rows, and one per evaluation size), JSON and curves;
+    return the table of all rows."""
     rows = collect(runs)
     if not rows:
         raise UsageError(f"--runs: no evaluation metrics.json under {runs} (run swarm-region evaluate first)")
     entries = aggregate(rows)
     out.mkdir(parents=True, exist_ok=True)
-    text = table(entries)
+    ceilings = read_ceilings(runs, out)
+    text = table(entries, ceilings=ceilings)
     (out / "leaderboard.md").write_text(text + "\n")
-    sizes = sorted({e["num_robots"] for e in entries})
-    if sizes:
-        (out / f"leaderboard_n{sizes[0]}.md").write_text(table(entries, sizes[0]) + "\n")
-        if len(sizes) > 1:  # zero-shot transfer: the models trained at the smallest size, against the controller
-            transfer = "\n\n".join(table(entries, n, ("analytic", "zero", "ppo")) for n in sizes[1:])
-            (out / "transfer.md").write_text(transfer + "\n")
+    for n in sorted({e["eval_num_robots"] for e in entries}):
+        (out / f"leaderboard_n{n}.md").write_text(table(entries, n, ceilings=ceilings) + "\n")
     (out / "leaderboard.json").write_text(json.dumps(jsonable(entries), indent=1))
+    mixed = sorted({e["scenario"] for e in entries if e["train_num_robots"] == "mixed"})
+    if mixed:
+        (out / "transfer.md").write_text("\n\n".join(transfer_table(entries, s) for s in mixed) + "\n")
+        plot_transfer(entries, mixed, out / "transfer.png")
+    at_100 = sorted({e["scenario"] for e in entries if e["eval_num_robots"] == 100 and e["train_num_robots"] == 100})
+    if at_100:
+        plot_profiles(rows, at_100, 100, out / "profiles_n100.png")
     found = curves(runs)
     if found:
         plot_curves(found, out / "curves.png")

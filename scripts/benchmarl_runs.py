@@ -2,15 +2,18 @@
 
 Runs in the BenchMARL environment (torchrl < 0.12; see examples/benchmarl_mappo.py):
 
-    python scripts/benchmarl_runs.py [--levels LEVEL ...] [--algos mappo ippo] [--seeds 5] --out runs/leaderboard
+    python scripts/benchmarl_runs.py [--levels LEVEL ...] [--algos mappo ippo] [--seeds 0 1 2 3 4] --out runs/scale
+    python scripts/benchmarl_runs.py --levels level3_door --num-robots 100 --agent-steps 5000000 --swarms 4
 
-Per (level, algorithm, seed): BenchMARL trains for ``--frames`` robot-steps on K swarms stepped as
-one array program (MAPPO's critic reads the swarm's state, IPPO's the robot's own observation),
-then the deterministic policy runs the level's full episodes on the held-out seeds
-1000..1000+episodes−1, one swarm each, and ``OUT/<level>/<algo>/seed<S>/eval/metrics.json`` gets
-the rows in the schema of :mod:`baselines.results`, so ``swarm-region leaderboard`` ranks them with
-the SB3 runs. ``curve.csv`` has SB3's columns with the mean training return per iteration (BenchMARL
-logs no other episode metric, so the leaderboard draws no curve for these runs).
+Per (level, algorithm, seed): BenchMARL trains for ``--agent-steps`` robot-steps (PPO's budget: 3 M at
+N = 10, 5 M at N = 100) on K swarms of ``--num-robots`` stepped as one array program (MAPPO's critic
+reads the swarm's state, IPPO's the robot's own observation), then the deterministic policy runs the
+level's full episodes on the held-out seeds 1000..1000+episodes−1, one swarm each, and
+``OUT/<level>[_n<N>]_<algo>/seed<S>/eval_n<N>/metrics.json`` gets the rows in the schema of
+:mod:`baselines.results`, with a ``train_config.yaml`` naming the task, the algorithm and the budget,
+so ``swarm-region leaderboard`` ranks them with the SB3 runs. ``curve.csv`` has SB3's columns with the
+mean training return per iteration (BenchMARL logs no other episode metric, so the leaderboard draws
+no curve for these runs).
 """
 
 from __future__ import annotations
@@ -38,10 +41,11 @@ from swarm_region_env.benchmarl_task import SwarmRegionTask
 from swarm_region_env.torchrl_env import SwarmTorchEnv
 
 
-def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path) -> Experiment:
+def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path, num_robots: int) -> Experiment:
     task = getattr(SwarmRegionTask, level.upper()).get_task(
-        {"scenario": level, "duration": 4.0, "start_time": [0.0, 12.0] if level in ("level2_scaling", "level3_door")
-         else [0.0, 8.0] if level == "level4_tunnel" else 0.0})
+        {"scenario": level, "num_robots": num_robots, "duration": 4.0,
+         "start_time": [0.0, 12.0] if level in ("level2_scaling", "level3_door")
+         else [0.0, 8.0] if level == "level4_tunnel" else [0.0, 4.0] if level == "level1_translating" else 0.0})
     cfg = ExperimentConfig.get_from_yaml()
     cfg.sampling_device = cfg.train_device = "cpu"
     cfg.max_n_frames = frames
@@ -63,16 +67,18 @@ def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path)
     return experiment
 
 
-def evaluate(policy, level: str, algo: str, episodes: int, out: Path, seed: int = 1000) -> list[dict]:
+def evaluate(policy, level: str, algo: str, episodes: int, out: Path, num_robots: int, seed: int = 1000
+             ) -> list[dict]:
     rows = []
     for k in range(episodes):
-        env = SwarmTorchEnv(level, num_swarms=1)
+        env = SwarmTorchEnv(level, num_swarms=1, num_robots=num_robots)
         env.set_seed(seed + k)
         with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
             env.rollout(env.vector.config.num_steps + 1, policy=policy, break_when_any_done=True)
         rows.append(episode_row(env.vector.config, algo, seed + k, env.vector.core.summary(0)))
-    (out / "eval").mkdir(parents=True, exist_ok=True)
-    write_metrics(out / "eval" / "metrics.json", "evaluate", rows, KEYS)
+    folder = out / f"eval_n{num_robots}"
+    folder.mkdir(parents=True, exist_ok=True)
+    write_metrics(folder / "metrics.json", "evaluate", rows, KEYS, {"num_robots": num_robots})
     return rows
 
 
@@ -95,23 +101,31 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--levels", nargs="+", default=list_scenarios("learner"))
     p.add_argument("--algos", nargs="+", default=["mappo", "ippo"], choices=("mappo", "ippo"))
-    p.add_argument("--seeds", type=int, default=5)
-    p.add_argument("--frames", type=int, default=96_000, help="swarm-steps per run (× 10 robots = agent-steps)")
+    p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2, 3, 4])
+    p.add_argument("--num-robots", type=int, default=10, help="swarm size trained and evaluated at (default 10)")
+    p.add_argument("--agent-steps", type=int, default=3_000_000,
+                   help="robot-steps per run, PPO's budget (default 3 M, the N = 10 one; 5 M at N = 100)")
     p.add_argument("--swarms", type=int, default=32)
     p.add_argument("--episodes", type=int, default=20)
-    p.add_argument("--out", type=Path, default=Path("runs/leaderboard"))
+    p.add_argument("--out", type=Path, default=Path("runs/scale"))
     args = p.parse_args(argv)
     torch.set_num_threads(1)
-    for seed in range(args.seeds):
+    n = args.num_robots
+    frames = args.agent_steps // n  # BenchMARL counts swarm-steps (one frame: a step of one swarm)
+    for seed in args.seeds:
         for level in args.levels:
             for algo in args.algos:
-                out = args.out / level / algo / f"seed{seed}"
-                if (out / "eval" / "metrics.json").is_file():
+                out = args.out / (f"{level}_{algo}" if n == 10 else f"{level}_n{n}_{algo}") / f"seed{seed}"
+                if (out / f"eval_n{n}" / "metrics.json").is_file():
                     continue
                 start = time.perf_counter()
-                experiment = train(level, algo, seed, args.frames, args.swarms, out)
-                rows = evaluate(experiment.policy, level, algo, args.episodes, out)
-                write_curve(Path(experiment.folder_name), out, args.swarms * 200 * rows[0]["num_robots"])
+                experiment = train(level, algo, seed, frames, args.swarms, out, n)
+                rows = evaluate(experiment.policy, level, algo, args.episodes, out, n)
+                (out / "train_config.yaml").write_text(
+                    f"# BenchMARL 1.5.2 ({algo}), written by scripts/benchmarl_runs.py\nscenario: {level}\n"
+                    f"algo: {algo}\ntotal_timesteps: {experiment.total_frames * n}\nseed: {seed}\n"
+                    f"num_swarms: {args.swarms}\nenv: {{num_robots: {n}}}\n")
+                write_curve(Path(experiment.folder_name), out, args.swarms * 200 * n)
                 print(f"{level} {algo} seed {seed}: {experiment.total_frames} frames, "
                       f"time-avg inside {np.mean([r['time_avg_fraction_inside'] for r in rows]):.3f}, "
                       f"{time.perf_counter() - start:.0f} s", flush=True)

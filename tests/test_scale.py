@@ -185,3 +185,95 @@ def test_imitation_loss_falls_and_the_model_evaluates(tmp_path):
     policy = LearnedPolicy.load(path)
     roll = run_episode(make("level1_translating"), policy, seed=1000)
     assert roll.summary["time_avg_fraction_inside"] > 0.5  # zero action: 0.40
+
+
+def test_every_shipped_training_config_validates_with_its_task():
+    from pathlib import Path
+
+    from baselines.train import TrainConfig
+
+    paths = sorted(Path(__file__).resolve().parents[1].glob("configs/train/*.yaml"))
+    assert len(paths) > 20
+    for path in paths:
+        cfg = TrainConfig.from_sources(path)  # also checks the discount against the task's lost penalty
+        assert cfg.total_timesteps >= 600_000, path.name
+
+
+def _evaluation(folder, policy, scores, n, scenario="level3_door"):
+    """A metrics.json as evaluate writes it: one episode per score (formation, inside, collisions)."""
+    from baselines.results import write_metrics
+
+    rows = [{"scenario": scenario, "policy": policy, "seed": 1000 + i, "num_robots": n,
+             "time_avg_fraction_in_formation": f, "time_avg_fraction_inside": f + 0.05,
+             "min_pair_distance_over_rs": 0.5, "collisions_per_robot": c, "lost_per_robot": 0.0,
+             "paper_return_per_robot": -1.0} for i, (f, c) in enumerate(scores)]
+    folder.mkdir(parents=True)
+    write_metrics(folder / "metrics.json", "evaluate", rows, ["time_avg_fraction_in_formation"])
+
+
+def test_leaderboard_rows_carry_sizes_budget_and_tails(tmp_path):
+    pytest.importorskip("rliable", reason="the leaderboard's intervals use rliable ('rl' extra)")
+    import json
+
+    from baselines.leaderboard import build
+
+    runs = tmp_path / "runs"
+    for seed, base in enumerate((0.80, 0.82, 0.84, 0.86, 0.88)):
+        run = runs / "level3_door_n100_set" / f"seed{seed}"
+        _evaluation(run / "eval_n100", f"seed{seed}", [(base, 1.0), (base + 0.02, 3.0), (base - 0.5, 9.0)], 100)
+        (run / "train_config.yaml").write_text("scenario: level3_door\nalgo: ppo\nextractor: neighbor_set\n"
+                                               "total_timesteps: 5000000\nenv: {num_robots: 100}\n")
+    mixed = runs / "level3_door_mixed_ppo" / "seed0"
+    _evaluation(mixed / "eval_n200", "seed0", [(0.7, 2.0)] * 3, 200)
+    (mixed / "train_config.yaml").write_text("scenario: level3_door\nalgo: ppo\ntotal_timesteps: 5000000\n"
+                                             "mixed_sizes: {10: 16, 100: 2}\nenv: {num_robots: 100}\n")
+    _evaluation(runs / "level3_door" / "reference" / "eval_n100", "analytic", [(0.9, 1.5), (0.95, 1.0)], 100)
+    (runs / "ceiling.json").write_text(json.dumps([{"scenario": "level3_door", "num_robots": 100, "mean": 0.997}]))
+    text = build(runs, tmp_path / "board")
+    rows = json.loads((tmp_path / "board" / "leaderboard.json").read_text())
+    by = {(r["policy"], r["train_num_robots"], r["eval_num_robots"]): r for r in rows}
+    learned = by[("ppo-set", 100, 100)]
+    assert learned["agent_steps"] == 5_000_000 and learned["runs"] == 5 and learned["episodes"] == 15
+    formation = learned["time_avg_fraction_in_formation"]
+    assert set(formation) == {"iqm", "ci_low", "ci_high", "worst", "tail"}
+    episodes = np.array([[b, b + 0.02, b - 0.5] for b in (0.80, 0.82, 0.84, 0.86, 0.88)]).ravel()
+    assert formation["worst"] == pytest.approx(0.30) and formation["tail"] == pytest.approx(np.percentile(episodes, 10))
+    collisions = learned["collisions_per_robot"]
+    assert collisions["worst"] == 9.0 and collisions["tail"] == pytest.approx(np.percentile([1, 3, 9] * 5, 90))
+    assert by[("ppo", "mixed", 200)]["agent_steps"] == 5_000_000
+    reference = by[("analytic", None, 100)]
+    assert reference["agent_steps"] is None and reference["train_num_robots"] is None and reference["runs"] == 2
+    assert "0.997" in text and "ppo-set" in text
+    assert (tmp_path / "board" / "transfer.md").is_file() and (tmp_path / "board" / "transfer.png").is_file()
+    assert (tmp_path / "board" / "profiles_n100.png").is_file()
+
+
+def test_the_reference_velocity_policy_commands_the_controllers_velocity_field():
+    from baselines.analytic import AnalyticController, control_terms
+    from baselines.policies import make_policy
+    from swarm_region_env import actions as act
+
+    env = make("level3_door", start_time=5.0)
+    env.reset_arrays(seed=2)
+    policy = make_policy("analytic-velocity")
+    policy.reset(env)
+    a = policy.act(None, env.agent_indices)
+    assert a.shape == (10, 2) and np.all(np.abs(a) <= 1.0)
+    # unclipped rows: the commanded velocity is flow + κ (ẋ_r − flow), κ = k_p / gain = 5
+    target = act.to_command(a, env.config.action, env.core.snapshot).target
+    flow = act.flow_velocity(env.core.snapshot)
+    ctrl = AnalyticController()
+    from baselines.evaluate import analytic_config
+
+    ctrl.configure(analytic_config(env.config, None), 10)
+    terms = control_terms(env.core.paper_observations(), np.zeros((10, 2)), ctrl.region, ctrl.gains,
+                          env.config.spacing_radius, 1.0, 1.0, 12)
+    free = np.all(np.abs(a) < 1.0, axis=1)
+    assert free.any()
+    np.testing.assert_allclose(target[free], (flow + 5.0 * (terms.xr_dot - flow))[free], atol=1e-12)
+    policy = make_policy("analytic-velocity")
+    policy.gain = 1.0
+    policy.reset(env)
+    one = act.to_command(policy.act(None, env.agent_indices), env.config.action, env.core.snapshot).target
+    free = np.all(np.abs(policy.act(None, env.agent_indices)) < 1.0, axis=1)
+    np.testing.assert_allclose(one[free], terms.xr_dot[free], atol=1e-12)

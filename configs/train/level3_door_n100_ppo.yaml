@@ -1,14 +1,13 @@
-# PPO from scratch at the paper's size: level3_door with 100 robots (the level's geometry and the
-# learner's speeds scaled to 100 robots), one MLP policy shared by every robot. Training episodes
-# are 4 s windows starting at a random time of the schedule; evaluation runs the full 16 s from t = 0.
+# PPO from scratch, an MLP over the flat observation, at the paper's size: level 3 (door_circle for learners) with 100 robots (geometry and learner speeds
+# scaled to 100), one policy shared by every robot; 4 s training windows at random schedule times.
 scenario: level3_door
 algo: ppo
-total_timesteps: 5000000           # agent-steps: the N = 100 budget of every learned family
+normalize: true
+policy_net: [64, 64]
+total_timesteps: 5000000            # agent-steps: the N = 100 budget of every learned family
 num_swarms: 4                      # 400 robots per step
 env: {num_robots: 100}
 train_env: {duration: 4.0, start_time: [0.0, 12.0]}
-normalize: true
-policy_net: [64, 64]
 hyperparams:
   n_steps: 32                      # × 400 slots = 12,800 samples per update
   batch_size: 1280

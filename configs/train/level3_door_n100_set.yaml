@@ -1,19 +1,18 @@
-# As level3_door_n100_ppo.yaml with a permutation-invariant input: Deep Sets over the neighbour
-# slots (baselines.extractors.NeighborSetExtractor), the MLP on top. Observations are not normalised
-# (the extractor reads the neighbour mask as 0/1; the learner's observation is of order one).
+# PPO from scratch, Deep Sets over the neighbour slots, then an MLP, at the paper's size: level 3 (door_circle for learners) with 100 robots (geometry and learner speeds
+# scaled to 100), one policy shared by every robot; 4 s training windows at random schedule times.
 scenario: level3_door
 algo: ppo
-total_timesteps: 5000000
-num_swarms: 4
-env: {num_robots: 100}
-train_env: {duration: 4.0, start_time: [0.0, 12.0]}
 normalize: true
-normalize_obs: false
-extractor: neighbor_set
+normalize_obs: false            # the extractor reads the neighbour mask as 0/1
+extractor: neighbor_set           # Deep Sets over the neighbour slots (baselines.extractors)
 extractor_kwargs: {hidden: 32, layers: 2}
 policy_net: [64, 64]
+total_timesteps: 5000000            # agent-steps: the N = 100 budget of every learned family
+num_swarms: 4                      # 400 robots per step
+env: {num_robots: 100}
+train_env: {duration: 4.0, start_time: [0.0, 12.0]}
 hyperparams:
-  n_steps: 32
+  n_steps: 32                      # × 400 slots = 12,800 samples per update
   batch_size: 1280
   n_epochs: 5
   learning_rate: 0.0003
