@@ -70,12 +70,42 @@ def _is_reference(policy: str) -> bool:
     return policy.split("@")[0] in REFERENCES
 
 
-def policy_family(train_config: dict[str, Any], folder: str) -> str:
+def _init_config(train_config: dict[str, Any], runs: Path | None = None) -> dict[str, Any]:
+    """The training config of the model a run started from (``init_from``), or {}: beside that model, or
+    under ``runs`` at the same <run>/seed<S>/ (results copied away from where they were trained)."""
+    from swarm_region_env.config import load_yaml
+
+    source = train_config.get("init_from")
+    if not source:
+        return {}
+    candidates = [Path(source).parent / "train_config.yaml"]
+    if runs is not None:
+        candidates.append(runs.joinpath(*Path(source).parts[-3:-1]) / "train_config.yaml")
+    for path in candidates:
+        if path.is_file():
+            return load_yaml(path.read_text())
+    return {}
+
+
+def agent_steps(train_config: dict[str, Any], runs: Path | None = None) -> int | None:
+    """A run's agent-step budget: its own, plus that of the model it started from (``init_from``)."""
+    own = train_config.get("total_timesteps")
+    if own is None:
+        return None
+    before = _init_config(train_config, runs)
+    return int(own) + ((agent_steps(before, runs) or 0) if before else 0)
+
+
+def policy_family(train_config: dict[str, Any], folder: str, runs: Path | None = None) -> str:
     """A trained run's row name: its algorithm, ``-set`` for the Deep Sets extractor, ``residual`` for
-    residual PPO; the folder's name when there is no training config (BenchMARL's runs: mappo, ippo)."""
+    residual PPO, ``<first>+ppo`` for PPO started from another run's model (``init_from``); the folder's
+    name when there is no training config (BenchMARL's runs: mappo, ippo)."""
     if not train_config:
         return folder
     algo = train_config.get("algo", "ppo")
+    before = _init_config(train_config, runs)
+    if before:
+        return f"{policy_family(before, folder, runs)}+{algo}"
     if train_config.get("residual"):
         return "residual"
     if train_config.get("extractor", "flat") == "neighbor_set":
@@ -117,9 +147,9 @@ def collect(runs: Path) -> list[dict[str, Any]]:
             ep = dict(ep)
             reference = _is_reference(ep["policy"])
             ep["run"] = "reference" if reference else str(run.relative_to(runs))
-            ep["algo"] = ep["policy"] if reference else policy_family(train_config, run.parent.name)
+            ep["algo"] = ep["policy"] if reference else policy_family(train_config, run.parent.name, runs)
             ep["train_num_robots"] = None if reference else _train_size(train_config, sizes)
-            ep["agent_steps"] = None if reference else train_config.get("total_timesteps")
+            ep["agent_steps"] = None if reference else agent_steps(train_config, runs)
             rows.append(ep)
     return rows
 
@@ -133,23 +163,23 @@ def tail(values: np.ndarray, higher_is_better: bool) -> tuple[float, float]:
 
 
 def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """One row per (scenario, policy, train_num_robots, eval_num_robots): per metric the IQM and 95 % CI over
+    """One row per (scenario, policy, train_num_robots, eval_num_robots, agent-step budget): per metric the
+    IQM and 95 % CI over
     runs (or, for the reference policies, over their episodes, deduplicated by seed), the worst episode and
     the tail; with the runs, the episodes and the agent-step budget (None for references)."""
     groups: dict[tuple, dict[str, list[dict]]] = defaultdict(lambda: defaultdict(list))
     for r in rows:
-        key = (r["scenario"], r["algo"], r.get("train_num_robots"), r["num_robots"])
+        key = (r["scenario"], r["algo"], r.get("train_num_robots"), r["num_robots"], r.get("agent_steps"))
         if _is_reference(r["algo"]):
             groups[key][f"seed{r['seed']}"] = [r]  # the same episode evaluated beside several runs: once
         else:
             groups[key][r["run"]].append(r)
     out = []
-    for (scenario, algo, train_n, n), runs in groups.items():
+    for (scenario, algo, train_n, n, budget), runs in groups.items():
         episodes = [e for eps in runs.values() for e in eps]
-        budgets = sorted({e.get("agent_steps") for e in episodes if e.get("agent_steps") is not None})
         entry: dict[str, Any] = {"scenario": scenario, "policy": algo, "train_num_robots": train_n,
-                                 "eval_num_robots": n, "agent_steps": budgets[0] if len(budgets) == 1 else
-                                 (budgets or None), "runs": len(runs), "episodes": len(episodes)}
+                                 "eval_num_robots": n, "agent_steps": budget, "runs": len(runs),
+                                 "episodes": len(episodes)}
         for key, _, _, higher in METRICS:
             scores = [np.mean([e[key] for e in eps if e.get(key) is not None]) for eps in runs.values()
                       if any(e.get(key) is not None for e in eps)]
@@ -164,7 +194,7 @@ def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     def sort_key(e):
         t = e["train_num_robots"]
         return (e["scenario"], e["eval_num_robots"], order.get(e["policy"].split("@")[0], 9),
-                -1 if t is None else (10**9 if t == "mixed" else t), e["policy"])
+                -1 if t is None else (10**9 if t == "mixed" else t), e["policy"], e["agent_steps"] or 0)
 
     out.sort(key=sort_key)
     return out
@@ -245,7 +275,7 @@ def curves(runs: Path) -> dict[tuple[str, str], list[tuple[np.ndarray, np.ndarra
         if not np.isfinite(v).any():  # a log without the metric (BenchMARL's has returns only)
             continue
         scenario = cfg.get("scenario") or path.parent.parent.parent.name
-        label = f"{policy_family(cfg, path.parent.parent.name)} N={_train_size(cfg, sizes)}"
+        label = f"{policy_family(cfg, path.parent.parent.name, runs)} N={_train_size(cfg, sizes)}"
         found[(scenario, label)].append((t, v))
     return found
 

@@ -73,6 +73,12 @@ class TrainConfig(BaseModel):
     checkpoint_every: int = Field(1_000_000, ge=1, description="agent-steps between checkpoints")
     policy_net: list[int] = Field(default_factory=lambda: [64, 64])
     imitation: ImitationSettings = Field(default_factory=ImitationSettings, description="algo imitation's settings")
+    init_from: str | None = Field(
+        None, description="start PPO from this saved model's policy (its actor, extractor and critic weights; "
+        "the same policy_net, extractor and observation normalisation), e.g. an imitation run's model.zip: a "
+        "path, relative to the training YAML's folder or the current one")
+    init_log_std: float | None = Field(None, description="with init_from: set the policy's log std to this (a "
+                                       "cloned policy's std is 1, which would bury what it learnt in noise)")
 
     @classmethod
     def from_sources(cls, path: Path | None = None, overrides: dict[str, Any] | None = None,
@@ -92,6 +98,12 @@ class TrainConfig(BaseModel):
             if not isinstance(data, dict):
                 raise ConfigError(f"--config: {path} must hold a mapping of training keys, got {type(data).__name__}")
         data.update({k: v for k, v in fields.items() if v is not None})
+        if data.get("init_from"):  # "{seed}" in the path: the run of the same seed
+            data["init_from"] = str(data["init_from"]).replace("{seed}", str(data.get("seed", 0)))
+            if path is not None and not Path(data["init_from"]).is_absolute():
+                beside = Path(path).parent / data["init_from"]
+                if beside.is_file():
+                    data["init_from"] = str(beside)
         for key, value in (overrides or {}).items():
             if key.split(".", 1)[0] in cls.model_fields:
                 data = deep_merge(data, {key: value})
@@ -114,6 +126,9 @@ class TrainConfig(BaseModel):
                               "residual; set normalize_obs: false (or normalize: false), workers: 1")
         if cfg.mixed_sizes and cfg.workers > 1:
             raise ConfigError("workers: mixed_sizes runs its batches in one process; use workers: 1")
+        if cfg.init_from is not None and (cfg.algo != "ppo" or not cfg.init_from.endswith(".zip")):
+            raise ConfigError(f"init_from: {cfg.init_from!r} must be a saved model .zip to start PPO from "
+                              f"(algo ppo; got algo {cfg.algo!r})")
         if cfg.workers > cfg.num_swarms:
             raise ConfigError(f"workers: {cfg.workers} workers need at least as many swarms (num_swarms = "
                               f"{cfg.num_swarms})")
@@ -212,6 +227,16 @@ def build_model(cfg: TrainConfig, venv, tb_dir: Path | None, timesteps: int):
         params.update(n_steps=n_steps, batch_size=batch)
     model = algorithm(cfg.algo)("MlpPolicy", venv, seed=cfg.seed, tensorboard_log=str(tb_dir) if tb_dir else None,
                                 verbose=0, device="cpu", policy_kwargs=policy_kwargs, **params)
+    if cfg.init_from is not None:
+        import torch
+
+        if not Path(cfg.init_from).is_file():
+            raise ConfigError(f"init_from: model {cfg.init_from!r} not found (train the run it names first)")
+        source = algorithm("ppo").load(cfg.init_from, device="cpu")
+        model.policy.load_state_dict(source.policy.state_dict())
+        if cfg.init_log_std is not None:
+            with torch.no_grad():
+                model.policy.log_std.fill_(cfg.init_log_std)
     return model, planned
 
 

@@ -5,7 +5,9 @@
     python scripts/scale_runs.py --references level3_door --sizes 10 20 50 100 200 --out runs/scale
 
 Per run: ``swarm-region train --config configs/train/<name>.yaml --seed S --out OUT/<name>/seed<S>``
-(its log in ``train.log``), then ``swarm-region evaluate`` of its model on the held-out seeds
+(a config that starts from another run's model, ``init_from: runs/scale/<first>/seed{seed}/model.zip``,
+has its first stage trained and evaluated under OUT first), then ``swarm-region evaluate`` of its model
+on the held-out seeds
 1000..1000+episodes−1 at each ``--sizes`` N (``eval_n<N>/``; the model's own task, with num_robots
 set). ``--references LEVEL``: the reference rows of a level (analytic at 2 ms and at the level's
 period, analytic-velocity, zero, random) at each N, in ``OUT/<level>/reference/eval_n<N>/``. Jobs run
@@ -41,6 +43,11 @@ def run_job(job: tuple) -> str:
     model = out / "model.zip"
     if not model.is_file():
         cfg = TrainConfig.from_sources(Path(f"configs/train/{name}.yaml"), seed=seed)
+        if cfg.init_from is not None:  # a second stage: the first (…/<first>/seed<S>/model.zip) under OUT, first
+            first = Path(cfg.init_from).parts[-3]
+            run_job(("train", first, seed, out.parent.parent / first / f"seed{seed}", episodes, sizes))
+            cfg = TrainConfig.from_sources(Path(f"configs/train/{name}.yaml"), seed=seed,
+                                           init_from=str(out.parent.parent / first / f"seed{seed}" / "model.zip"))
         out.mkdir(parents=True, exist_ok=True)
         train(cfg, out, progress=False)
     trained = time.perf_counter() - start
