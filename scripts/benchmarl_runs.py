@@ -52,7 +52,9 @@ def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path,
     cfg.on_policy_collected_frames_per_batch = swarms * 200  # one 4 s episode of every swarm per iteration
     cfg.on_policy_n_envs_per_worker = swarms
     cfg.on_policy_n_minibatch_iters = 10
-    cfg.on_policy_minibatch_size = 1600
+    # a quarter of each batch (1,600 of 6,400 swarm-steps at 32 swarms); a minibatch larger than the batch
+    # (1,600 of 800 with 4 swarms of 100) diverged to NaN actions after 27 iterations
+    cfg.on_policy_minibatch_size = max(1, swarms * 200 // 4)
     cfg.lr = 3e-4
     cfg.gamma = 0.98
     cfg.evaluation = False
