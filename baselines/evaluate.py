@@ -61,7 +61,7 @@ def entries(task: SwarmConfig, models: list[str], policies: list[str], analytic:
         if name != "analytic":
             rows.append((name, name, task))
     for path in models:
-        rows.append((Path(path).parent.name, path, task))
+        rows.append((LearnedPolicy.files(path)[2], path, task))
     return rows
 
 

@@ -29,19 +29,29 @@ class LearnedPolicy(Policy):
         self.residual = AnalyticController() if train_config.get("residual") else None
         self.residual_scale = float(train_config.get("residual_scale", 0.25))
 
+    @staticmethod
+    def files(path: str | Path) -> tuple[Path, Path, str]:
+        """The training config and the observation statistics of a saved model, and its name: beside a
+        shipped ``<name>.zip`` they are ``<name>.yaml`` and ``<name>.obs_rms.npz``; beside a training run's
+        ``model.zip`` (``swarm-region train``'s output) ``train_config.yaml`` and ``obs_rms.npz``, and the
+        name is the run's folder."""
+        path = Path(path)
+        own = path.with_suffix(".yaml")
+        if path.stem != "model" and own.is_file():
+            return own, path.with_suffix(".obs_rms.npz"), path.stem
+        return path.parent / "train_config.yaml", path.parent / "obs_rms.npz", path.parent.name
+
     @classmethod
     def load(cls, path: str | Path) -> LearnedPolicy:
         import torch
 
         torch.set_num_threads(1)
         path = Path(path)
-        folder = path.parent
-        cfg_path = folder / "train_config.yaml"
+        cfg_path, rms_path, name = cls.files(path)
         cfg = load_yaml(cfg_path.read_text()) if cfg_path.is_file() else {}
         model = algorithm(cfg.get("algo", "ppo")).load(path, device="cpu")
-        rms_path = folder / "obs_rms.npz"
         rms = dict(np.load(rms_path)) if rms_path.is_file() else None
-        return cls(model, cfg, rms, name=folder.name)
+        return cls(model, cfg, rms, name=name)
 
     def task_config(self, **overrides: Any) -> SwarmConfig:
         """The task the model was trained for (its scenario and ``env``), without the training-only keys."""

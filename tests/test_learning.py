@@ -1,8 +1,9 @@
 """Learning climbs the benchmark: a short PPO run from scratch on level 0 moves the metric.
 
-The smoke config (configs/train/smoke.yaml, 600,000 agent-steps) reaches about 0.98 time-averaged
-within 2 cm over the level's 8 s episodes; this shorter run (200,000 agent-steps, about 15 s) moved
-the score over 4 s episodes (which include the gathering) from 0.38 untrained to 0.78 here.
+The smoke config (configs/train/smoke.yaml, 600,000 agent-steps) reaches about 0.93 time-averaged
+within 2 cm over the level's 8 s episodes; this shorter run (400,000 agent-steps) moved the score over
+4 s episodes (which include the gathering) from 0.38 untrained to 0.92 here (at 200,000 the robots still
+wait: 0.41; the reward's formation term makes gathering pay only once the robots also keep apart).
 """
 
 import numpy as np
@@ -26,7 +27,7 @@ def _score(policy, seeds=(1000, 1001, 1002)) -> float:
 
 @pytest.mark.slow
 def test_ppo_from_scratch_moves_the_metric_on_level0(tmp_path):
-    cfg = TrainConfig.from_sources("configs/train/smoke.yaml", total_timesteps=200_000, seed=0)
+    cfg = TrainConfig.from_sources("configs/train/smoke.yaml", total_timesteps=400_000, seed=0)
     untrained = TrainConfig.from_sources("configs/train/smoke.yaml", total_timesteps=1, seed=0)
     before = _score(LearnedPolicy.load(train(untrained, tmp_path / "untrained", progress=False)))
     after = _score(LearnedPolicy.load(train(cfg, tmp_path / "trained", progress=False)))
