@@ -81,7 +81,7 @@ def main(argv: list[str] | None = None) -> int:
     from swarm_region_env import list_scenarios
 
     p = argparse.ArgumentParser(description="The kinematic ceiling of the learning levels (see the module docstring).")
-    p.add_argument("--levels", nargs="+", default=list_scenarios("learner"))
+    p.add_argument("--levels", nargs="+", default=list_scenarios("level"))
     p.add_argument("--sizes", type=int, nargs="+", default=[10, 100], help="robots N (default 10 100)")
     p.add_argument("--episodes", type=int, default=20, help="the held-out seeds 1000.. (default 20)")
     p.add_argument("--workers", type=int, default=2)

@@ -71,7 +71,8 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
 def cmd_scenarios(args: argparse.Namespace) -> int:
     for name in list_scenarios():
         cfg = load_config(name)
-        print(f"{name:20s} {cfg.interface:7s} {cfg.num_robots:4d} robots, {cfg.duration:g} s: {cfg.description}")
+        print(f"{name:20s} {cfg.kind:6s} {cfg.interface:7s} {cfg.num_robots:4d} robots, {cfg.duration:g} s: "
+              f"{cfg.description}")
     return 0
 
 
@@ -93,7 +94,7 @@ def run_config(scenario: str, policy: str, overrides: dict[str, Any]):
     from baselines.evaluate import PAPER_PERIOD, analytic_config
 
     cfg = load_config(scenario, **overrides)
-    level = scenario in list_scenarios("learner")
+    level = scenario in list_scenarios("level")
     if policy != "analytic" or not (level or cfg.interface != "paper" or cfg.action.kind != "force"):
         return cfg, None
     period = None if {"physics_dt", "substeps"} & set(overrides) else PAPER_PERIOD
@@ -132,7 +133,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         write_gif(roll.frames, out / "episode.gif")
         written.append("episode.gif")
     env.close()
-    level = args.scenario in list_scenarios("learner")
+    level = args.scenario in list_scenarios("level")
     print((evaluate if level else reproduce).format_table([row]))
     print(f"wrote {', '.join(str(out / w) for w in written)}")
     return 0

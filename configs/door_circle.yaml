@@ -6,4 +6,5 @@
 #   door: wall slab x1 ∈ [8, 9], opening |x2| < 1.0 m (chosen), reaching |x2| = 5 m (chosen)
 #   gains K_s = 1, k_p = 100, γ = 15, α = 5, k_l = k_ij = 1; r = 0.3 m; 100 robots for 16 s
 name: door_circle
+kind: paper                      # one of the paper's four simulations
 description: circle (r 1.5 m) shrinks to half size to pass a door at x1 = 8..9 m

@@ -4,6 +4,7 @@
 # paper's density (radius 1.5·√(10/100) m); set num_robots to 20 or 100 for the larger swarms, which
 # keeps the task in the region's units (the learner's speeds scale too: learner_reference_robots).
 name: level0_static
+kind: level                      # a learning level (the others extend this one)
 description: learning level 0, a static circle (10 robots, learner interface)
 num_robots: 10
 scale_geometry: true

@@ -1,6 +1,7 @@
 # Paper, section III, third simulation: an ellipse region passes a tunnel by rotating.
 # Values not in the paper are marked (chosen).
 name: tunnel_ellipse
+kind: paper                      # one of the paper's four simulations
 description: ellipse (1 × 2.25 m) turns by π/2 to pass a tunnel at x1 = 5.5..6 m
 duration: 12.0
 snapshots: [0.0, 3.0, 4.0, 8.0, 9.0, 12.0]

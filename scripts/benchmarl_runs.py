@@ -101,7 +101,7 @@ def write_curve(experiment_folder: Path, out: Path, agent_steps_per_iteration: i
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--levels", nargs="+", default=list_scenarios("learner"))
+    p.add_argument("--levels", nargs="+", default=list_scenarios("level"))
     p.add_argument("--algos", nargs="+", default=["mappo", "ippo"], choices=("mappo", "ippo"))
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2, 3, 4])
     p.add_argument("--num-robots", type=int, default=10, help="swarm size trained and evaluated at (default 10)")

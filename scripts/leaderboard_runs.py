@@ -55,7 +55,7 @@ def run_job(job: tuple) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--levels", nargs="+", default=list_scenarios("learner"))
+    p.add_argument("--levels", nargs="+", default=list_scenarios("level"))
     p.add_argument("--algos", nargs="+", default=["ppo", "residual"])
     p.add_argument("--seeds", type=int, default=5, help="training seeds 0..SEEDS−1 (default 5)")
     p.add_argument("--episodes", type=int, default=20, help="evaluation episodes per run (default 20)")

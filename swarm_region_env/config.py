@@ -297,6 +297,9 @@ class SwarmConfig(_Strict):
 
     name: str = "door_circle"
     description: str = "circle region shrinks to pass a door (paper, section III)"
+    kind: Literal["paper", "level", "custom"] = Field(
+        "custom", description="what the scenario is: one of the paper's four simulations, a learning level, or "
+        "anything else (a YAML or config that does not say; nothing is inferred from its interface)")
     num_robots: int = Field(100, ge=1)
     duration: float = Field(16.0, gt=0, description="episode length, s; all agents truncate then")
     max_cycles: int | None = Field(None, ge=1, description="if set, truncate after this many env steps instead")
@@ -468,13 +471,24 @@ def configs_dir() -> Path:
     raise FileNotFoundError("scenario folder 'configs/' not found beside the package")
 
 
-def list_scenarios(interface: str | None = None) -> list[str]:
-    """Names of the scenarios shipped in ``configs/``; with ``interface``, those of that interface
-    (``"paper"``: the paper's four simulations; ``"learner"``: the learning levels)."""
+SCENARIO_KINDS = ("paper", "level", "custom")
+
+
+def list_scenarios(kind: str | None = None) -> list[str]:
+    """Names of the scenarios shipped in ``configs/``; with ``kind``, those whose YAML says ``kind: <kind>``
+    (``"paper"``: the paper's four simulations; ``"level"``, or ``"learner"`` as before: the learning
+    levels; ``"custom"``: any other).
+
+    Raises:
+        ConfigError: an unknown kind.
+    """
     names = sorted(p.stem for p in configs_dir().glob("*.yaml"))
-    if interface is None:
+    if kind is None:
         return names
-    return [n for n in names if scenario_data(n).get("interface", "paper") == interface]
+    kind = "level" if kind == "learner" else kind
+    if kind not in SCENARIO_KINDS:
+        raise ConfigError(f"kind: unknown scenario kind {kind!r}; allowed: {', '.join(SCENARIO_KINDS)}")
+    return [n for n in names if scenario_data(n).get("kind", "custom") == kind]
 
 
 def scenario_names(name: str, allow_all: bool = False) -> list[str]:

@@ -10,15 +10,20 @@ from tests.conftest import SMALL
 def test_scenarios_listed():
     paper = ["door_circle", "door_square", "tunnel_ellipse", "tunnel_ring"]
     levels = ["level0_static", "level1_translating", "level2_scaling", "level3_door", "level4_tunnel"]
-    assert list_scenarios("paper") == paper and list_scenarios("learner") == levels
-    assert list_scenarios() == sorted(paper + levels)
+    assert list_scenarios("paper") == paper and list_scenarios("level") == levels == list_scenarios("learner")
+    assert list_scenarios() == sorted(paper + levels) and list_scenarios("custom") == []
+    assert [load_config(n).kind for n in paper + levels] == ["paper"] * 4 + ["level"] * 5
+    # a config that does not say what it is joins neither group, whatever its interface
+    assert load_config(None).kind == "custom" and load_config(None, interface="learner").kind == "custom"
+    with pytest.raises(ConfigError, match="unknown scenario kind 'papers'; allowed: paper, level, custom"):
+        list_scenarios("papers")
 
 
 @pytest.mark.parametrize(
     "kwargs,fragment",
     [
         ({"scenario": "door_triangle"}, "allowed: door_circle, door_square, level0_static"),
-        ({"num_robot": 5}, "num_robot: unknown key; allowed keys here: name, description, num_robots"),
+        ({"num_robot": 5}, "num_robot: unknown key; allowed keys here: name, description, kind, num_robots"),
         ({"num_robots": "many"}, "num_robots: Input should be a valid integer"),
         ({"num_robots": 0}, "num_robots: Input should be greater than or equal to 1"),
         ({"robot": {"radius": -0.1}}, "robot.radius: Input should be greater than 0"),
