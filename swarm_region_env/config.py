@@ -234,8 +234,11 @@ class LearnerRewardConfig(_Strict):
     spacing_scale: float = Field(0.1, gt=0, description="g0 of the spacing term")
     w_collision: float = Field(0.4, ge=0, description="1 while the robot touches a robot or a wall")
     w_effort: float = Field(0.1, ge=0, description="‖u‖² / u_max²")
-    w_formation: float = Field(1.0, ge=0, description="1 while a neighbour is closer than formation_spacing·r·s "
-                               "(with w_outside, the two ways of being out of formation)")
+    w_formation: float = Field(1.0, ge=0, description="weight of the formation indicator (see formation)")
+    formation: Literal["crowded", "out_of_formation"] = Field(
+        "crowded", description="what w_formation's indicator is 1 for: a neighbour closer than formation_spacing·r·s "
+        "(crowded; w_outside covers the other half of the score), or the score's own test (out_of_formation: "
+        "beyond inside_tolerance, touching a robot, or crowded)")
     shaping: float = Field(0.0, ge=0, description="weight of potential-based shaping γΦ(s') − Φ(s), Φ = −sat(d/d0)")
     gamma: float = Field(0.99, gt=0, lt=1, description="the learner's discount: the shaping's γ, and the default "
                          "lost penalty is the per-step bound / (1 − γ); train with a discount ≤ this")

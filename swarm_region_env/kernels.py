@@ -769,7 +769,7 @@ def flow_velocity_targets(a, xo_dot, C_inv, C_dot, rel, swarm, cos_th, sin_th):
 @jit
 def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wall, prev_potential, tolerance,
                    region_scale, spacing_denominator, spacing_scale, u_max2, w_region, w_outside, w_spacing,
-                   w_collision, w_effort, shaping, gamma, pairs, d2, formation_d2, w_formation):
+                   w_collision, w_effort, shaping, gamma, pairs, d2, formation_d2, w_formation, formation_any):
     """:meth:`interfaces.learner.LearnerInterface.reward` in one pass, term by term in the same order;
     ``prev_potential`` (R,) or empty for no shaping this step; ``pairs`` (Q, 2) and ``d2`` (Q,) the
     spacing pairs, a robot in one closer than √formation_d2 is crowded."""
@@ -793,7 +793,8 @@ def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wa
         r = -(w_region * t_region + w_outside * t_outside + w_spacing * t_spacing + w_collision * t_collision
               + w_effort * t_effort)
         if w_formation != 0.0:
-            r -= w_formation * (1.0 if crowded[i] else 0.0)
+            out_of = crowded[i] or (formation_any and (outside[i] > tolerance or contacts_robot[i] > 0))
+            r -= w_formation * (1.0 if out_of else 0.0)
         if shaped:
             r += shaping * (gamma * -t_region - prev_potential[i])
         out[i] = r

@@ -203,13 +203,15 @@ def test_outside_distances_agree(shape):
     np.testing.assert_allclose(ref2[two == 0], ref[two == 0], rtol=1e-13)
 
 
-@pytest.mark.parametrize("scenario", ["level3_door", "level4_tunnel"])
-def test_velocity_commands_are_bit_identical_between_the_backends(scenario):
-    """The learner's path (observation, reward with shaping, flow-velocity actions tracked by the P
-    loop at every 1 ms physics step), in a region that scales and in one that turns."""
+@pytest.mark.parametrize("scenario,formation", [("level3_door", "crowded"), ("level4_tunnel", "crowded"),
+                                                ("level3_door", "out_of_formation")])
+def test_velocity_commands_are_bit_identical_between_the_backends(scenario, formation):
+    """The learner's path (observation, reward with shaping and either formation term, flow-velocity actions
+    tracked by the P loop at every 1 ms physics step), in a region that scales and in one that turns."""
     out = []
     for choice in ("numba", "numpy"):
-        env = make(scenario, kernels=choice, start_time=2.5, learner={"reward": {"shaping": 0.5}})
+        env = make(scenario, kernels=choice, start_time=2.5, learner={"reward": {"shaping": 0.5,
+                                                                                 "formation": formation}})
         obs = env.reset_arrays(seed=3)
         rng = np.random.default_rng(0)
         rewards = []

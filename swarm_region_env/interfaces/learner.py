@@ -168,7 +168,8 @@ class LearnerInterface:
             "spacing": saturate(spacing / w.spacing_scale),
             "collision": ((snap.contacts_robot + snap.contacts_wall) > 0).astype(float),
             "effort": np.minimum(effort, 1.0),
-            "formation": self.crowded(snap).astype(float),
+            "formation": (self.crowded(snap) | ((snap.outside > cfg.inside_tolerance) | (snap.contacts_robot > 0))
+                          & (w.formation == "out_of_formation")).astype(float),
         }
 
     def crowded(self, snap: Snapshot) -> np.ndarray:
@@ -208,7 +209,7 @@ class LearnerInterface:
             float(cfg.inside_tolerance), float(w.region_scale), float(self._spacing_unit),
             float(w.spacing_scale), float(self._effort_unit), float(w.w_region), float(w.w_outside), float(w.w_spacing),
             float(w.w_collision), float(w.w_effort), float(w.shaping), float(w.gamma), snap.spacing_pairs,
-            snap.spacing_d2, float(self._formation_d2), float(w.w_formation))
+            snap.spacing_d2, float(self._formation_d2), float(w.w_formation), w.formation == "out_of_formation")
 
     def lost(self, snap: Snapshot) -> np.ndarray:
         """(R,) robots more than ``lost_distance`` outside the region."""
