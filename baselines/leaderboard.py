@@ -246,6 +246,33 @@ def table(entries: list[dict[str, Any]], num_robots: int | None = None, policies
     return "\n".join(lines)
 
 
+def headline(entries: list[dict[str, Any]], n: int, ceilings: dict[tuple[str, int], float] | None = None) -> str:
+    """Markdown: one row per scenario evaluated at N = ``n``, one column per policy (the references, then
+    the families trained at ``n``, each at its largest budget): the formation score's IQM, with collisions
+    per robot (IQM) in brackets; the kinematic ceiling last."""
+    rows = [e for e in entries if e["eval_num_robots"] == n and e["train_num_robots"] in (None, n)]
+    best: dict[tuple[str, str], dict[str, Any]] = {}
+    for e in rows:
+        key = (e["scenario"], e["policy"])
+        if key not in best or (e["agent_steps"] or 0) > (best[key]["agent_steps"] or 0):
+            best[key] = e
+    scenarios = sorted({s for s, _ in best})
+    order = {a: i for i, a in enumerate(REFERENCES)}
+    policies = sorted({p for _, p in best}, key=lambda p: (order.get(p.split("@")[0], 9), p))
+    head = f"| scenario, N = {n} | " + " | ".join(policies) + (" | ceiling |" if ceilings else " |")
+    lines = [head, "|" + "---|" * (len(policies) + 1 + bool(ceilings))]
+    for s in scenarios:
+        cells = []
+        for p in policies:
+            e = best.get((s, p))
+            cells.append("–" if e is None else f"{fmt(e[PRIMARY]['iqm'], '{:.3f}')} "
+                         f"({fmt(e['collisions_per_robot']['iqm'], '{:.2f}')})")
+        if ceilings:
+            cells.append(fmt(ceilings.get((s, n)), "{:.3f}"))
+        lines.append(f"| {s} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def read_ceilings(*folders: Path) -> dict[tuple[str, int], float]:
     """(scenario, N) → the kinematic ceiling's mean over episodes, from the first ``ceiling.json`` found."""
     for folder in folders:
@@ -270,12 +297,16 @@ def curves(runs: Path) -> dict[tuple[str, str], list[tuple[np.ndarray, np.ndarra
         cfg = load_yaml(cfg_path.read_text()) if cfg_path.is_file() else {}
         if CURVE_METRIC not in rows[0]:  # a curve of an earlier version, without the formation score
             continue
-        t = np.array([float(r["timesteps"]) for r in rows])
+        before = _init_config(cfg, runs)  # a second stage's curve starts where its first stage's budget ends
+        offset = (agent_steps(before, runs) or 0) if before else 0
+        t = np.array([float(r["timesteps"]) for r in rows]) + offset
         v = np.array([float(r[CURVE_METRIC]) for r in rows])
         if not np.isfinite(v).any():  # a log without the metric (BenchMARL's has returns only)
             continue
         scenario = cfg.get("scenario") or path.parent.parent.parent.name
-        label = f"{policy_family(cfg, path.parent.parent.name, runs)} N={_train_size(cfg, sizes)}"
+        budget = agent_steps(cfg, runs)
+        label = (f"{policy_family(cfg, path.parent.parent.name, runs)} N={_train_size(cfg, sizes)}"
+                 + (f", {budget / 1e6:g} M" if budget else ""))
         found[(scenario, label)].append((t, v))
     return found
 
@@ -376,8 +407,8 @@ def plot_transfer(entries: list[dict[str, Any]], scenarios: list[str], path: Pat
 
 def plot_profiles(rows: list[dict[str, Any]], scenarios: list[str], n: int, path: Path) -> list[str]:
     """rliable's performance profiles of the formation score over the ``scenarios`` at N = ``n``: for each
-    policy trained at n (and the analytic controller), the fraction of runs (episodes, for references)
-    scoring above τ, with 95 % bootstrap bands. Returns the policies drawn."""
+    policy trained at n, at its largest budget (and the analytic controller), the fraction of runs
+    (episodes, for references) scoring above τ, with 95 % bootstrap bands. Returns the policies drawn."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -386,10 +417,15 @@ def plot_profiles(rows: list[dict[str, Any]], scenarios: list[str], n: int, path
     from rliable import plot_utils
 
     per: dict[str, dict[str, dict[str, list[float]]]] = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
+    budget: dict[str, int] = defaultdict(int)  # each family at its largest budget (the rows' equal one)
+    for r in rows:
+        if r["num_robots"] == n and r.get("train_num_robots") == n and r.get("agent_steps"):
+            budget[r["algo"]] = max(budget[r["algo"]], int(r["agent_steps"]))
     for r in rows:
         if r["num_robots"] != n or r["scenario"] not in scenarios or r.get(PRIMARY) is None:
             continue
-        if not _is_reference(r["algo"]) and r.get("train_num_robots") != n:
+        if not _is_reference(r["algo"]) and (r.get("train_num_robots") != n or
+                                             (r.get("agent_steps") or 0) != budget[r["algo"]]):
             continue
         if _is_reference(r["algo"]) and r["algo"] != "analytic":
             continue
@@ -415,7 +451,11 @@ def plot_profiles(rows: list[dict[str, Any]], scenarios: list[str], n: int, path
                                          xlabel="time-avg in formation (τ)",
                                          ylabel="fraction of runs scoring > τ")
     ax.set_title(f"performance profiles at N = {n}: {', '.join(scenarios)}", fontsize=9)
-    ax.legend(list(profiles), fontsize=7, loc="lower left")
+    # rliable draws one line per policy, in the dict's order (and a band each, which the legend skips)
+    for line, name in zip(ax.get_lines(), profiles, strict=False):
+        line.set_label(f"{name} ({scores[name].shape[0]} runs)" if not _is_reference(name) else
+                       f"{name} ({scores[name].shape[0]} episodes)")
+    ax.legend(handles=ax.get_lines()[:len(profiles)], fontsize=7, loc="lower left")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -435,6 +475,7 @@ def build(runs: Path, out: Path) -> str:
     (out / "leaderboard.md").write_text(text + "\n")
     for n in sorted({e["eval_num_robots"] for e in entries}):
         (out / f"leaderboard_n{n}.md").write_text(table(entries, n, ceilings=ceilings) + "\n")
+        (out / f"headline_n{n}.md").write_text(headline(entries, n, ceilings) + "\n")
     (out / "leaderboard.json").write_text(json.dumps(jsonable(entries), indent=1))
     mixed = sorted({e["scenario"] for e in entries if e["train_num_robots"] == "mixed"})
     if mixed:

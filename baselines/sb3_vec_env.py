@@ -52,7 +52,8 @@ class SwarmRunner:
         self.obs_dim = venv.obs_dim
         self.residual = AnalyticController() if residual else None
         self.residual_scale = residual_scale
-        self.low, self.high = venv.action_space.low.astype(float), venv.action_space.high.astype(float)
+        space = venv.single_action_space
+        self.low, self.high = space.low.astype(float), space.high.astype(float)
         self._index = np.arange(self.slots)
 
     def reset(self, seed: int | None) -> np.ndarray:
@@ -137,7 +138,7 @@ def _worker(remote, parent_remote, fn_wrapper: CloudpickleWrapper, residual: boo
                 name, args, kwargs = data
                 remote.send(runner.call(name, *args, **kwargs))
             elif cmd == "info":
-                remote.send((runner.slots, runner.env.observation_space, runner.env.action_space))
+                remote.send((runner.slots, runner.env.single_observation_space, runner.env.single_action_space))
     except (EOFError, KeyboardInterrupt):
         pass
 
@@ -204,7 +205,8 @@ class SwarmVecEnv(VecEnv):
             obs_space, act_space = self.runners[0].observation_space, self.runners[0].action_space
         else:
             self.runners = [SwarmRunner(fn(), residual, residual_scale, info_terms) for fn in env_fns]
-            obs_space, act_space = self.runners[0].env.observation_space, self.runners[0].env.action_space
+            obs_space = self.runners[0].env.single_observation_space
+            act_space = self.runners[0].env.single_action_space
         self.offsets = np.cumsum([0] + [r.slots for r in self.runners])
         super().__init__(int(self.offsets[-1]), obs_space, act_space)
         self._actions: np.ndarray | None = None

@@ -57,7 +57,7 @@ def untrained_model(scenario: str, folder: Path) -> Path:
 
     venv = make_sb3_env(scenario, num_swarms=1)
     PPO("MlpPolicy", venv, n_steps=8, batch_size=8, seed=0, device="cpu").save(folder / "model.zip")
-    dim = venv.observation_space.shape[0]
+    dim = venv.single_observation_space.shape[0]
     np.savez(folder / "obs_rms.npz", mean=np.zeros(dim), var=np.ones(dim), epsilon=1e-8, clip=10.0)
     (folder / "train_config.yaml").write_text(yaml.safe_dump({"scenario": scenario, "algo": "ppo", "env": {}}))
     venv.close()

@@ -43,8 +43,8 @@ class SwarmTorchEnv(EnvBase):
         K, P = num_swarms, self.vector.slots
         super().__init__(batch_size=torch.Size([K]), device=device)
         self.K, self.P = K, P
-        obs = self.vector.observation_space
-        act = self.vector.action_space
+        obs = self.vector.single_observation_space
+        act = self.vector.single_action_space
         self.state_dim = 5 * P + 13
         self.observation_spec = Composite(
             {GROUP: Composite(
@@ -78,10 +78,7 @@ class SwarmTorchEnv(EnvBase):
         mask, and the region's 13 published values."""
         v = self.vector
         snap = v.core.snapshot
-        rows = v._rows()
-        rel = np.zeros((v.num_rows, 2))
-        vel = np.zeros((v.num_rows, 2))
-        rel[rows], vel[rows] = snap.rel, snap.v
+        rel, vel = v.to_slots(snap.rel), v.to_slots(snap.v)
         mask = v.active.astype(float)
         K, P = self.K, self.P
         return np.concatenate([rel.reshape(K, 2 * P), vel.reshape(K, 2 * P), mask.reshape(K, P),

@@ -14,16 +14,27 @@ reward are zero and its action is ignored.
 A swarm whose episode ends (its time is up, or every robot left) is reset at once by default
 (``auto_reset``): that step returns its new episode's first observations, its last ones in
 ``final_observations``, and its episode summary in ``summaries``.
+
+It is also a :class:`gymnasium.vector.VectorEnv` whose sub-environments are the K·P robot slots
+(``num_envs``, ``single_observation_space``, ``single_action_space``; ``reset`` and ``step`` in
+Gymnasium's types: float32 observations, infos as arrays with their ``_key`` masks), with
+``metadata["autoreset_mode"]`` = SAME_STEP: a slot done in a step (its robot left, was lost, or its
+swarm's time is up) returns the next episode's first observation, the last one in
+``infos["final_obs"]``. A slot without a robot (it left, or has not joined yet) runs an empty episode
+of zero observations and rewards, which ends (truncated) when its swarm's episode ends or a robot
+joins into it, so that every real episode of a slot starts at a boundary Gymnasium can see.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium
 import numpy as np
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
 
 from swarm_region_env import actions as act
 from swarm_region_env.config import SwarmConfig, load_config
@@ -54,12 +65,16 @@ class VectorStep:
         return out
 
 
-class SwarmVectorEnv:
-    """K swarms of one scenario as fixed rows (see the module docstring).
+class SwarmVectorEnv(VectorEnv):
+    """K swarms of one scenario as fixed rows, and a Gymnasium ``VectorEnv`` over the rows (see the module
+    docstring).
 
     Args:
-        config: the validated scenario. num_swarms: K. auto_reset: reset a swarm when its episode ends.
+        config: the validated scenario. num_swarms: K. auto_reset: reset a swarm when its episode ends
+            (Gymnasium's ``step`` needs it).
     """
+
+    metadata: ClassVar[dict[str, Any]] = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
 
     def __init__(self, config: SwarmConfig, num_swarms: int, auto_reset: bool = True) -> None:
         self.config = config
@@ -67,10 +82,13 @@ class SwarmVectorEnv:
         self.num_swarms = num_swarms
         self.slots = self.core.slots
         self.num_rows = num_swarms * self.slots
+        self.num_envs = self.num_rows
         self.auto_reset = auto_reset
-        self.observation_space: gymnasium.spaces.Box = self.core.interface.observation_space
-        self.action_space: gymnasium.spaces.Box = act.space(config.action)
-        self.obs_dim = self.observation_space.shape[0]
+        self.single_observation_space: gymnasium.spaces.Box = self.core.interface.observation_space
+        self.single_action_space: gymnasium.spaces.Box = act.space(config.action)
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self.obs_dim = self.single_observation_space.shape[0]
         self._active = np.zeros(self.num_rows, dtype=bool)
         self._all_active = False
         self._seed: int | None = None
@@ -165,6 +183,46 @@ class SwarmVectorEnv:
     def _set_active(self, active: np.ndarray) -> None:
         self._active = active
         self._all_active = bool(active.all())
+
+    # ----- Gymnasium's VectorEnv -----------------------------------------------------------------
+
+    def reset(self, *, seed: int | list[int] | None = None, options: dict | None = None
+              ) -> tuple[np.ndarray, dict[str, Any]]:
+        """Gymnasium's reset: every swarm at the start; observations (K·P, D) float32 and an empty info.
+        ``seed`` an int seeds swarm k with seed + k·P, as :meth:`reset_arrays`."""
+        if isinstance(seed, (list, tuple)):  # one seed per sub-environment: each swarm takes its first slot's
+            seed = None if seed[0] is None else int(seed[0])
+        obs = self.reset_arrays(seed=seed, options=options)
+        self._gym_active = self._active.copy()
+        return obs.astype(self.single_observation_space.dtype), {}
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        """Gymnasium's step over the K·P slots (SAME_STEP autoreset; see the module docstring)."""
+        if not self.auto_reset:
+            raise RuntimeError("auto_reset: Gymnasium's step needs auto_reset=True (make_vector's default)")
+        before = getattr(self, "_gym_active", None)
+        if before is None:
+            raise RuntimeError("step before reset(): call reset() first")
+        res = self.step_arrays(np.asarray(actions))
+        terminated = res.terminated.copy()
+        truncated = res.truncated.copy()
+        ended = np.repeat(res.ended, self.slots)
+        # empty episodes end with their swarm's, or when a robot joins into the slot
+        joined = res.active & ~before & ~ended
+        truncated |= (ended & ~before) | joined
+        done = terminated | truncated
+        dtype = self.single_observation_space.dtype
+        obs = res.observations.astype(dtype)
+        infos: dict[str, Any] = {}
+        if done.any():
+            infos["final_obs"] = res.final_observations.astype(dtype)  # zeros for the empty episodes
+            infos["_final_obs"] = done
+            infos["final_info"] = {"robot_present": before & done, "_robot_present": done}
+        active = before | res.active
+        for key, column in res.infos.items():
+            infos[key], infos[f"_{key}"] = column, active
+        self._gym_active = res.active.copy()
+        return obs, res.rewards.copy(), terminated, truncated, infos
 
     def to_slots(self, values: np.ndarray) -> np.ndarray:
         """Values (R, ...) of the core's rows (robots now present, in the core's order) as (K·P, ...) rows

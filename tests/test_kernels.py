@@ -246,7 +246,7 @@ def test_fused_pass_equals_the_reference_pass(scenario, swarms, overrides):
     rng = np.random.default_rng(1)
     core = venv.core
     for _ in range(40):
-        venv.step_arrays(rng.uniform(-1, 1, (venv.num_rows, 2)) * venv.action_space.high)
+        venv.step_arrays(rng.uniform(-1, 1, (venv.num_rows, 2)) * venv.single_action_space.high)
     fused = core.snapshot
     ref = Observer(core.config, core.region, core.motion, NUMPY).take(core.time, core.world, core.slot,
                                                                       fused.contacts_robot, fused.contacts_wall)

@@ -147,3 +147,60 @@ def test_inactive_rows_actions_are_ignored():
         assert np.array_equal(got.observations, ref.observations) and np.array_equal(got.rewards, ref.rewards)
     assert venv.active.sum() == before + 2  # the joiners' rows are live now, and were steered like the twin's
     assert np.array_equal(venv.core.world.read()[0], twin.core.world.read()[0])
+
+
+def test_make_vector_is_a_gymnasium_vector_env_over_robot_slots():
+    import gymnasium
+    from gymnasium.vector import AutoresetMode, VectorEnv
+
+    venv = make_vector("level0_static", num_swarms=2, duration=0.1, events=[
+        {"time": 0.04, "kind": "leave", "robot": 3}, {"time": 0.06, "kind": "join", "position": [0.0, 0.0]}])
+    assert isinstance(venv, VectorEnv) and venv.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP
+    assert venv.num_envs == 2 * 11 and venv.single_action_space == gymnasium.spaces.Box(-1, 1, (2,), np.float32)
+    assert venv.observation_space.shape == (22, *venv.single_observation_space.shape)
+    obs, info = venv.reset(seed=0)
+    assert obs.dtype == np.float32 and venv.observation_space.contains(obs) and info == {}
+    again, _ = venv.reset(seed=0)
+    np.testing.assert_array_equal(obs, again)
+    events = []
+    for _ in range(6):
+        obs, rew, term, trunc, infos = venv.step(np.zeros((22, 2), np.float32))
+        assert obs.dtype == np.float32 and rew.shape == term.shape == trunc.shape == (22,)
+        done = term | trunc
+        if done.any():
+            np.testing.assert_array_equal(infos["_final_obs"], done)
+            assert infos["final_obs"].shape == obs.shape
+        events.append((set(np.flatnonzero(term)), set(np.flatnonzero(trunc))))
+    # robot_3 leaves at 0.04 s (step 2): terminated, then an empty episode; robot_10 joins at 0.06 s (step 3),
+    # which ends that slot's empty episode; at 0.1 s (step 5) every slot ends, the empty ones too
+    assert events[1] == ({3, 14}, set()) and events[2] == (set(), {10, 21}) and events[4] == (set(), set(range(22)))
+    assert not infos.get("_final_obs", np.zeros(22, bool)).any()
+
+
+def test_gymnasiums_vector_wrappers_run_over_it():
+    from gymnasium.wrappers.vector import ClipAction, NormalizeObservation, RecordEpisodeStatistics
+
+    # Gymnasium's observation wrappers take NEXT_STEP or DISABLED envs only (they would miss final_obs)
+    with pytest.raises(ValueError, match="Expected autoreset_mode to be NEXT_STEP or DISABLED"):
+        NormalizeObservation(make_vector("level0_static", num_swarms=2))
+    venv = RecordEpisodeStatistics(ClipAction(make_vector("level0_static", num_swarms=2, duration=0.1)))
+    venv.reset(seed=1)
+    finished = []
+    for _ in range(6):
+        *_, infos = venv.step(np.zeros((20, 2), np.float32))
+        if "episode" in infos:
+            finished.append(infos["_episode"].sum())
+    assert finished == [20]  # every slot's 5-step episode, recorded once
+
+
+def test_the_cleanrl_style_ppo_example_runs(tmp_path):
+    pytest.importorskip("torch", reason="the example uses torch ('rl' extra)")
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    example = Path(__file__).resolve().parents[1] / "examples" / "cleanrl_ppo.py"
+    res = subprocess.run([sys.executable, str(example), "--updates", "2", "--steps", "8"], capture_output=True,
+                         text=True, cwd=tmp_path, timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert "update 2: 5120 agent-steps" in res.stdout
