@@ -23,6 +23,7 @@ relabelling the robots cannot change the solver's order.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,7 +31,7 @@ import pymunk
 import pymunk.batch as pb
 
 from swarm_region_env import pymunk_native
-from swarm_region_env.pymunk_buffers import Buffer
+from swarm_region_env.pymunk_native import Buffer
 
 ROBOT_TYPE = 1
 WALL_TYPE = 2
@@ -137,7 +138,7 @@ class World:
         self.swarm = np.empty(0, dtype=np.int64)  # (R,) swarm of each row
         self._masses = np.empty(0)
         self._damping = np.empty(0)
-        # Made once: pymunk never frees a Buffer's C arrays (pymunk_buffers' own do, but a reset, join
+        # Made once: pymunk never frees a Buffer's C arrays (pymunk_native's own do, but a reset, join
         # or leave should not allocate at all). The velocity and placement buffers are repointed at
         # each new array (set_float_buf allocates nothing).
         self._read_buf, self._arb_buf = Buffer(), Buffer()
@@ -239,8 +240,13 @@ class World:
         self._force_sum = np.zeros_like(self._velocity)  # what a force command's compiled steps leave alone
         if self._native_wanted:
             if self._native is None:
-                self._native = pymunk_native.NativeSteps(self.space, self._velocity_buf, _VEL.value, _ARB.value,
-                                                         _POS_VEL.value, len(native_ids))
+                try:
+                    self._native = pymunk_native.NativeSteps(self.space, self._velocity_buf, _VEL.value, _ARB.value,
+                                                             _POS_VEL.value, len(native_ids))
+                except (AttributeError, TypeError) as err:  # a pymunk whose internals moved: its public path
+                    warnings.warn(f"pymunk_native: {err}; the physics steps go through pymunk.batch and "
+                                  "Space.step", RuntimeWarning, stacklevel=2)
+                    self._native_wanted = False
             else:
                 self._native.resize(len(native_ids))
         self._refresh_parameters()

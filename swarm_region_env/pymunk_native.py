@@ -1,4 +1,17 @@
-"""The physics steps of one env step in one compiled call, through pymunk's own C functions.
+"""pymunk's internals, in one module: buffers that free their C arrays, and the physics steps of one
+env step in one compiled call through pymunk's own C functions. Nothing else in the package touches
+pymunk's private attributes or its C extension.
+
+**Buffers.** pymunk 7's :class:`pymunk.batch.Buffer` allocates two C arrays (``pmFloatArrayNew``,
+``pmIntArrayNew``) and never frees them: every Buffer made leaks them, plus whatever pymunk grew them
+to (a world that made new ones on every reset, join or leave leaked tens of kB per episode, seen in
+the process's RSS; ``tracemalloc`` cannot see C allocations). :class:`Buffer` is the same object with
+the two arrays handed to ``ffi.gc`` with pymunk's own ``pmFloatArrayFree``/``pmIntArrayFree``. An array
+given a caller's memory through ``set_float_buf``/``set_int_buf`` points at that memory afterwards; the
+destructor puts pymunk's own allocation back before freeing, so the caller's memory (a numpy array) is
+never passed to ``free``. Such a buffer is only read by pymunk (``set_space_bodies``), never appended to.
+
+**Compiled steps.**
 
 :meth:`physics.World.step` does, per physics step, three ``pymunk.batch`` calls (read the
 velocities, write the updated ones, read the arbiters) and ``Space.step``; each is a C call
@@ -12,14 +25,20 @@ made the same way (:func:`_read_state`).
 
 What it relies on is pymunk's C extension (``pymunk._chipmunk``): the functions' addresses and the
 layout of its ``pmFloatArray``/``pmIntArray``/``pmBatchedData`` structs, checked when this module
-loads; anything missing and :data:`AVAILABLE` is False (the Python path is used). A step goes the
-Python way whenever pymunk's ``Space.step`` has bookkeeping of its own to do (bodies added since
-the last step, whose masses it checks; shapes removed; collision handlers; a threaded space).
+loads, and the space's attributes when :class:`NativeSteps` is made; anything missing and
+:data:`AVAILABLE` is False, or the world gives up the compiled steps with a warning (the Python path is
+used; never a crash). A step goes the Python way whenever pymunk's ``Space.step`` has bookkeeping of its
+own to do (bodies added since the last step, whose masses it checks; shapes removed; collision handlers;
+a threaded space).
 """
 
 from __future__ import annotations
 
+import warnings
+from typing import Any
+
 import numpy as np
+import pymunk.batch as pb
 
 from swarm_region_env import kernels
 
@@ -27,6 +46,43 @@ try:
     from pymunk._chipmunk import ffi, lib
 except ImportError:  # a pymunk without its cffi module: the Python path
     ffi = lib = None
+
+
+def _freeing(array, free, own: list):
+    """``array`` (a ``pmFloatArray *``/``pmIntArray *``) owned by Python: ``free`` runs when it is collected,
+    on pymunk's own allocation (``own[0]``, when a caller's buffer replaced it)."""
+
+    def destroy(ptr) -> None:
+        if own[0] is not None:
+            ptr.arr = own[0]
+        free(ptr)
+
+    return ffi.gc(array, destroy)
+
+
+class Buffer(pb.Buffer):
+    """A :class:`pymunk.batch.Buffer` whose C arrays are freed when it is collected (see the module docstring)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._own_float: list = [None]
+        self._own_int: list = [None]
+        if ffi is not None and hasattr(lib, "pmFloatArrayFree") and hasattr(lib, "pmIntArrayFree"):
+            self._float_arr = _freeing(self._float_arr, lib.pmFloatArrayFree, self._own_float)
+            self._int_arr = _freeing(self._int_arr, lib.pmIntArrayFree, self._own_int)
+
+    def set_float_buf(self, buffer: Any) -> None:
+        """pymunk's ``set_float_buf`` (the array then reads ``buffer`` in place), keeping pymunk's own
+        allocation to free later."""
+        if self._own_float[0] is None:
+            self._own_float[0] = self._float_arr.arr
+        super().set_float_buf(buffer)
+
+    def set_int_buf(self, buffer: Any) -> None:
+        """pymunk's ``set_int_buf``, keeping pymunk's own allocation to free later."""
+        if self._own_int[0] is None:
+            self._own_int[0] = self._int_arr.arr
+        super().set_int_buf(buffer)
 
 _FUNCTIONS = ("cpSpaceEachBody", "pmSpaceBodyGetIteratorFuncBatched", "pmSpaceBodySetIteratorFuncBatched",
               "cpSpaceStep", "cpSpaceEachCachedArbiter", "pmSpaceArbiterIteratorFuncBatched")
@@ -201,9 +257,8 @@ class NativeSteps:
 
     def __init__(self, space, write_buffer, fields_velocity: int, fields_arbiters: int, fields_state: int,
                  num_bodies: int) -> None:
-        from swarm_region_env.pymunk_buffers import Buffer
-
         self.space = space
+        self._check(space)
         self._read, self._arbiters, self._state = Buffer(), Buffer(), Buffer()
         self._write = write_buffer
         self.state = np.empty((num_bodies, 4))
@@ -222,6 +277,13 @@ class NativeSteps:
                               _address(self._data[2]), _address(self._arbiters._int_arr),
                               _address(self._data[3]), _address(self._state._float_arr)], dtype=np.int64)
 
+    @staticmethod
+    def _check(space) -> None:
+        """The space's private attributes this module reads (raises AttributeError if pymunk renamed one)."""
+        for name in ("_space", "_bodies_to_check", "_removed_shapes", "_handlers", "_post_step_callbacks",
+                     "_add_later", "_remove_later", "threaded"):
+            getattr(space, name)
+
     def resize(self, num_bodies: int) -> None:
         """The space now holds ``num_bodies`` bodies (the buffers stay; pymunk grows them as needed)."""
         self.state = np.empty((num_bodies, 4))
@@ -232,10 +294,18 @@ class NativeSteps:
         return self.state if _read_state(self.ptrs, self.state) else None
 
     def ready(self) -> bool:
-        """Whether pymunk's ``Space.step`` has nothing of its own to do this step (see the module docstring)."""
+        """Whether pymunk's ``Space.step`` has nothing of its own to do this step (see the module docstring);
+        False, with a warning once, if pymunk no longer has an attribute this reads (its own step then runs)."""
         s = self.space
-        return not (s._bodies_to_check or s._removed_shapes or s._handlers or s._post_step_callbacks
-                    or s._add_later or s._remove_later or s.threaded)
+        try:
+            return not (s._bodies_to_check or s._removed_shapes or s._handlers or s._post_step_callbacks
+                        or s._add_later or s._remove_later or s.threaded)
+        except AttributeError as err:
+            if not getattr(self, "_warned", False):
+                warnings.warn(f"pymunk_native: {err}; the physics steps go through pymunk's own Space.step",
+                              RuntimeWarning, stacklevel=2)
+                self._warned = True
+            return False
 
     def step(self, substeps, dt, command, row_native, native_u, track, gain, u_max, beta, dt_m, vel, force_sum,
              sorted_ids, sorted_rows, swarm, num_swarms):

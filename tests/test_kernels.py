@@ -398,3 +398,34 @@ def test_clock_tick_kernel_is_the_reference():
     s, time, ending, any_ending = out["numba"]
     np.testing.assert_array_equal(time, t0 + s * 0.02)
     assert (s - steps == ~done).all() and ending.any() and any_ending and not ending[done].any()
+
+
+def test_pymunk_internals_that_moved_fall_back_to_its_public_path_with_a_warning(monkeypatch):
+    from types import SimpleNamespace
+
+    from swarm_region_env import pymunk_native
+    from swarm_region_env.physics import World
+
+    if not pymunk_native.AVAILABLE:
+        pytest.skip("the compiled physics steps need numba")
+    x = np.array([[0.0, 0.0], [0.3, 0.0]])
+    args = (x, np.ones(2), np.full(2, 0.5), 0.05, [], 0.002)
+
+    def renamed(space):
+        raise AttributeError("'Space' object has no attribute '_bodies_to_check'")
+
+    monkeypatch.setattr(pymunk_native.NativeSteps, "_check", staticmethod(renamed))
+    with pytest.warns(RuntimeWarning, match="go through pymunk.batch and Space.step"):
+        world = World.of(*args, native_steps=True)
+    assert world._native is None
+    reference = World.of(*args)
+    for w in (world, reference):
+        w.step(np.array([[5.0, 0.0], [-5.0, 0.0]]), 3)
+    np.testing.assert_array_equal(world.read()[0], reference.read()[0])
+    monkeypatch.undo()
+    # an attribute gone at run time: that step goes through pymunk's own Space.step, with a warning once
+    world = World.of(*args, native_steps=True)
+    world.step(np.zeros((2, 2)), 1)  # the first step goes pymunk's way (bodies just added)
+    world._native.space = SimpleNamespace()
+    with pytest.warns(RuntimeWarning, match="pymunk's own Space.step"):
+        assert world._native.ready() is False

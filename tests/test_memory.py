@@ -13,7 +13,7 @@ import pymunk
 import pymunk.batch as pb
 import pytest
 
-from swarm_region_env.pymunk_buffers import Buffer
+from swarm_region_env.pymunk_native import Buffer
 
 STATM = Path("/proc/self/statm")
 PROBE = Path(__file__).with_name("memory_probe.py")
