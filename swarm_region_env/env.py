@@ -25,7 +25,8 @@ from swarm_region_env.motion import PUBLISHED_FIELDS, RegionState, to_world
 
 
 def _info_dicts(names: list[str], columns: dict[str, np.ndarray]) -> dict[str, dict[str, Any]]:
-    """A fresh info dict per agent from the per-robot columns (a dict literal: 3× faster than zip)."""
+    """A fresh info dict per agent from the per-robot columns (a dict literal per agent, the cheapest way
+    to build them)."""
     k0, k1, k2, k3, k4, k5, k6 = INFO_KEYS
     c0, c1, c2, c3, c4, c5, c6 = (columns[k].tolist() for k in INFO_KEYS)
     return {a: {k0: v0, k1: v1, k2: v2, k3: v3, k4: v4, k5: v5, k6: v6}

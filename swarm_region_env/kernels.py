@@ -1,8 +1,8 @@
 """Compiled (numba) kernels for the step's hot loops; :mod:`backend` chooses them once.
 
-At the paper's 100 robots a step is a few dozen small numpy calls, each a few µs of fixed
-cost, and each call into a kernel costs about a µs more; so a step makes few calls, each over
-the robots of all swarms at once (a swarm index per robot): :func:`_take` (the regions' states
+At the paper's 100 robots a step of small numpy calls is dominated by each call's fixed cost,
+and a call into a kernel has one too; so a step makes few calls, each over the robots of all
+swarms at once (a swarm index per robot): :func:`_take` (the regions' states
 and the whole observation pass, from pymunk's body records: region frame, constraint terms,
 neighbour table, spacing pairs, outside distances, wall vectors), :func:`force_command`,
 the velocity update, :func:`paper_reward` or the learner's :func:`learner_reward`, the

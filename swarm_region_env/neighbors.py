@@ -59,7 +59,7 @@ def nearest_from_pairs(points: np.ndarray, pairs: np.ndarray, k: int) -> tuple[n
     offset = points[dst] - points[src]
     # sqrt of the sum, not hypot: the compiled kernels compute it the same way, and faster
     dist = np.sqrt(offset[:, 0] * offset[:, 0] + offset[:, 1] * offset[:, 1])
-    # One float key, robot then distance, sorts ten times faster than a two-key lexsort.
+    # One float key, robot then distance: one argsort instead of a two-key lexsort.
     key = src + dist * (0.999 / (dist.max() + 1e-300))
     order = np.argsort(key)
     s_key = key[order]

@@ -15,7 +15,7 @@ never passed to ``free``. Such a buffer is only read by pymunk (``set_space_bodi
 
 :meth:`physics.World.step` does, per physics step, three ``pymunk.batch`` calls (read the
 velocities, write the updated ones, read the arbiters) and ``Space.step``; each is a C call
-behind a few µs of Python, which at the paper's 100 robots costs more than the physics. The
+behind pymunk's Python wrapper, which at the paper's 100 robots costs more than the physics. The
 kernel here makes the same C calls (``cpSpaceEachBody`` with pymunk's batched body reader and
 writer, ``cpSpaceStep``, ``cpSpaceEachCachedArbiter`` with its batched arbiter reader) from
 numba, on the same buffers, with the same velocity update and the same contact counting, so the

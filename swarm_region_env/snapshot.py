@@ -24,7 +24,7 @@ from swarm_region_env.regions import Region
 class Snapshot:
     """One state of K swarms (see the module docstring); units m, m/s, s. Read-only by contract,
     not frozen: a frozen dataclass's ``__init__`` sets each of these fields through
-    ``object.__setattr__``, 2 µs a step where the step costs 70."""
+    ``object.__setattr__``, which costs a visible share of a step (docs/performance.md)."""
 
     region: RegionStates  # K regions at their swarms' times
     swarm: np.ndarray  # (R,) swarm of each row
