@@ -312,9 +312,10 @@ class SwarmConfig(_Strict):
     start_time: float | tuple[float, float] = Field(
         0.0, description="the episode starts at this schedule time, s, or at one drawn from [lo, hi] by the "
         "seed each episode; it then lasts `duration`")
-    interface: Literal["paper", "learner"] = Field(
+    interface: str = Field(
         "paper", description="what agents observe and are rewarded with: the paper's world-frame state and cost, "
-        "or the learner's region-frame observation and bounded reward")
+        "the learner's region-frame observation and bounded reward, or any name registered with "
+        "interfaces.register_interface")
     observation_clip: float | None = Field(
         None, gt=0, description="paper interface: clip positions and velocities in the observation and state to "
         "±this (m, m/s) so that every Box bound is finite; None leaves them unbounded")
@@ -368,6 +369,15 @@ class SwarmConfig(_Strict):
         if self.max_cycles is not None:
             return self.max_cycles
         return max(1, round(self.duration / self.control_dt))
+
+    @field_validator("interface")
+    @classmethod
+    def _known_interface(cls, v: str) -> str:
+        from swarm_region_env.interfaces import INTERFACES  # the registry imports this module
+
+        if v not in INTERFACES:
+            raise ValueError(f"unknown interface {v!r}; allowed: {', '.join(sorted(INTERFACES))}")
+        return v
 
     @field_validator("start_time")
     @classmethod

@@ -87,7 +87,7 @@ class SwarmBatch:
         self.walls = cfg.obstacle.boxes()
         self.wall_far_side = max((w[1] for w in self.walls), default=np.inf)
         self.interface = make_interface(cfg, self.backend)
-        self.observer = Observer(cfg, self.region, self.motion, self.backend, self.interface.name == "paper")
+        self.observer = Observer(cfg, self.region, self.motion, self.backend, self.interface.fused_observation)
         self.joins = [e for e in cfg.events if e.kind == "join"]
         self._has_events = bool(cfg.events)
         self.slots = cfg.num_robots + len(self.joins)
@@ -274,7 +274,7 @@ class SwarmBatch:
         self._contacts = contacts
         snap = self._observe(time)
         rewards = interface.reward(snap, prev_potential, forces)
-        if interface.name == "paper":
+        if interface.reward_is_paper:
             paper = rewards.copy()
         else:
             paper = self.backend.paper_reward(snap.region_penalty, snap.spacing_penalty, forces, snap.contacts_robot,

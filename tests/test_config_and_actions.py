@@ -34,7 +34,7 @@ def test_scenarios_listed():
         ({"obstacle": {"kind": "moat"}}, "obstacle.kind: Input should be 'none', 'door' or 'tunnel'"),
         ({"action": {"scale": "raw"}}, "action.scale: Input should be 'normalized' or 'physical'"),
         ({"action": {"kind": "torque"}}, "action.kind: Input should be 'force', 'velocity' or 'flow_velocity'"),
-        ({"interface": "robot"}, "interface: Input should be 'paper' or 'learner'"),
+        ({"interface": "robot"}, "interface: unknown interface 'robot'; allowed: learner, paper"),
         ({"start_time": [3.0, 1.0]}, "start_time: must be ≥ 0, or a range [lo, hi]"),
         ({"motion": {"s1": {"knots": [[2, 1], [1, 0.5]]}}}, "knot times must increase strictly"),
         ({"motion": {"s1": {"knots": [[0, 0.0]]}}}, "s1: scaling values must be > 0"),

@@ -1,24 +1,69 @@
 """What agents observe and are rewarded with, one module per interface; the config's ``interface`` picks one.
 
-An interface holds its observation layout and space and three functions of a
-:class:`~swarm_region_env.snapshot.Snapshot`: ``observe(snap) -> (R, D)``,
-``reward(snap, prev, forces) -> (R,)`` and ``lost(snap) -> (R,) bool`` (robots it ends).
-A new interface is a new module here and a name in :data:`INTERFACES`; the engine does not change.
+An interface is a class implementing :class:`Interface` (its observation layout and space, and three
+functions of a :class:`~swarm_region_env.snapshot.Snapshot`: ``observe``, ``reward``, ``lost``),
+registered by name in :data:`INTERFACES` (:func:`register_interface`). The engine reads only the
+protocol: a new interface is a new module and its registration line; the engine does not change.
 """
 
 from __future__ import annotations
+
+from typing import Protocol, runtime_checkable
+
+import gymnasium
+import numpy as np
 
 from swarm_region_env.backend import NumpyBackend
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.interfaces.learner import LearnerInterface
 from swarm_region_env.interfaces.paper import PaperInterface
 
-INTERFACES = {"paper": PaperInterface, "learner": LearnerInterface}
+
+@runtime_checkable
+class Interface(Protocol):
+    """What the engine needs of an interface. ``R`` is the number of robot rows of a step, ``D`` ``size``."""
+
+    name: str
+    layout: dict[str, tuple[slice, tuple[int, ...]]]  # field → (slice of the observation, its shape)
+    size: int  # D
+    observation_space: gymnasium.spaces.Box  # one robot's, (D,) float32
+    can_lose: bool  # lost() may be True; when False the engine skips the check
+    lost_penalty: float  # paid once by a lost robot
+    # The snapshot's compiled pass computes the observation array itself (the paper interface's, which
+    # the controller reads); otherwise observe() builds it from the snapshot's fields.
+    fused_observation: bool
+    # reward() is the paper's cost, so the info's paper_reward is a copy of it instead of a second pass.
+    reward_is_paper: bool
+
+    def __init__(self, cfg: SwarmConfig, backend: NumpyBackend) -> None: ...
+
+    def observe(self, snap) -> np.ndarray:
+        """(R, D) float observations of the snapshot's robots."""
+
+    def potential(self, snap) -> np.ndarray:
+        """(R,) the shaping potential Φ (zeros when the interface has no shaping)."""
+
+    def reward(self, snap, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
+        """(R,) each robot's reward for the control period that ended at the snapshot."""
+
+    def lost(self, snap) -> np.ndarray:
+        """(R,) bool: robots the interface ends (terminated) at the snapshot."""
 
 
-def make_interface(cfg: SwarmConfig, backend: NumpyBackend) -> PaperInterface | LearnerInterface:
+INTERFACES: dict[str, type[Interface]] = {"paper": PaperInterface, "learner": LearnerInterface}
+
+
+def register_interface(name: str, cls: type[Interface]) -> None:
+    """Make ``interface: <name>`` select ``cls`` (a class implementing :class:`Interface`)."""
+    missing = [a for a in ("observe", "reward", "lost", "potential") if not callable(getattr(cls, a, None))]
+    if missing:
+        raise TypeError(f"{cls.__name__} does not implement the Interface protocol: missing {', '.join(missing)}")
+    INTERFACES[name] = cls
+
+
+def make_interface(cfg: SwarmConfig, backend: NumpyBackend) -> Interface:
     """The interface the config names."""
     return INTERFACES[cfg.interface](cfg, backend)
 
 
-__all__ = ["INTERFACES", "LearnerInterface", "PaperInterface", "make_interface"]
+__all__ = ["INTERFACES", "Interface", "LearnerInterface", "PaperInterface", "make_interface", "register_interface"]

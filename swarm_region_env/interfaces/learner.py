@@ -78,6 +78,8 @@ class LearnerInterface:
 
     name = "learner"
     can_lose = True
+    fused_observation = False
+    reward_is_paper = False
 
     def __init__(self, cfg: SwarmConfig, backend: NumpyBackend) -> None:
         self.cfg, self.backend = cfg, backend

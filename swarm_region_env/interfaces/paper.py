@@ -88,6 +88,8 @@ class PaperInterface:
 
     lost_penalty = 0.0
     can_lose = False  # lost() is always all False: the core skips it
+    fused_observation = True  # the Observer's compiled pass writes observe()'s array
+    reward_is_paper = True
     shaping = 0.0
 
     def potential(self, snap: Snapshot) -> np.ndarray:

@@ -1,0 +1,75 @@
+"""Plug-in contracts: an interface added from a test, through its registration line only."""
+
+import gymnasium
+import numpy as np
+import pytest
+
+from swarm_region_env import make, swarm_region_v0
+from swarm_region_env.interfaces import INTERFACES, Interface, LearnerInterface, PaperInterface, register_interface
+
+
+class PositionOnly:
+    """The smallest interface: each robot sees its position relative to the region's centre (m) and is
+    paid minus its distance outside (m)."""
+
+    name = "position_only"
+    size = 2
+    can_lose = False
+    lost_penalty = 0.0
+    fused_observation = False
+    reward_is_paper = False
+
+    def __init__(self, cfg, backend) -> None:
+        self.layout = {"rel_position": (slice(0, 2), (2,))}
+        self.observation_space = gymnasium.spaces.Box(-np.inf, np.inf, (2,), np.float32)
+
+    def observe(self, snap):
+        return snap.rel.copy()
+
+    def potential(self, snap):
+        return np.zeros(snap.num_rows)
+
+    def reward(self, snap, prev_potential, forces):
+        return -snap.outside
+
+    def lost(self, snap):
+        return np.zeros(snap.num_rows, dtype=bool)
+
+
+@pytest.fixture
+def position_only():
+    register_interface("position_only", PositionOnly)
+    yield
+    del INTERFACES["position_only"]
+
+
+def test_the_shipped_interfaces_implement_the_protocol():
+    cfg = make("door_circle").config
+    for cls in (PaperInterface, LearnerInterface):
+        assert isinstance(cls(cfg, make("door_circle").core.backend), Interface)
+    with pytest.raises(TypeError, match="missing observe"):
+        register_interface("broken", type("Broken", (), {"reward": lambda s: 0, "lost": lambda s: 0,
+                                                          "potential": lambda s: 0}))
+    assert "broken" not in INTERFACES
+
+
+def test_a_new_interface_is_one_class_and_its_registration(position_only):
+    env = swarm_region_v0.parallel_env(scenario="door_circle", interface="position_only", num_robots=5, duration=0.1)
+    obs, _ = env.reset(seed=3)
+    assert env.observation_space("robot_0").shape == (2,)
+    paper = swarm_region_v0.parallel_env(scenario="door_circle", num_robots=5, duration=0.1)
+    paper_obs, _ = paper.reset(seed=3)
+    for a in env.agents:  # the same start, seen through the new interface: the paper's rel_position field
+        sl = paper.observation_layout["rel_position"][0]
+        np.testing.assert_allclose(obs[a], paper_obs[a][sl], rtol=0, atol=1e-6)
+    _, rew, _, _, infos = env.step({a: np.zeros(2, np.float32) for a in env.agents})
+    for a in env.agents:
+        assert rew[a] == pytest.approx(-infos[a]["outside_distance"])
+        assert np.isfinite(infos[a]["paper_reward"])  # the paper's cost is still computed beside it
+
+
+def test_an_unregistered_interface_is_refused_with_the_allowed_names():
+    from swarm_region_env.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="interface: unknown interface 'position_only'; allowed: learner, paper"):
+        make("door_circle", interface="position_only")
