@@ -350,19 +350,27 @@ def plot_curves(found: dict, path: Path, bins: int = 25) -> None:
     plt.close(fig)
 
 
-def transfer_matrix(entries: list[dict[str, Any]], scenario: str, policies: tuple[str, ...] = ("ppo", "ppo-set")
+def transfer_matrix(entries: list[dict[str, Any]], scenario: str, policies: tuple[str, ...] | None = None
                     ) -> tuple[list[tuple[str, Any]], list[int], np.ndarray]:
     """The IQM formation score of the ``policies`` rows of a scenario as a matrix: rows (policy, trained at N)
-    (N = 10, 100, mixed where present), columns the evaluation sizes; NaN where not evaluated."""
-    rows = sorted({(e["policy"], e["train_num_robots"]) for e in entries
-                   if e["scenario"] == scenario and e["policy"] in policies and e["train_num_robots"] is not None},
+    (N = 10, 100, mixed where present), columns the evaluation sizes; NaN where not evaluated. By default
+    the families with a mixed-size row in the scenario, each at its largest budget per training size."""
+    if policies is None:
+        policies = tuple(sorted({e["policy"] for e in entries
+                                 if e["scenario"] == scenario and e["train_num_robots"] == "mixed"}))
+    chosen: dict[tuple[str, Any, int], dict[str, Any]] = {}
+    for e in entries:
+        if e["scenario"] != scenario or e["policy"] not in policies or e["train_num_robots"] is None:
+            continue
+        key = (e["policy"], e["train_num_robots"], e["eval_num_robots"])
+        if key not in chosen or (e["agent_steps"] or 0) > (chosen[key]["agent_steps"] or 0):
+            chosen[key] = e
+    rows = sorted({(p, t) for p, t, _ in chosen},
                   key=lambda r: (policies.index(r[0]), 10**9 if r[1] == "mixed" else r[1]))
     sizes = sorted({e["eval_num_robots"] for e in entries if e["scenario"] == scenario})
     values = np.full((len(rows), len(sizes)), np.nan)
-    for e in entries:
-        key = (e["policy"], e["train_num_robots"])
-        if e["scenario"] == scenario and key in rows:
-            values[rows.index(key), sizes.index(e["eval_num_robots"])] = e[PRIMARY]["iqm"]
+    for (policy, train_n, n), e in chosen.items():
+        values[rows.index((policy, train_n)), sizes.index(n)] = e[PRIMARY]["iqm"]
     return rows, sizes, values
 
 
@@ -373,10 +381,11 @@ def transfer_table(entries: list[dict[str, Any]], scenario: str) -> str:
              "|" + "---|" * (len(sizes) + 1)]
     for (policy, train_n), vals in zip(rows, values, strict=True):
         lines.append(f"| {policy}, N = {train_n} | " + " | ".join(fmt(v, "{:.3f}") for v in vals) + " |")
-    ref = {e["eval_num_robots"]: e[PRIMARY]["iqm"] for e in entries if e["scenario"] == scenario and
-           e["policy"] == "analytic"}
-    if ref:
-        lines.append("| analytic (2 ms) | " + " | ".join(fmt(ref.get(n), "{:.3f}") for n in sizes) + " |")
+    for reference, label in (("analytic", "analytic (2 ms)"), ("analytic-velocity", "analytic-velocity")):
+        ref = {e["eval_num_robots"]: e[PRIMARY]["iqm"] for e in entries if e["scenario"] == scenario and
+               e["policy"] == reference}
+        if ref:
+            lines.append(f"| {label} | " + " | ".join(fmt(ref.get(n), "{:.3f}") for n in sizes) + " |")
     return "\n".join(lines)
 
 

@@ -244,7 +244,9 @@ def test_leaderboard_rows_carry_sizes_budget_and_tails(tmp_path):
     reference = by[("analytic", None, 100)]
     assert reference["agent_steps"] is None and reference["train_num_robots"] is None and reference["runs"] == 2
     assert "0.997" in text and "ppo-set" in text
-    assert (tmp_path / "board" / "transfer.md").is_file() and (tmp_path / "board" / "transfer.png").is_file()
+    assert (tmp_path / "board" / "transfer.png").is_file()
+    transfer = (tmp_path / "board" / "transfer.md").read_text()  # the families with a mixed row, whatever algorithm
+    assert "| ppo, N = mixed | – | 0.700 |" in transfer and "| analytic (2 ms) | 0.925 | – |" in transfer
     assert (tmp_path / "board" / "profiles_n100.png").is_file()
 
 
