@@ -11,6 +11,7 @@ Units: m, s, kg, N, rad.
 from __future__ import annotations
 
 import copy
+import inspect
 import itertools
 import math
 import re
@@ -63,9 +64,11 @@ class RobotConfig(_Strict):
 
 
 class RegionConfig(_Strict):
-    """Region shape in its own frame y; sizes in m. Which sizes apply depends on ``shape``."""
+    """Region shape in its own frame y; sizes in m. Which sizes apply depends on ``shape``: the
+    parameters of its constructor in :data:`regions.SHAPES` (``regions.register_shape`` adds one)."""
 
-    shape: Literal["circle", "ellipse", "square", "ring", "superellipse"] = "circle"
+    shape: str = Field("circle", description="a shape of regions.SHAPES: circle, ellipse, square, ring, "
+                       "superellipse, or one registered with regions.register_shape")
     radius: float = Field(1.5, gt=0, description="circle radius")
     a: float = Field(1.0, gt=0, description="ellipse/ring/superellipse semi-axis along y1")
     b: float = Field(2.25, gt=0, description="ellipse/ring/superellipse semi-axis along y2")
@@ -73,18 +76,49 @@ class RegionConfig(_Strict):
     d: float = Field(2.0, gt=0, description="ring hole semi-axis along y2")
     half_side: float = Field(1.4, gt=0, description="square half side (side 2.8 m)")
     p: int = Field(4, ge=2, description="superellipse exponent, even")
+    # (name, value) pairs, sorted, so that the config stays hashable; written as a mapping in YAML
+    params: tuple[tuple[str, float], ...] = Field(
+        (), description="a registered shape's parameters that are not fields above: {name: value}")
+
+    @field_validator("params", mode="before")
+    @classmethod
+    def _params_from_mapping(cls, v: Any) -> Any:
+        return tuple(sorted(v.items())) if isinstance(v, dict) else v
+
+    @property
+    def shape_params(self) -> dict[str, float]:
+        """``params`` as a dict."""
+        return dict(self.params)
+
+    def _arguments(self) -> dict[str, Any]:
+        shape = regions.SHAPES[self.shape]
+        fields = type(self).model_fields
+        args, missing = {}, []
+        for name, param in shape.parameters.items():
+            if name in fields and name != "params":
+                args[name] = getattr(self, name)
+            elif name in self.shape_params:
+                args[name] = self.shape_params[name]
+            elif param.default is inspect.Parameter.empty:
+                missing.append(name)
+        if missing:
+            raise ValueError(f"shape {self.shape!r} needs params: {', '.join(missing)}")
+        unused = sorted(set(self.shape_params) - set(shape.parameters))
+        if unused:
+            raise ValueError(f"params {unused} are not parameters of shape {self.shape!r}; "
+                             f"its parameters: {', '.join(shape.parameters)}")
+        return args
 
     def build(self) -> regions.Region:
         """The region objects with analytic gradients and Hessians."""
-        if self.shape == "circle":
-            return regions.circle(self.radius)
-        if self.shape == "ellipse":
-            return regions.ellipse(self.a, self.b)
-        if self.shape == "square":
-            return regions.square(self.half_side)
-        if self.shape == "ring":
-            return regions.ring(self.a, self.b, self.c, self.d)
-        return regions.superellipse(self.a, self.b, self.p)
+        return regions.SHAPES[self.shape].build(**self._arguments())
+
+    @field_validator("shape")
+    @classmethod
+    def _known_shape(cls, v: str) -> str:
+        if v not in regions.SHAPES:
+            raise ValueError(f"unknown shape {v!r}; allowed: {', '.join(regions.SHAPES)}")
+        return v
 
     @model_validator(mode="after")
     def _check_shape(self) -> RegionConfig:
@@ -93,6 +127,15 @@ class RegionConfig(_Strict):
         except ValueError as err:
             raise ValueError(str(err)) from None
         return self
+
+    def scaled(self, c: float) -> dict[str, Any]:
+        """This region's config data with every length (m) times c."""
+        data = self.model_dump()
+        for key in ("radius", "a", "b", "c", "d", "half_side"):
+            data[key] *= c
+        lengths = regions.SHAPES[self.shape].lengths
+        data["params"] = {k: v * c if k in lengths else v for k, v in self.params}
+        return data
 
 
 class ScheduleConfig(_Strict):
@@ -432,8 +475,7 @@ class SwarmConfig(_Strict):
             return self
         c = math.sqrt(self.num_robots / self.reference_robots)
         data = self.model_dump()
-        for key in ("radius", "a", "b", "c", "d", "half_side"):
-            data["region"][key] *= c
+        data["region"] = self.region.scaled(c)
         for key in ("x_min", "x_max", "opening", "extent"):
             data["obstacle"][key] *= c
         for key in ("start", "velocity"):

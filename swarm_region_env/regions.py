@@ -8,6 +8,8 @@ vectorised over robots: ``y`` has shape (N, 2); values are (N, M), gradients
 
 from __future__ import annotations
 
+import inspect
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -203,11 +205,11 @@ def _square_curve(c: float, n: int = 2048) -> np.ndarray:
 
 
 def circle(radius: float) -> Region:
-    return ellipse(radius, radius, shape="circle")
+    return Region("circle", (Constraint(radius, radius),), (_ellipse_curve(radius, radius),))
 
 
-def ellipse(a: float, b: float, shape: str = "ellipse") -> Region:
-    return Region(shape, (Constraint(a, b),), (_ellipse_curve(a, b),))
+def ellipse(a: float, b: float) -> Region:
+    return Region("ellipse", (Constraint(a, b),), (_ellipse_curve(a, b),))
 
 
 def square(half_side: float) -> Region:
@@ -232,3 +234,43 @@ def superellipse(a: float, b: float, p: int) -> Region:
     if p < 2 or p % 2:
         raise ValueError(f"superellipse exponent p must be an even integer ≥ 2, got {p}")
     return Region("superellipse", (Constraint(a, b, p),), (_ellipse_curve(a, b, p),))
+
+
+@dataclass(frozen=True)
+class Shape:
+    """A registered region shape: its constructor and which of its parameters are lengths.
+
+    ``build``'s parameter names are the config keys of the shape (``region.<name>``, or
+    ``region.params.<name>`` for names that are not fields of the region config); the parameters in
+    ``lengths`` are in m and scale with ``scale_geometry``, the others (an exponent) do not.
+    """
+
+    build: Callable[..., Region]
+    lengths: tuple[str, ...]
+
+    @cached_property
+    def parameters(self) -> dict[str, inspect.Parameter]:
+        return dict(inspect.signature(self.build).parameters)
+
+
+SHAPES: dict[str, Shape] = {}
+
+
+def register_shape(name: str, build: Callable[..., Region], lengths: tuple[str, ...] = ()) -> None:
+    """Make ``region: {shape: <name>, ...}`` build its region with ``build`` (returning a :class:`Region`).
+
+    A shape made of :class:`Constraint` s runs on every path (numpy and the compiled kernels); its
+    nearest boundary points come from its boundary polylines unless its name is in :data:`CLOSED_FORMS`.
+    """
+    params = inspect.signature(build).parameters
+    unknown = [k for k in lengths if k not in params]
+    if unknown:
+        raise ValueError(f"register_shape({name!r}): lengths {unknown} are not parameters of {build.__name__}")
+    SHAPES[name] = Shape(build, tuple(lengths))
+
+
+register_shape("circle", circle, lengths=("radius",))
+register_shape("ellipse", ellipse, lengths=("a", "b"))
+register_shape("square", square, lengths=("half_side",))
+register_shape("ring", ring, lengths=("a", "b", "c", "d"))
+register_shape("superellipse", superellipse, lengths=("a", "b"))

@@ -29,7 +29,7 @@ def test_scenarios_listed():
         ({"robot": {"radius": -0.1}}, "robot.radius: Input should be greater than 0"),
         ({"robot.radius": -0.1}, "robot.radius: Input should be greater than 0"),
         ({"robot": {"size": 1}}, "robot.size: unknown key; allowed keys here: radius, mass, damping"),
-        ({"region": {"shape": "hexagon"}}, "region.shape: Input should be 'circle', 'ellipse', 'square', 'ring'"),
+        ({"region": {"shape": "hexagon"}}, "unknown shape 'hexagon'; allowed: circle, ellipse, square, ring"),
         ({"region": {"shape": "ring", "c": 2.0}}, "the hole (c=2.0, d=2.0) must lie inside"),
         ({"obstacle": {"kind": "moat"}}, "obstacle.kind: Input should be 'none', 'door' or 'tunnel'"),
         ({"action": {"scale": "raw"}}, "action.scale: Input should be 'normalized' or 'physical'"),

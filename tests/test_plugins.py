@@ -1,5 +1,7 @@
 """Plug-in contracts: an interface added from a test, through its registration line only."""
 
+import itertools
+
 import gymnasium
 import numpy as np
 import pytest
@@ -73,3 +75,53 @@ def test_an_unregistered_interface_is_refused_with_the_allowed_names():
 
     with pytest.raises(ConfigError, match="interface: unknown interface 'position_only'; allowed: learner, paper"):
         make("door_circle", interface="position_only")
+
+
+def rectangle(half_width: float, half_height: float):
+    """A shape that is not shipped: two slabs of different half sides, its boundary a polyline."""
+    from swarm_region_env.regions import Constraint, Region
+
+    t = np.linspace(0.0, 1.0, 512, endpoint=False)[:, None]
+    corners = np.array([[half_width, -half_height], [half_width, half_height], [-half_width, half_height],
+                        [-half_width, -half_height], [half_width, -half_height]])
+    edge = np.concatenate([c0 + t * (c1 - c0) for c0, c1 in itertools.pairwise(corners)])
+    inf = float("inf")
+    return Region("rectangle", (Constraint(half_width, inf), Constraint(inf, half_height)), (edge,))
+
+
+@pytest.fixture
+def rectangle_shape():
+    from swarm_region_env import regions
+
+    regions.register_shape("rectangle", rectangle, lengths=("half_width", "half_height"))
+    yield
+    del regions.SHAPES["rectangle"]
+
+
+RECTANGLE = {"shape": "rectangle", "params": {"half_width": 2.0, "half_height": 1.0}}
+
+
+def test_a_new_region_shape_is_one_constructor_and_its_registration(rectangle_shape):
+    from baselines.analytic import AnalyticController
+    from baselines.rollout import run_episode
+
+    env = make("door_circle", region=RECTANGLE, num_robots=30, obstacle={"kind": "none"}, duration=0.5)
+    region = env.config.region.build()
+    assert region.contains(np.array([[1.9, 0.9], [0.0, 0.0]])).all()
+    assert not region.contains(np.array([[2.1, 0.0], [0.0, 1.1]])).any()
+    y = np.array([[3.0, 0.5], [0.5, -2.0], [1.8, 0.2]])  # nearest points: the exact ones, from the polyline
+    np.testing.assert_allclose(region.nearest_boundary_points(y), [[2.0, 0.5], [0.5, -1.0], [2.0, 0.2]], atol=1e-9)
+    summary = run_episode(env, AnalyticController(), seed=0).summary  # the paper's controller, unchanged
+    assert summary["final_fraction_inside"] == 1.0 and summary["collisions"] == 0
+    scaled = make("door_circle", region=RECTANGLE, num_robots=400, scale_geometry=True, obstacle={"kind": "none"})
+    assert scaled.config.region.shape_params == {"half_width": 4.0, "half_height": 2.0}  # lengths scale with √(N/100)
+
+
+def test_a_shape_missing_or_mistyping_its_parameters_is_refused(rectangle_shape):
+    from swarm_region_env.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="shape 'rectangle' needs params: half_height"):
+        make("door_circle", region={"shape": "rectangle", "params": {"half_width": 2.0}})
+    with pytest.raises(ConfigError, match=r"params \['height'\] are not parameters of shape 'rectangle'"):
+        make("door_circle", region={"shape": "rectangle", "params": {"half_width": 2.0, "half_height": 1.0,
+                                                                      "height": 1.0}})
