@@ -86,14 +86,14 @@ class NumpyBackend:
 
     @staticmethod
     def tick(steps: np.ndarray, done: np.ndarray, t0: np.ndarray, dt: float, max_steps: int
-             ) -> tuple[np.ndarray, np.ndarray, bool]:
-        """One control period on K swarms' clocks: ``steps`` (K,) int64 advanced in place where not
-        ``done`` (K,); returns their schedule times t0 + steps·dt (K,), s, which live swarms
-        reached ``max_steps`` (K,), and whether any did."""
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:
+        """One control period on K swarms' clocks (:class:`~swarm_region_env.clock.Clocks`): returns
+        ``steps`` (K,) int64 advanced where not ``done`` (K,) (a new array), the schedule times
+        t0 + steps·dt (K,), s, which live swarms reached ``max_steps`` (K,), and whether any did."""
         live = ~done
-        steps += live
+        steps = steps + live
         ending = (steps >= max_steps) & live
-        return t0 + steps * dt, ending, bool(ending.any())
+        return steps, t0 + steps * dt, ending, bool(ending.any())
 
     def region_states(self, motion: RegionMotion, t: np.ndarray) -> RegionStates:
         """The K regions at times t (K,), s."""

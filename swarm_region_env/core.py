@@ -22,6 +22,7 @@ import numpy as np
 
 from swarm_region_env import actions as act
 from swarm_region_env.backend import make_backend
+from swarm_region_env.clock import Clocks
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.errors import NonFiniteStateError
 from swarm_region_env.interfaces import make_interface
@@ -102,9 +103,7 @@ class SwarmBatch:
         self.slot = np.empty(0, dtype=np.int64)
         self._rngs = [np.random.default_rng() for _ in range(K)]
         self.record = EpisodeRecord(K)
-        self.t0 = np.zeros(K)
-        self.steps = np.zeros(K, dtype=np.int64)
-        self.done = np.ones(K, dtype=bool)
+        self.clock = Clocks.stopped(K, self.control_dt, self.max_steps)
         self.lost = np.zeros(K)
         self.returns = np.zeros((K, self.slots))
         self.paper_returns = np.zeros((K, self.slots))
@@ -181,9 +180,8 @@ class SwarmBatch:
         rng = self._rngs[k]
         n = cfg.num_robots
         st0 = cfg.start_time
-        self.t0[k] = rng.uniform(st0[0], st0[1]) if isinstance(st0, tuple) else float(st0)
-        self.steps[k] = 0
-        state = self.backend.region_states(self.motion, self.t0[k : k + 1]).state(0)
+        t0 = rng.uniform(st0[0], st0[1]) if isinstance(st0, tuple) else float(st0)
+        state = self.backend.region_states(self.motion, np.array([t0])).state(0)
         masses = self._draw(rng, cfg.robot.mass, n)
         damping = self._draw(rng, cfg.robot.damping, n)
         x0 = start_positions(self.region, cfg.start, n, lambda y: to_world(state, y), rng,
@@ -215,14 +213,24 @@ class SwarmBatch:
         self.returns[k] = 0.0
         self.paper_returns[k] = 0.0
         self.final[k] = None
-        self.done[k] = False
+        self.clock = self.clock.started(k, t0)
 
     # ----- stepping ---------------------------------------------------------------------
 
     @property
     def time(self) -> np.ndarray:
         """(K,) each swarm's schedule time, s."""
-        return self.t0 + self.steps * self.control_dt
+        return self.clock.time
+
+    @property
+    def done(self) -> np.ndarray:
+        """(K,) bool: the swarm's episode is over (or none has started)."""
+        return self.clock.done
+
+    @property
+    def steps(self) -> np.ndarray:
+        """(K,) control periods since each swarm's episode started."""
+        return self.clock.steps
 
     def name(self, row: int) -> str:
         """A row's label for messages: robot_k, with its swarm when there are several."""
@@ -253,7 +261,7 @@ class SwarmBatch:
         shaping = self._shaping
         prev_potential = interface.potential(self.snapshot) if shaping else None
         contacts = world.step(command, cfg.substeps)
-        time, time_up, any_up = self.backend.tick(self.steps, self.done, self.t0, self.control_dt, self.max_steps)
+        self.clock, time, time_up, any_up = self.clock.tick(self.backend)
         forces = contacts.mean_force
         acted = None
         events = None
@@ -309,7 +317,7 @@ class SwarmBatch:
             for k in np.flatnonzero(ended):
                 self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k],
                                              self._formation_d2)
-            self.done |= ended
+            self.clock = self.clock.ended(ended)
         obs = interface.observe(snap)
         infos = dict(zip(INFO_KEYS, (snap.region_penalty, snap.spacing_penalty, contacts_all, snap.contacts_wall,
                                      inside, snap.outside, paper), strict=True))

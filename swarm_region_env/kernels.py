@@ -670,16 +670,15 @@ def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t
 def tick(steps, done, t0, dt, max_steps):
     """:meth:`backend.NumpyBackend.tick` in one pass (t0 + steps·dt as numpy computes it)."""
     K = steps.shape[0]
-    time, ending = np.empty(K), np.empty(K, np.bool_)
+    new_steps, time, ending = np.empty(K, np.int64), np.empty(K), np.empty(K, np.bool_)
     any_ending = False
     for k in range(K):
         live = not done[k]
-        if live:
-            steps[k] += 1
-        time[k] = t0[k] + float(steps[k]) * dt
-        ending[k] = live and steps[k] >= max_steps
+        new_steps[k] = steps[k] + 1 if live else steps[k]
+        time[k] = t0[k] + float(new_steps[k]) * dt
+        ending[k] = live and new_steps[k] >= max_steps
         any_ending |= ending[k]
-    return time, ending, any_ending
+    return new_steps, time, ending, any_ending
 
 
 @jit

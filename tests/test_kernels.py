@@ -391,13 +391,30 @@ def test_clock_tick_kernel_is_the_reference():
     t0 = rng.uniform(0, 7, 64)
     out = {}
     for name, backend in BACKENDS.items():
-        s = steps.copy()
-        out[name] = (s, *backend.tick(s, done, t0, 0.02, 500))
+        before = steps.copy()
+        out[name] = backend.tick(before, done, t0, 0.02, 500)
+        np.testing.assert_array_equal(before, steps)  # a new value, the old one untouched
     for a, b in zip(out["numpy"], out["numba"], strict=True):
         np.testing.assert_array_equal(a, b)
     s, time, ending, any_ending = out["numba"]
     np.testing.assert_array_equal(time, t0 + s * 0.02)
     assert (s - steps == ~done).all() and ending.any() and any_ending and not ending[done].any()
+
+
+def test_clocks_are_replaced_not_edited():
+    from swarm_region_env.backend import NumpyBackend
+    from swarm_region_env.clock import Clocks
+
+    clock = Clocks.stopped(3, 0.02, 2)
+    assert clock.done.all() and clock.tick(NumpyBackend).clock.steps.tolist() == [0, 0, 0]
+    live = clock.started(1, 4.0)
+    assert clock.done.all() and live.done.tolist() == [True, False, True]  # the old value is unchanged
+    tick = live.tick(NumpyBackend)
+    assert live.steps.tolist() == [0, 0, 0] and tick.clock.steps.tolist() == [0, 1, 0]
+    assert tick.time[1] == 4.02 and not tick.any_time_up
+    last = tick.clock.tick(NumpyBackend)
+    assert last.time_up.tolist() == [False, True, False] and last.any_time_up
+    assert last.clock.ended(last.time_up).done.all() and not last.clock.done[1]
 
 
 def test_pymunk_internals_that_moved_fall_back_to_its_public_path_with_a_warning(monkeypatch):
