@@ -23,7 +23,7 @@ COMPILED_NATIVE = ("_physics_steps", "_read_state")
 
 GROUPS = (
     ("compiled kernels (numba, incl. their dispatch and the pymunk C they call)",
-     lambda f, name: f.endswith("swarm_region_env/kernels.py")
+     lambda f, name: "swarm_region_env/kernels/" in f
      or (f.endswith("swarm_region_env/pymunk_native.py") and name in COMPILED_NATIVE)),
     ("numba boxing of returned arrays", lambda f, name: "numba" in f),
     ("pymunk C (step, body and arbiter I/O)", lambda f, name: f == "~" and "pymunk" in name),

@@ -1,0 +1,108 @@
+"""The step's fused observation pass: the regions' states and every observation term from pymunk's
+body records in one compiled call (:func:`_take`)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from swarm_region_env.kernels._jit import jit
+from swarm_region_env.kernels.neighbors import _sense, _spacing
+from swarm_region_env.kernels.observations import _observations, _wall_vectors
+from swarm_region_env.kernels.regions import _outside_distances, _region_block, _region_terms
+
+
+@jit
+def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv, a, b, p, factor, k_region,
+                  radius, k, spacing_r, k_spacing, spacing_from_sensed, outside_kind, outside_size, lo, hi,
+                  wall_range):
+    """The whole observation pass of :meth:`snapshot.Observer.take` in one call, from pymunk's body records.
+
+    ``native`` (B, 4): position and velocity of every body in pymunk's order; ``robot_native`` (R,)
+    the record of each row; ``offsets`` (K, 2) each swarm's place in the space (subtracted when
+    K > 1, as :meth:`physics.World.read`). The pieces are the kernels above, in the same order.
+    ``spacing_from_sensed`` False leaves the spacing pairs to the caller (they need a wider
+    search than sensing); ``outside_kind`` −1 leaves the outside distances to the caller (a
+    region without a closed form). Returns the snapshot's arrays, then a status: −1, or the
+    first row whose state is not finite (nothing else is then filled), or −2 when the grid was
+    too sparse and the caller must sense (the rest is filled).
+    """
+    n = robot_native.shape[0]
+    x, v = np.empty((n, 2)), np.empty((n, 2))
+    rel, y = np.empty((n, 2)), np.empty((n, 2))
+    m = a.shape[0]
+    f, region_pen = np.empty((n, m)), np.empty(n)
+    index, distance = np.empty((n, k), np.int64), np.empty((n, k))
+    outside, wall_vec, wall_dist = np.empty(n), np.empty((n, 2)), np.empty(n)
+    spacing_pen = np.zeros(n)
+    status = -1
+    shift = num_swarms > 1
+    for i in range(n):
+        q = robot_native[i]
+        x0, x1 = native[q, 0], native[q, 1]
+        if shift:
+            x0 -= offsets[swarm[i], 0]
+            x1 -= offsets[swarm[i], 1]
+        x[i, 0], x[i, 1], v[i, 0], v[i, 1] = x0, x1, native[q, 2], native[q, 3]
+        if status < 0 and not (math.isfinite(x0) and math.isfinite(x1) and math.isfinite(native[q, 2])
+                               and math.isfinite(native[q, 3])):
+            status = i
+    pairs = np.empty((8 * n, 2), np.int64)
+    if status >= 0:
+        return (x, v, rel, y, f, region_pen, index, distance, pairs[:0], np.empty(0), spacing_pen, outside, wall_vec,
+                wall_dist, pairs[:0], status)
+    for i in range(n):
+        sw = swarm[i]
+        r0, r1 = x[i, 0] - xo[sw, 0], x[i, 1] - xo[sw, 1]
+        rel[i, 0], rel[i, 1] = r0, r1
+        # y = C (x − x_o), summed in the order of numpy's einsum (no fused multiply-add)
+        y[i, 0] = C[sw, 0, 0] * r0 + C[sw, 0, 1] * r1
+        y[i, 1] = C[sw, 1, 0] * r0 + C[sw, 1, 1] * r1
+    _region_terms(y, a, b, p, factor, k_region, f, region_pen)
+    count = 0
+    if n < 2:
+        index.fill(-1)
+        distance.fill(np.inf)
+    else:
+        count = _sense(x, swarm, num_swarms, radius, index, distance, pairs)
+        if count > pairs.shape[0]:
+            pairs = np.empty((count, 2), np.int64)
+            _sense(x, swarm, num_swarms, radius, index, distance, pairs)
+        if count < 0:
+            status, count = -2, 0
+    sensed = pairs[:count]
+    close, d2 = np.empty((count, 2), np.int64), np.empty(count)
+    kept = 0
+    if spacing_from_sensed and status == -1:
+        kept = _spacing(sensed, y, spacing_r, k_spacing, close, d2, spacing_pen)
+    if outside_kind >= 0:
+        _outside_distances(y, f, C_inv, swarm, outside_kind, outside_size, outside)
+    _wall_vectors(x, lo, hi, wall_range, wall_vec, wall_dist)
+    return (x, v, rel, y, f, region_pen, index, distance, close[:kept], d2[:kept], spacing_pen, outside, wall_vec,
+            wall_dist, sensed, status)
+
+
+@jit
+def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin,
+          s2_t, s2_v, s2_lin, a, b, p, factor, k_region, radius, k, spacing_r, k_spacing, outside_kind, outside_size,
+          wall_range, obs_offsets, obs_size):
+    """The regions' states at times t (K,) (:func:`region_states`) and then the observation pass
+    (:func:`_observe_pass`), in one call; returns (the regions' block, the pass, whether the spacing
+    pairs are within the sensed ones, the paper observation (R, obs_size) by :func:`_observations`
+    with field starts ``obs_offsets``, or (0, 0) when ``obs_offsets`` is empty or the pass did not
+    finish its neighbour table)."""
+    block, xo, s, C, C_inv = _region_block(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v,
+                                           s2_lin)
+    s_max = -np.inf
+    for i in range(s.shape[0]):
+        s_max = max(s_max, s[i, 0], s[i, 1])
+    # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair
+    in_sensed = spacing_r * s_max < radius
+    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, a, b, p, factor, k_region,
+                        radius, k, spacing_r, k_spacing, in_sensed, outside_kind, outside_size, lo, hi, wall_range)
+    if obs_offsets.shape[0] == 0 or out[15] != -1:  # out[15]: the pass's status
+        return block, out, in_sensed, np.empty((0, 0))
+    obs = np.empty((robot_native.shape[0], obs_size))
+    _observations(out[2], out[1], block[:, 2:15], swarm, out[6], out[12], out[13], obs_offsets, obs)
+    return block, out, in_sensed, obs

@@ -1,0 +1,173 @@
+"""The regions: constraint terms, outside distances, the schedules and the regions' states (the block)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from swarm_region_env.kernels._jit import jit
+
+
+@jit
+def _region_terms(y, a, b, p, factor, k_region, f, penalty):
+    n, m = f.shape
+    for i in range(n):
+        total = 0.0
+        for c in range(m):
+            # f = factor · (−1 + (y1/a)^p + (y2/b)^p); an infinite scale drops its term (a slab)
+            v = -1.0
+            if math.isfinite(a[c]):
+                v = v + (y[i, 0] / a[c]) ** p[c]
+            if math.isfinite(b[c]):
+                v = v + (y[i, 1] / b[c]) ** p[c]
+            v = factor[c] * v
+            f[i, c] = v
+            fp = max(v, 0.0)
+            total += fp * fp
+        penalty[i] = k_region * total
+
+
+def region_terms(y: np.ndarray, params: tuple[np.ndarray, ...], k_region: float) -> tuple[np.ndarray, np.ndarray]:
+    """Constraint values f (N, M) and Σ_l k_l f_l⁺² (N,) at y (N, 2); ``params`` = (a, b, p, factor),
+    each (M,), from :meth:`regions.Region.parameters`. As ``Region.values`` and ``rewards.region_penalty``."""
+    n, m = y.shape[0], params[0].shape[0]
+    f = np.empty((n, m))
+    penalty = np.empty(n)
+    _region_terms(np.ascontiguousarray(y), *params, float(k_region), f, penalty)
+    return f, penalty
+
+
+@jit
+def _outside_distances(y, f, B, swarm, kind, size, out):
+    for i in range(y.shape[0]):
+        worst = f[i, 0]
+        for c in range(1, f.shape[1]):
+            worst = max(worst, f[i, c])
+        if worst <= 0.0:
+            out[i] = 0.0
+            continue
+        y0, y1 = y[i, 0], y[i, 1]
+        if kind == 0:  # circle of radius ``size``: the nearest point is along the ray from the centre
+            norm = math.sqrt(y0 * y0 + y1 * y1)
+            q0, q1 = y0 * (size / norm), y1 * (size / norm)
+        elif kind == 1:  # square of half side ``size``, from outside: clamp into it
+            q0, q1 = min(max(y0, -size), size), min(max(y1, -size), size)
+        else:  # a code of no closed form (regions.CLOSED_FORMS): never a distance
+            q0, q1 = math.nan, math.nan
+        g0, g1 = y0 - q0, y1 - q1
+        sw = swarm[i]
+        w0, w1 = B[sw, 0, 0] * g0 + B[sw, 0, 1] * g1, B[sw, 1, 0] * g0 + B[sw, 1, 1] * g1
+        out[i] = math.sqrt(w0 * w0 + w1 * w1)
+
+
+def outside_distances(y: np.ndarray, f: np.ndarray, C_inv: np.ndarray, swarm: np.ndarray, shape: str,
+                      size: float) -> np.ndarray:
+    """As :func:`metrics.outside_distances` for a circle (``size`` its radius) or a square
+    (``size`` its half side), whose nearest boundary points have a closed form; C_inv (K, 2, 2)."""
+    from swarm_region_env.regions import CLOSED_FORMS
+
+    if shape not in CLOSED_FORMS:
+        raise ValueError(f"shape: {shape!r} has no closed-form nearest point; one of {sorted(CLOSED_FORMS)}")
+    out = np.empty(y.shape[0])
+    _outside_distances(np.ascontiguousarray(y), np.ascontiguousarray(f), np.ascontiguousarray(C_inv),
+                       np.ascontiguousarray(swarm, dtype=np.int64), CLOSED_FORMS[shape], float(size), out)
+    return out
+
+
+@jit
+def _schedule(t, times, values, linear, two, three):
+    """(v, dv/dt, d²v/dt²) of a knot schedule at time t: :meth:`schedules.Schedule.at` (the same
+    operations, powers through pow as Python's ``**``, so the values agree bit for bit). The
+    exponents come in as arguments: compiled as constants, LLVM turns pow(x, 2) into x·x, which
+    rounds differently from Python's pow in about one case in a thousand."""
+    n = times.shape[0]
+    if n == 1 or t < times[0]:
+        return values[0], 0.0, 0.0
+    if t >= times[n - 1]:
+        return values[n - 1], 0.0, 0.0
+    k = 0
+    while k + 1 < n and times[k + 1] <= t:
+        k += 1
+    width = times[k + 1] - times[k]
+    jump = values[k + 1] - values[k]
+    tau = (t - times[k]) / width
+    if linear:
+        p, dp, ddp = tau, 1.0, 0.0
+    else:
+        p = math.pow(tau, three) * (10.0 - 15.0 * tau + 6.0 * math.pow(tau, two))
+        dp = 30.0 * math.pow(tau, two) * math.pow(1.0 - tau, two)
+        ddp = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau)
+    return values[k] + jump * p, jump * dp / width, jump * ddp / math.pow(width, two)
+
+
+@jit
+def _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
+                   xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, two, three):
+    for i in range(t.shape[0]):
+        ti = t[i]
+        for d in range(2):
+            xo[i, d] = start[d] + velocity[d] * ti
+            xo_dot[i, d] = velocity[d]
+        th, wd, wdd = _schedule(ti, th_t, th_v, th_lin, two, three)
+        ang[i, 0], ang[i, 1], ang[i, 2] = th, wd, wdd
+        a = _schedule(ti, s1_t, s1_v, s1_lin, two, three)
+        b = _schedule(ti, s2_t, s2_v, s2_lin, two, three)
+        s[i, 0], s_dot[i, 0], s_ddot[i, 0] = a[0], a[1], a[2]
+        s[i, 1], s_dot[i, 1], s_ddot[i, 1] = b[0], b[1], b[2]
+        # motion.frame_matrices, operation by operation
+        c, sn = math.cos(th), math.sin(th)
+        for j in range(2):
+            sj, sdj, sddj = s[i, j], s_dot[i, j], s_ddot[i, j]
+            sigma = 1.0 / sj
+            sigma_dot = -sdj / math.pow(sj, two)
+            sigma_ddot = -sddj / math.pow(sj, two) + 2.0 * math.pow(sdj, two) / math.pow(sj, three)
+            for k in range(2):
+                if k == 0:
+                    r, dr = (c, -sn) if j == 0 else (sn, c)
+                else:
+                    r, dr = (-sn, -c) if j == 0 else (c, -sn)
+                r_dot = wd * dr
+                r_ddot = wdd * dr - math.pow(wd, two) * r
+                C[i, k, j] = r * sigma
+                C_dot[i, k, j] = r_dot * sigma + r * sigma_dot
+                C_ddot[i, k, j] = r_ddot * sigma + 2.0 * r_dot * sigma_dot + r * sigma_ddot
+        det = C[i, 0, 0] * C[i, 1, 1] - C[i, 0, 1] * C[i, 1, 0]
+        C_inv[i, 0, 0], C_inv[i, 0, 1] = C[i, 1, 1] / det, -C[i, 0, 1] / det
+        C_inv[i, 1, 0], C_inv[i, 1, 1] = -C[i, 1, 0] / det, C[i, 0, 0] / det
+
+
+# Columns of the regions' block (K, 31) the kernels return, see motion.RegionStates.from_block:
+# x_o 0:2 | ẋ_o 2:4, ẍ_o 4:6, θ, θ̇, θ̈ 6:9, s 9:11, ṡ 11:13, s̈ 13:15 (the published values, in order)
+# | C 15:19 | Ċ 19:23 | C̈ 23:27 | C⁻¹ 27:31 (each 2 × 2 row-major)
+REGION_BLOCK = 31
+
+
+@jit
+def _region_block(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin):
+    """The K regions at times t in one (K, 31) block (see REGION_BLOCK), and xo, s, C, C⁻¹ on their own."""
+    K = t.shape[0]
+    xo, xo_dot, ang = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 3))
+    s, s_dot, s_ddot = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 2))
+    C, C_dot, C_ddot, C_inv = np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2))
+    _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, xo, xo_dot, ang,
+                   s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, 2.0, 3.0)
+    block = np.empty((K, REGION_BLOCK))
+    for i in range(K):
+        block[i, 0], block[i, 1], block[i, 2], block[i, 3], block[i, 4], block[i, 5] = (
+            xo[i, 0], xo[i, 1], xo_dot[i, 0], xo_dot[i, 1], 0.0, 0.0)
+        block[i, 6], block[i, 7], block[i, 8] = ang[i, 0], ang[i, 1], ang[i, 2]
+        block[i, 9], block[i, 10], block[i, 11], block[i, 12] = s[i, 0], s[i, 1], s_dot[i, 0], s_dot[i, 1]
+        block[i, 13], block[i, 14] = s_ddot[i, 0], s_ddot[i, 1]
+        for m in range(4):
+            a, b = m // 2, m % 2
+            block[i, 15 + m], block[i, 19 + m] = C[i, a, b], C_dot[i, a, b]
+            block[i, 23 + m], block[i, 27 + m] = C_ddot[i, a, b], C_inv[i, a, b]
+    return block, xo, s, C, C_inv
+
+
+def region_states(t: np.ndarray, start: np.ndarray, velocity: np.ndarray, schedules: tuple) -> np.ndarray:
+    """As :meth:`motion.RegionMotion.states`, in one pass: the (K, 31) block of REGION_BLOCK;
+    ``schedules`` = ((times, values, linear) of θ, s1, s2)."""
+    (a, b, c), (d, e, f), (g, h, i) = schedules
+    return _region_block(t, start, velocity, a, b, c, d, e, f, g, h, i)[0]
