@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from swarm_region_env.config import SwarmConfig, list_scenarios, load_config
+from swarm_region_env.config import SwarmConfig, add_scenario_dir, list_scenarios, load_config
 from swarm_region_env.env import StepResult, SwarmRegionEnv
 from swarm_region_env.errors import ConfigError, NonFiniteStateError, SwarmRegionError
 from swarm_region_env.vector import SwarmVectorEnv, VectorStep, make_vector
@@ -27,6 +27,7 @@ __all__ = [
     "SwarmRegionError",
     "SwarmVectorEnv",
     "VectorStep",
+    "add_scenario_dir",
     "list_scenarios",
     "load_config",
     "make",

@@ -14,6 +14,7 @@ import copy
 import inspect
 import itertools
 import math
+import os
 import re
 from functools import lru_cache
 from pathlib import Path
@@ -528,16 +529,57 @@ def configs_dir() -> Path:
 
 SCENARIO_KINDS = ("paper", "level", "custom")
 
+# Folders searched for scenario YAMLs after the shipped ones: add_scenario_dir's, then those of the
+# environment variable SWARM_REGION_SCENARIOS (os.pathsep-separated, so that the command line and
+# worker processes see them too); a name found in an earlier folder wins.
+_EXTRA_DIRS: list[Path] = []
+SCENARIOS_ENV = "SWARM_REGION_SCENARIOS"
+
+
+def add_scenario_dir(path: str | Path) -> None:
+    """Make the ``*.yaml`` scenarios of ``path`` known by name, as the shipped ones are (they may
+    ``extends:`` a shipped one). A new level is one YAML there; its name may not shadow a shipped one.
+
+    Raises:
+        ConfigError: the folder does not exist, or one of its names is already a scenario.
+    """
+    folder = Path(path).resolve()
+    if not folder.is_dir():
+        raise ConfigError(f"scenario folder {str(path)!r} not found")
+    if folder in _EXTRA_DIRS:
+        return
+    clash = sorted(set(_scenario_files()) & {p.stem for p in folder.glob("*.yaml")})
+    if clash:
+        raise ConfigError(f"scenario folder {str(path)!r}: {', '.join(clash)} already exist; rename them")
+    _EXTRA_DIRS.append(folder)
+
+
+def remove_scenario_dir(path: str | Path) -> None:
+    """Forget a folder given to :func:`add_scenario_dir`."""
+    folder = Path(path).resolve()
+    if folder in _EXTRA_DIRS:
+        _EXTRA_DIRS.remove(folder)
+
+
+def _scenario_files() -> dict[str, Path]:
+    files: dict[str, Path] = {}
+    from_env = [Path(p) for p in os.environ.get(SCENARIOS_ENV, "").split(os.pathsep) if p]
+    for folder in (configs_dir(), *_EXTRA_DIRS, *from_env):
+        for path in sorted(folder.glob("*.yaml")):
+            files.setdefault(path.stem, path)
+    return files
+
 
 def list_scenarios(kind: str | None = None) -> list[str]:
-    """Names of the scenarios shipped in ``configs/``; with ``kind``, those whose YAML says ``kind: <kind>``
+    """Names of the scenarios shipped in ``configs/`` and in folders given to :func:`add_scenario_dir`;
+    with ``kind``, those whose YAML says ``kind: <kind>``
     (``"paper"``: the paper's four simulations; ``"level"``, or ``"learner"`` as before: the learning
     levels; ``"custom"``: any other).
 
     Raises:
         ConfigError: an unknown kind.
     """
-    names = sorted(p.stem for p in configs_dir().glob("*.yaml"))
+    names = sorted(_scenario_files())
     if kind is None:
         return names
     kind = "level" if kind == "learner" else kind
@@ -602,7 +644,7 @@ def scenario_data(name: str, _seen: tuple[str, ...] = ()) -> dict[str, Any]:
         raise ConfigError(f"extends: scenarios {' → '.join((*_seen, name))} extend each other in a circle")
     if name not in list_scenarios():
         raise ConfigError(f"extends: unknown scenario {name!r}; allowed: {', '.join(list_scenarios())}")
-    data = _read_yaml(configs_dir() / f"{name}.yaml")
+    data = _read_yaml(_scenario_files()[name])
     base = data.pop("extends", None)
     if base is None:
         return data
@@ -695,11 +737,13 @@ __all__ = [
     "RAMPS",
     "ConfigError",
     "SwarmConfig",
+    "add_scenario_dir",
     "configs_dir",
     "deep_merge",
     "list_scenarios",
     "load_config",
     "load_yaml",
     "parse_set",
+    "remove_scenario_dir",
     "scenario_names",
 ]

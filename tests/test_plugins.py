@@ -125,3 +125,55 @@ def test_a_shape_missing_or_mistyping_its_parameters_is_refused(rectangle_shape)
     with pytest.raises(ConfigError, match=r"params \['height'\] are not parameters of shape 'rectangle'"):
         make("door_circle", region={"shape": "rectangle", "params": {"half_width": 2.0, "half_height": 1.0,
                                                                       "height": 1.0}})
+
+
+LEVEL5 = """# a level that is not shipped: level 3 with the paper's square region
+extends: level3_door
+name: level5_square
+kind: level
+description: level 3 with a square region
+region: {shape: square, half_side: 1.4}
+"""
+
+TRAIN5 = """scenario: level5_square
+algo: ppo
+total_timesteps: 1280
+num_swarms: 2
+train_env: {duration: 0.4}
+policy_net: [16, 16]
+hyperparams: {n_steps: 32, batch_size: 320, n_epochs: 1}
+"""
+
+
+def test_a_new_level_is_one_yaml_and_its_training_yaml(tmp_path, monkeypatch):
+    pytest.importorskip("stable_baselines3")
+    from baselines.evaluate import evaluate
+    from baselines.train import TrainConfig, train
+    from swarm_region_env import list_scenarios
+    from swarm_region_env.config import SCENARIOS_ENV
+
+    levels = tmp_path / "levels"
+    levels.mkdir()
+    (levels / "level5_square.yaml").write_text(LEVEL5)
+    (tmp_path / "level5_square_ppo.yaml").write_text(TRAIN5)
+    monkeypatch.setenv(SCENARIOS_ENV, str(levels))  # seen by worker processes and the command line too
+    assert "level5_square" in list_scenarios("level")
+    env = make("level5_square")
+    assert env.config.region.shape == "square" and env.config.interface == "learner"
+    assert env.config.region.half_side == pytest.approx(1.4 * np.sqrt(10 / 100))  # scaled as its base level
+    model = train(TrainConfig.from_sources(tmp_path / "level5_square_ppo.yaml", seed=0), tmp_path / "run",
+                  progress=False)
+    rows = evaluate([str(model)], ["zero"], None, 1, tmp_path / "eval", overrides={"duration": 0.2},
+                    analytic=False)
+    assert {r["scenario"] for r in rows} == {"level5_square"} and len(rows) == 2
+
+
+def test_a_scenario_folder_may_not_shadow_a_shipped_scenario(tmp_path):
+    from swarm_region_env import add_scenario_dir
+    from swarm_region_env.errors import ConfigError
+
+    (tmp_path / "door_circle.yaml").write_text("name: door_circle\n")
+    with pytest.raises(ConfigError, match="door_circle already exist"):
+        add_scenario_dir(tmp_path)
+    with pytest.raises(ConfigError, match="not found"):
+        add_scenario_dir(tmp_path / "nowhere")
