@@ -18,13 +18,9 @@ import numpy as np
 from baselines.bench import SCALED
 from swarm_region_env import make
 
-# pymunk_native's numba functions (the rest of that module is Python)
-COMPILED_NATIVE = ("_physics_steps", "_read_state")
-
 GROUPS = (
-    ("compiled kernels (numba, incl. their dispatch and the pymunk C they call)",
-     lambda f, name: "swarm_region_env/kernels/" in f
-     or (f.endswith("swarm_region_env/pymunk_native.py") and name in COMPILED_NATIVE)),
+    ("compiled kernels (numba, incl. their dispatch)",
+     lambda f, name: "swarm_region_env/kernels/" in f),
     ("numba boxing of returned arrays", lambda f, name: "numba" in f),
     ("pymunk C (step, body and arbiter I/O)", lambda f, name: f == "~" and "pymunk" in name),
     ("pymunk's Python wrappers (cffi, enum flags)", lambda f, name: "/pymunk/" in f or "_cffi_backend" in name

@@ -130,8 +130,7 @@ class SwarmBatch:
         cfg = self.config
         self.world = World(cfg.robot.radius, self.walls, cfg.physics_dt, cfg.physics.iterations,
                            cfg.physics.collision_slop, cfg.physics.spatial_hash, cfg.physics.overlap_correction,
-                           self.offsets, self.backend.velocity_update, self.backend.track_velocity,
-                           native_steps=self.backend.compiled)
+                           self.offsets, self.backend.velocity_update, self.backend.track_velocity)
         self.slot = np.empty(0, dtype=np.int64)
         for k in range(self.num_swarms):
             self._populate(k, None if seeds is None else seeds[k], None if positions is None else positions[k])

@@ -15,22 +15,20 @@ that they never meet, with its own copy of the walls; positions in and out are e
 (local) frame. Robots of swarms k and j collide only if k ≡ j (mod 31) (pymunk's collision
 categories), so even a lost robot cannot touch a neighbouring swarm. Rows are robots ordered by
 swarm, each swarm a contiguous block in the order its robots were given; all body I/O goes
-through ``pymunk.batch``, one call per field set, or, with the compiled backend, through the same
-C functions called from one compiled call per env step (:mod:`pymunk_native`, bit for bit the
-same). Bodies of a swarm enter pymunk in a label-free order (sorted by start position), so
-relabelling the robots cannot change the solver's order.
+through ``pymunk.batch``, one call per field set, with buffers made once
+(:class:`~swarm_region_env.pymunk_native.Buffer`, which frees its C arrays). Bodies of a swarm
+enter pymunk in a label-free order (sorted by start position), so relabelling the robots cannot
+change the solver's order.
 """
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
 import pymunk
 import pymunk.batch as pb
 
-from swarm_region_env import pymunk_native
 from swarm_region_env.pymunk_native import Buffer
 
 ROBOT_TYPE = 1
@@ -83,8 +81,6 @@ class World:
         velocity_update: ``f(v, u, β, dt/M, out)`` computing v + dt/M (u − β v) (the backend's; numpy by default).
         track_velocity: ``f(v, v_cmd, gain, u_max, β, dt/M, out, force_sum)``, the same after a velocity
             command's P loop (the backend's; numpy by default).
-        native_steps: take an env step's physics steps in one compiled call through pymunk's C
-            functions (:mod:`pymunk_native`, bit for bit the same) where that is available.
     """
 
     def __init__(
@@ -99,13 +95,10 @@ class World:
         offsets: np.ndarray | None = None,
         velocity_update=None,
         track_velocity=None,
-        native_steps: bool = False,
     ) -> None:
         self.dt = float(dt)
         self._update = velocity_update or _velocity_update
         self._track = track_velocity or _track_velocity
-        self._native_wanted = native_steps and pymunk_native.AVAILABLE
-        self._native: pymunk_native.NativeSteps | None = None
         self.radius = float(radius)
         self.offsets = np.zeros((1, 2)) if offsets is None else np.asarray(offsets, dtype=float).reshape(-1, 2)
         self.num_swarms = len(self.offsets)
@@ -138,8 +131,8 @@ class World:
         self.swarm = np.empty(0, dtype=np.int64)  # (R,) swarm of each row
         self._masses = np.empty(0)
         self._damping = np.empty(0)
-        # Made once: pymunk never frees a Buffer's C arrays (pymunk_native's own do, but a reset, join
-        # or leave should not allocate at all). The velocity and placement buffers are repointed at
+        # Made once: pymunk never frees a Buffer's C arrays (pymunk_native's Buffer does, but a reset,
+        # join or leave should not allocate at all). The velocity and placement buffers are repointed at
         # each new array (set_float_buf allocates nothing).
         self._read_buf, self._arb_buf = Buffer(), Buffer()
         self._velocity_buf, self._place_buf = Buffer(), Buffer()
@@ -237,18 +230,6 @@ class World:
         self._velocity = np.zeros((len(native_ids), 2))
         self._velocity_buf.set_float_buf(self._velocity)
         self._native_u = np.zeros_like(self._velocity)
-        self._force_sum = np.zeros_like(self._velocity)  # what a force command's compiled steps leave alone
-        if self._native_wanted:
-            if self._native is None:
-                try:
-                    self._native = pymunk_native.NativeSteps(self.space, self._velocity_buf, _VEL.value, _ARB.value,
-                                                             _POS_VEL.value, len(native_ids))
-                except (AttributeError, TypeError) as err:  # a pymunk whose internals moved: its public path
-                    warnings.warn(f"pymunk_native: {err}; the physics steps go through pymunk.batch and "
-                                  "Space.step", RuntimeWarning, stacklevel=2)
-                    self._native_wanted = False
-            else:
-                self._native.resize(len(native_ids))
         self._refresh_parameters()
 
     def _refresh_parameters(self) -> None:
@@ -290,12 +271,7 @@ class World:
 
     def native(self) -> np.ndarray:
         """(B, 4) position and velocity of every body in pymunk's own order (an array the next read
-        rewrites: a view of the read buffer, or the compiled read's own array); :attr:`row_native`
-        gives each row's record."""
-        if self._native is not None:
-            state = self._native.read_state()
-            if state is not None:
-                return state
+        rewrites: a view of the read buffer); :attr:`row_native` gives each row's record."""
         buf = self._read_buf
         buf.clear()
         pb.get_space_bodies(self.space, _POS_VEL, buf)
@@ -340,8 +316,6 @@ class World:
             command: forces (R, 2), N, held over the steps, or a :class:`VelocityCommand` whose
                 P loop is evaluated at every physics step.
         """
-        if self._native is not None and self._native.ready():
-            return self._step_native(command, substeps)
         n = self.num_robots
         native_u, beta = self._native_u, self._native_beta
         vel, dt_m = self._velocity, self._native_dt_m
@@ -369,21 +343,6 @@ class World:
             mean = (force_sum / substeps)[self._row_native]
         else:
             mean = np.asarray(command, dtype=float)
-        return Contacts(robot, wall, new_pairs, new_walls, mean)
-
-    def _step_native(self, command: np.ndarray | VelocityCommand, substeps: int) -> Contacts:
-        """:meth:`step` in one compiled call (the same updates, C calls and contact counting)."""
-        track = isinstance(command, VelocityCommand)
-        if track:
-            rows, gain, u_max = command.target, float(command.gain), float(command.u_max)
-            force_sum = np.zeros_like(self._native_u)
-        else:
-            rows, gain, u_max, force_sum = command, 0.0, 0.0, self._force_sum
-        robot, wall, new_pairs, new_walls = self._native.step(
-            int(substeps), self.dt, np.ascontiguousarray(rows, dtype=float), self._row_native, self._native_u, track,
-            gain, u_max, self._native_beta, self._native_dt_m, self._velocity, force_sum, self._sorted_ids,
-            self._sorted, self.swarm, self.num_swarms)
-        mean = (force_sum / substeps)[self._row_native] if track else np.asarray(command, dtype=float)
         return Contacts(robot, wall, new_pairs, new_walls, mean)
 
     def _arbiters(self) -> np.ndarray:

@@ -8,7 +8,6 @@ from baselines.analytic import AnalyticController, control_terms
 from swarm_region_env import ConfigError, kernels, make, neighbors
 from swarm_region_env.backend import NumbaBackend, NumpyBackend, make_backend
 from swarm_region_env.interfaces.paper import PaperInterface
-from swarm_region_env.physics import World
 from tests.conftest import SHAPES
 
 pytest.importorskip("numba")
@@ -317,72 +316,6 @@ def test_force_and_account_kernels_are_the_reference():
     assert out[0][2].sum() == 200 and out[0][0][swarm[order[0]], slot[order[0]]] == 1.0 + region[order[0]]
 
 
-def _twin_worlds(walls, swarms=2):
-    """The same crowded swarms in a world stepped through pymunk.batch and one stepped by the compiled call."""
-    rng = np.random.default_rng(11)
-    offsets = np.array([[0.0, 0.0], [50.0, 0.0]])[:swarms]
-    worlds = []
-    for native in (False, True):
-        w = World(0.05, walls, 1e-3, offsets=offsets, velocity_update=NUMBA.velocity_update,
-                  track_velocity=NUMBA.track_velocity, native_steps=native)
-        for k in range(swarms):
-            r = np.random.default_rng(k)
-            w.add_swarm(k, r.uniform(-0.5, 0.5, (25, 2)), r.uniform(0.8, 1.2, 25), r.uniform(0.1, 0.5, 25))
-        worlds.append(w)
-    return worlds, rng
-
-
-def _step_both(worlds, command, substeps):
-    out = [w.step(command, substeps) for w in worlds]
-    for name in ("robot", "wall", "new_robot_pairs", "new_wall_hits", "mean_force"):
-        np.testing.assert_array_equal(getattr(out[0], name), getattr(out[1], name), err_msg=name)
-    for a, b in zip(worlds[0].read(), worlds[1].read(), strict=True):
-        np.testing.assert_array_equal(a, b)
-    return out[1]
-
-
-def test_compiled_physics_steps_are_the_batch_path_bit_for_bit():
-    """Forces and velocity commands, several physics steps per call, walls, a join and a leave:
-    bodies and contacts identical to the pymunk.batch path at every step (and contacts do happen)."""
-    from swarm_region_env import pymunk_native
-    from swarm_region_env.physics import VelocityCommand
-
-    assert pymunk_native.AVAILABLE  # pymunk's C layout as this package reads it (a new pymunk fails here)
-    worlds, rng = _twin_worlds([(-0.2, 0.2, -0.3, 0.3), (0.6, 0.9, -1.0, 1.0)])
-    assert worlds[0]._native is None and worlds[1]._native is not None
-    seen = np.zeros(4, dtype=np.int64)
-    for step in range(240):
-        n = worlds[0].num_robots
-        if step % 3 == 2:
-            target = rng.uniform(-2, 2, (n, 2))
-            c = _step_both(worlds, VelocityCommand(target, 40.0, 60.0), 3)
-        else:
-            c = _step_both(worlds, rng.uniform(-80, 80, (n, 2)), 1 + step % 2)
-        assert worlds[1]._native.ready()  # the compiled call took this step (nothing pending for pymunk)
-        seen += [c.robot.sum(), c.wall.sum(), c.new_robot_pairs.sum(), c.new_wall_hits.sum()]
-        if step == 80:
-            for w in worlds:
-                w.add(1, np.array([0.3, 0.4]), 1.0, 0.3)
-            assert not worlds[1]._native.ready()  # pymunk checks the new body's mass: its own step
-        if step == 160:
-            for w in worlds:
-                w.remove(np.array([3, 30]))
-    assert (seen > 0).all(), seen
-
-
-def test_compiled_physics_steps_refuse_a_body_the_world_did_not_add():
-    import pymunk
-
-    worlds, _ = _twin_worlds([], swarms=1)
-    w = worlds[1]
-    w.step(np.zeros((25, 2)), 1)
-    stray = pymunk.Body(1.0, float("inf"))
-    w.space.add(stray, pymunk.Circle(stray, 0.05))
-    w.space._bodies_to_check.clear()  # as if pymunk had stepped once since
-    with pytest.raises(RuntimeError, match=r"World\.add"):
-        w.step(np.zeros((25, 2)), 1)
-
-
 def test_clock_tick_kernel_is_the_reference():
     """The swarms' clocks: steps advanced where live, t0 + steps·dt and the time-up flags, bit for bit."""
     rng = np.random.default_rng(5)
@@ -415,34 +348,3 @@ def test_clocks_are_replaced_not_edited():
     last = tick.clock.tick(NumpyBackend)
     assert last.time_up.tolist() == [False, True, False] and last.any_time_up
     assert last.clock.ended(last.time_up).done.all() and not last.clock.done[1]
-
-
-def test_pymunk_internals_that_moved_fall_back_to_its_public_path_with_a_warning(monkeypatch):
-    from types import SimpleNamespace
-
-    from swarm_region_env import pymunk_native
-    from swarm_region_env.physics import World
-
-    if not pymunk_native.AVAILABLE:
-        pytest.skip("the compiled physics steps need numba")
-    x = np.array([[0.0, 0.0], [0.3, 0.0]])
-    args = (x, np.ones(2), np.full(2, 0.5), 0.05, [], 0.002)
-
-    def renamed(space):
-        raise AttributeError("'Space' object has no attribute '_bodies_to_check'")
-
-    monkeypatch.setattr(pymunk_native.NativeSteps, "_check", staticmethod(renamed))
-    with pytest.warns(RuntimeWarning, match="go through pymunk.batch and Space.step"):
-        world = World.of(*args, native_steps=True)
-    assert world._native is None
-    reference = World.of(*args)
-    for w in (world, reference):
-        w.step(np.array([[5.0, 0.0], [-5.0, 0.0]]), 3)
-    np.testing.assert_array_equal(world.read()[0], reference.read()[0])
-    monkeypatch.undo()
-    # an attribute gone at run time: that step goes through pymunk's own Space.step, with a warning once
-    world = World.of(*args, native_steps=True)
-    world.step(np.zeros((2, 2)), 1)  # the first step goes pymunk's way (bodies just added)
-    world._native.space = SimpleNamespace()
-    with pytest.warns(RuntimeWarning, match="pymunk's own Space.step"):
-        assert world._native.ready() is False
