@@ -1,5 +1,5 @@
 # Paper, section III, first simulation: a circle region passes a door by shrinking.
-# Every value of it is the config's default (swarm_region_env/config.py, which marks what the paper
+# Every value of it is the config's default (swarm_region_env/config/sections.py and swarm.py, which mark what the paper
 # does not give as "chosen").
 #   region: circle, radius 1.5 m; x_o(t) = (t, 0)
 #   s1 = s2: 1 on [0,4], 1→0.5 on [4,8], 0.5 on [8,10], 0.5→1 on [10,14], 1 on [14,16] (quintic ramps, chosen)

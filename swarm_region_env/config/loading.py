@@ -1,0 +1,251 @@
+"""Scenarios as YAML layers: finding them (``configs/`` and added folders), ``extends:``, ``--set``
+items, merging key by key, and :func:`load_config`, which validates the result and names the field of
+any error."""
+
+from __future__ import annotations
+
+import copy
+import os
+import re
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from swarm_region_env.config.sections import RegionConfig  # noqa: F401 (annotations)
+from swarm_region_env.config.swarm import SwarmConfig
+from swarm_region_env.errors import ConfigError
+
+
+class YamlLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, reading numbers as YAML 1.2 does: ``1e-4`` is a float (YAML 1.1, PyYAML's
+    default, reads it as the string '1e-4' and wants ``1.0e-4``)."""
+
+
+YamlLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?|[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)"
+               r"|\.[0-9_]+(?:[eE][-+][0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"),
+    list("-+0123456789."))
+
+
+def load_yaml(text: str) -> Any:
+    """YAML text → Python values with :class:`YamlLoader` (safe; ``1e-4`` a float)."""
+    return yaml.load(text, Loader=YamlLoader)  # a SafeLoader: no arbitrary objects
+
+
+
+def configs_dir() -> Path:
+    """Folder holding the scenario YAML files (inside the wheel, or the repository's ``configs/``)."""
+    package = Path(__file__).resolve().parents[1]
+    for candidate in (package / "configs", package.parent / "configs"):
+        if candidate.is_dir():
+            return candidate
+    raise FileNotFoundError("scenario folder 'configs/' not found beside the package")
+
+
+SCENARIO_KINDS = ("paper", "level", "custom")
+
+# Folders searched for scenario YAMLs after the shipped ones: add_scenario_dir's, then those of the
+# environment variable SWARM_REGION_SCENARIOS (os.pathsep-separated, so that the command line and
+# worker processes see them too); a name found in an earlier folder wins.
+_EXTRA_DIRS: list[Path] = []
+SCENARIOS_ENV = "SWARM_REGION_SCENARIOS"
+
+
+def add_scenario_dir(path: str | Path) -> None:
+    """Make the ``*.yaml`` scenarios of ``path`` known by name, as the shipped ones are (they may
+    ``extends:`` a shipped one). A new level is one YAML there; its name may not shadow a shipped one.
+
+    Raises:
+        ConfigError: the folder does not exist, or one of its names is already a scenario.
+    """
+    folder = Path(path).resolve()
+    if not folder.is_dir():
+        raise ConfigError(f"scenario folder {str(path)!r} not found")
+    if folder in _EXTRA_DIRS:
+        return
+    clash = sorted(set(_scenario_files()) & {p.stem for p in folder.glob("*.yaml")})
+    if clash:
+        raise ConfigError(f"scenario folder {str(path)!r}: {', '.join(clash)} already exist; rename them")
+    _EXTRA_DIRS.append(folder)
+
+
+def remove_scenario_dir(path: str | Path) -> None:
+    """Forget a folder given to :func:`add_scenario_dir`."""
+    folder = Path(path).resolve()
+    if folder in _EXTRA_DIRS:
+        _EXTRA_DIRS.remove(folder)
+
+
+def _scenario_files() -> dict[str, Path]:
+    files: dict[str, Path] = {}
+    from_env = [Path(p) for p in os.environ.get(SCENARIOS_ENV, "").split(os.pathsep) if p]
+    for folder in (configs_dir(), *_EXTRA_DIRS, *from_env):
+        for path in sorted(folder.glob("*.yaml")):
+            files.setdefault(path.stem, path)
+    return files
+
+
+def list_scenarios(kind: str | None = None) -> list[str]:
+    """Names of the scenarios shipped in ``configs/`` and in folders given to :func:`add_scenario_dir`;
+    with ``kind``, those whose YAML says ``kind: <kind>``
+    (``"paper"``: the paper's four simulations; ``"level"``, or ``"learner"`` as before: the learning
+    levels; ``"custom"``: any other).
+
+    Raises:
+        ConfigError: an unknown kind.
+    """
+    names = sorted(_scenario_files())
+    if kind is None:
+        return names
+    kind = "level" if kind == "learner" else kind
+    if kind not in SCENARIO_KINDS:
+        raise ConfigError(f"kind: unknown scenario kind {kind!r}; allowed: {', '.join(SCENARIO_KINDS)}")
+    return [n for n in names if scenario_data(n).get("kind", "custom") == kind]
+
+
+def scenario_names(name: str, allow_all: bool = False) -> list[str]:
+    """``[name]`` if it is a shipped scenario (or every one for ``"all"`` where allowed).
+
+    Raises:
+        ConfigError: naming the scenarios there are.
+    """
+    names = list_scenarios()
+    if allow_all and name == "all":
+        return list_scenarios("paper")
+    if name not in names:
+        allowed = (["all"] if allow_all else []) + names
+        raise ConfigError(f"scenario: unknown scenario {name!r}; allowed: {', '.join(allowed)}")
+    return [name]
+
+
+def parse_set(items: list[str]) -> dict[str, Any]:
+    """Command-line overrides ``["num_robots=300", "robot.radius=0.04"]`` → ``{key: value}``, values
+    parsed as YAML (dotted keys reach nested ones, as in :func:`load_config`).
+
+    Raises:
+        ConfigError: an item without ``=``, or a value that is not valid YAML.
+    """
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"--set {item!r}: expected KEY=VALUE, e.g. --set num_robots=300")
+        try:
+            out[key.strip()] = load_yaml(value)
+        except yaml.YAMLError as err:
+            first = str(err).splitlines()[0]
+            raise ConfigError(f"--set {item!r}: the value is not valid YAML ({first})") from None
+    return out
+
+
+def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
+    """``base`` with ``update`` merged in key by key, at any depth; a dotted key (``"motion.s1.knots"``) is
+    the nested mapping it names, also where ``base`` does not hold its parents yet."""
+    out = copy.deepcopy(base)
+    for key, value in update.items():
+        if isinstance(key, str) and "." in key:
+            head, rest = key.split(".", 1)
+            value, key = {rest: value}, head
+        if isinstance(value, dict):
+            out[key] = deep_merge(out[key] if isinstance(out.get(key), dict) else {}, value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def scenario_data(name: str, _seen: tuple[str, ...] = ()) -> dict[str, Any]:
+    """A scenario's YAML as a dict, with ``extends: <scenario>`` resolved (its keys merged over the base's)."""
+    if name in _seen:
+        raise ConfigError(f"extends: scenarios {' → '.join((*_seen, name))} extend each other in a circle")
+    if name not in list_scenarios():
+        raise ConfigError(f"extends: unknown scenario {name!r}; allowed: {', '.join(list_scenarios())}")
+    data = _read_yaml(_scenario_files()[name])
+    base = data.pop("extends", None)
+    if base is None:
+        return data
+    return deep_merge(scenario_data(str(base), (*_seen, name)), data)
+
+
+def _read_yaml(path: Path) -> dict[str, Any]:
+    try:
+        data = load_yaml(path.read_text())
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{path}: not valid YAML: {err}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: a config file must hold a mapping of keys, got {type(data).__name__}")
+    return data
+
+
+def _format_error(err: ValidationError) -> str:
+    lines = []
+    for e in err.errors():
+        loc = ".".join(str(x) for x in e["loc"]) or "config"
+        if e["type"] == "extra_forbidden":
+            parent = _model_at(e["loc"][:-1])
+            allowed = ", ".join(parent.model_fields) if parent else "see SwarmConfig"
+            lines.append(f"{loc}: unknown key; allowed keys here: {allowed}")
+        elif e["type"] == "value_error":  # our own checks: the message says it all
+            msg = e["msg"].removeprefix("Value error, ")
+            lines.append(msg if not e["loc"] else f"{loc}: {msg} (got {e.get('input')!r})")
+        else:
+            lines.append(f"{loc}: {e['msg']} (got {e.get('input')!r})")
+    return "invalid swarm config:\n  " + "\n  ".join(lines)
+
+
+def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
+    """The config model at a location such as ("robot",) or ("events", 0); None if there is none."""
+    model: type[BaseModel] | None = SwarmConfig
+    for part in loc:
+        if isinstance(part, int):  # an item of a list field: same model
+            continue
+        if model is None or part not in model.model_fields:
+            return None
+        ann = model.model_fields[part].annotation
+        model = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else _inner_model(ann)
+    return model
+
+
+def _inner_model(annotation: Any) -> type[BaseModel] | None:
+    for arg in getattr(annotation, "__args__", ()):
+        if isinstance(arg, type) and issubclass(arg, BaseModel):
+            return arg
+    return None
+
+
+def load_config(
+    scenario: str | None = "door_circle",
+    config: str | Path | dict[str, Any] | SwarmConfig | None = None,
+    **overrides: Any,
+) -> SwarmConfig:
+    """Build and validate a config: defaults ← scenario YAML ← ``config`` ← ``overrides``.
+
+    Args:
+        scenario: a name from :func:`list_scenarios`, or None for the bare defaults.
+        config: a YAML path, a dict, or a ready SwarmConfig, merged key by key.
+        overrides: top-level keys, nested dicts, or dotted keys (``"robot.radius"``).
+
+    Raises:
+        ConfigError: naming the field and the allowed values.
+    """
+    data: dict[str, Any] = {}
+    if scenario is not None:
+        data = scenario_data(scenario_names(scenario)[0])
+    if isinstance(config, SwarmConfig):
+        data = deep_merge(data, config.model_dump(exclude_unset=True))
+    elif isinstance(config, (str, Path)):
+        path = Path(config)
+        if not path.is_file():
+            raise ConfigError(f"config: file {str(path)!r} not found")
+        data = deep_merge(data, _read_yaml(path))
+    elif isinstance(config, dict):
+        data = deep_merge(data, config)
+    elif config is not None:
+        raise ConfigError(f"config: expected a YAML path, a dict or a SwarmConfig, got {type(config).__name__}")
+    data = deep_merge(data, overrides)
+    try:
+        return SwarmConfig.model_validate(data).with_scaled_geometry()
+    except ValidationError as err:
+        raise ConfigError(_format_error(err)) from None
