@@ -279,3 +279,21 @@ def test_the_reference_velocity_policy_commands_the_controllers_velocity_field()
     one = act.to_command(policy.act(None, env.agent_indices), env.config.action, env.core.snapshot).target
     free = np.all(np.abs(policy.act(None, env.agent_indices)) < 1.0, axis=1)
     np.testing.assert_allclose(one[free], terms.xr_dot[free], atol=1e-12)
+
+
+def test_every_training_config_validates_and_names_its_first_stage():
+    """Each YAML of configs/train loads (its scenario and task too), and a second stage's init_from is
+    a first stage that exists there, as scripts/scale_runs.py expects."""
+    from pathlib import Path
+
+    from baselines.train import TrainConfig
+
+    folder = Path(__file__).resolve().parents[1] / "configs" / "train"
+    paths = sorted(folder.glob("*.yaml"))
+    assert len(paths) > 40
+    for path in paths:
+        cfg = TrainConfig.from_sources(path, seed=0)
+        if cfg.init_from is not None:
+            first = Path(cfg.init_from).parts[-3]
+            assert (folder / f"{first}.yaml").is_file(), (path.name, first)
+            assert TrainConfig.from_sources(folder / f"{first}.yaml").extractor == cfg.extractor, path.name
