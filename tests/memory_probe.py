@@ -10,6 +10,7 @@ other tests loaded into it (torch's threads and allocator move it by a megabyte 
 
 from __future__ import annotations
 
+import ctypes
 import gc
 import json
 import sys
@@ -24,11 +25,32 @@ EVENTS = [{"time": 0.002, "kind": "leave", "robot": 3}, {"time": 0.004, "kind": 
 BATCH_EVENTS = [{"time": 0.02, "kind": "leave", "robot": 1}, {"time": 0.02, "kind": "join", "position": [0.0, 0.0]}]
 
 
+def _trim() -> None:
+    """Hand the C heap's free pages back to the system (glibc's malloc_trim), so that RSS counts what
+    is allocated, not how the allocator's arenas happen to be fragmented (which moved it by ±2 MB
+    between runs of the same code)."""
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):  # not glibc: RSS as it is
+        pass
+
+
 def rss() -> int:
-    """Resident set size of this process, bytes."""
+    """Resident set size of this process, bytes, after a collection and a trim of the C heap."""
     gc.collect()
+    _trim()
     with open("/proc/self/statm") as f:
         return int(f.read().split()[1]) * 4096
+
+
+# RSS is read after each fifth of the measured run; "after" is the smaller of the last two readings, so
+# that a transient spike of the allocator does not read as growth, while a leak (every reading higher
+# than the one before) still does
+CHUNKS = 5
+
+
+def settled(samples: list[int]) -> int:
+    return min(samples[-2:])
 
 
 def single(warm: int, measured: int) -> tuple[int, int]:
@@ -43,8 +65,11 @@ def single(warm: int, measured: int) -> tuple[int, int]:
 
     episodes(warm, 0)
     before = rss()
-    episodes(measured, warm)
-    return before, rss()
+    samples = []
+    for chunk in range(CHUNKS):
+        episodes(measured // CHUNKS, warm + chunk * (measured // CHUNKS))
+        samples.append(rss())
+    return before, settled(samples)
 
 
 def batch(warm: int, measured: int, events: bool) -> tuple[int, int]:
@@ -60,8 +85,11 @@ def batch(warm: int, measured: int, events: bool) -> tuple[int, int]:
 
     resets(warm)
     before = rss()
-    resets(measured)
-    return before, rss()
+    samples = []
+    for _ in range(CHUNKS):
+        resets(measured // CHUNKS)
+        samples.append(rss())
+    return before, settled(samples)
 
 
 def main(argv: list[str]) -> None:
