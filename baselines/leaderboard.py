@@ -396,9 +396,12 @@ def plot_transfer(entries: list[dict[str, Any]], scenarios: list[str], path: Pat
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, len(scenarios), figsize=(4.6 * len(scenarios), 3.2), squeeze=False)
-    for ax, scenario in zip(axes[0], scenarios, strict=True):
-        rows, sizes, values = transfer_matrix(entries, scenario)
+    # one heat-map above the other, each as tall as its rows, so that long row labels never overlap
+    matrices = [transfer_matrix(entries, scenario) for scenario in scenarios]
+    heights = [max(1, len(rows)) for rows, _, _ in matrices]
+    fig, axes = plt.subplots(len(scenarios), 1, figsize=(6.4, 0.32 * sum(heights) + 1.1 * len(scenarios)),
+                             squeeze=False, gridspec_kw={"height_ratios": heights, "hspace": 0.5})
+    for ax, scenario, (rows, sizes, values) in zip(axes[:, 0], scenarios, matrices, strict=True):
         im = ax.imshow(values, vmin=0.0, vmax=1.0, cmap="viridis", aspect="auto")
         ax.set_xticks(range(len(sizes)), [str(n) for n in sizes], fontsize=8)
         ax.set_yticks(range(len(rows)), [f"{p}, N={n}" for p, n in rows], fontsize=8)
@@ -409,7 +412,7 @@ def plot_transfer(entries: list[dict[str, Any]], scenarios: list[str], path: Pat
                             color="white" if values[i, j] < 0.6 else "black")
         ax.set_xlabel("evaluated at N", fontsize=8)
         ax.set_title(f"{scenario}: in formation (IQM)", fontsize=9)
-    fig.colorbar(im, ax=axes[0].tolist(), shrink=0.8)
+    fig.colorbar(im, ax=axes[:, 0].tolist(), shrink=0.6)
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
 
