@@ -160,9 +160,10 @@ def scenario_data(name: str, _seen: tuple[str, ...] = ()) -> dict[str, Any]:
     """A scenario's YAML as a dict, with ``extends: <scenario>`` resolved (its keys merged over the base's)."""
     if name in _seen:
         raise ConfigError(f"extends: scenarios {' → '.join((*_seen, name))} extend each other in a circle")
-    if name not in list_scenarios():
-        raise ConfigError(f"extends: unknown scenario {name!r}; allowed: {', '.join(list_scenarios())}")
-    data = _read_yaml(_scenario_files()[name])
+    files = _scenario_files()
+    if name not in files:
+        raise ConfigError(f"extends: unknown scenario {name!r}; allowed: {', '.join(sorted(files))}")
+    data = _read_yaml(files[name])
     base = data.pop("extends", None)
     if base is None:
         return data
