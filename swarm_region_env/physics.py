@@ -224,8 +224,6 @@ class World:
         self._robot_native = native_rows[self._native_robot]  # row of each robot record, in native order
         self._row_native = np.empty(self.num_robots, dtype=np.int64)
         self._row_native[self._robot_native] = np.flatnonzero(self._native_robot)
-        self._native_offset = np.zeros((len(native_ids), 2))
-        self._native_offset[self._native_robot] = self.offsets[self.swarm[self._robot_native]]
         # The velocity written back each physics step: a buffer over this array (pymunk reads it in place).
         self._velocity = np.zeros((len(native_ids), 2))
         self._velocity_buf.set_float_buf(self._velocity)
