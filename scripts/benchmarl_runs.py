@@ -41,7 +41,8 @@ from swarm_region_env.benchmarl_task import SwarmRegionTask
 from swarm_region_env.torchrl_env import SwarmTorchEnv
 
 
-def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path, num_robots: int) -> Experiment:
+def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path, num_robots: int,
+          lr: float = 3e-4) -> Experiment:
     task = getattr(SwarmRegionTask, level.upper()).get_task(
         {"scenario": level, "num_robots": num_robots, "duration": 4.0,
          "start_time": [0.0, 12.0] if level in ("level2_scaling", "level3_door")
@@ -55,7 +56,7 @@ def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path,
     # a quarter of each batch (1,600 of 6,400 swarm-steps at 32 swarms); a minibatch larger than the batch
     # (1,600 of 800 with 4 swarms of 100) diverged to NaN actions after 27 iterations
     cfg.on_policy_minibatch_size = max(1, swarms * 200 // 4)
-    cfg.lr = 3e-4
+    cfg.lr = lr
     cfg.gamma = 0.98
     cfg.evaluation = False
     cfg.loggers = ["csv"]
@@ -108,6 +109,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--agent-steps", type=int, default=3_000_000,
                    help="robot-steps per run, PPO's budget (default 3 M, the N = 10 one; 5 M at N = 100)")
     p.add_argument("--swarms", type=int, default=32)
+    p.add_argument("--lr", type=float, default=3e-4,
+                   help="Adam step size (default 3e-4; MAPPO at N = 100 diverged with it and ran at 1e-4)")
     p.add_argument("--episodes", type=int, default=20)
     p.add_argument("--out", type=Path, default=Path("runs/scale"))
     args = p.parse_args(argv)
@@ -121,12 +124,12 @@ def main(argv: list[str] | None = None) -> int:
                 if (out / f"eval_n{n}" / "metrics.json").is_file():
                     continue
                 start = time.perf_counter()
-                experiment = train(level, algo, seed, frames, args.swarms, out, n)
+                experiment = train(level, algo, seed, frames, args.swarms, out, n, args.lr)
                 rows = evaluate(experiment.policy, level, algo, args.episodes, out, n)
                 (out / "train_config.yaml").write_text(
                     f"# BenchMARL 1.5.2 ({algo}), written by scripts/benchmarl_runs.py\nscenario: {level}\n"
                     f"algo: {algo}\ntotal_timesteps: {experiment.total_frames * n}\nseed: {seed}\n"
-                    f"num_swarms: {args.swarms}\nenv: {{num_robots: {n}}}\n")
+                    f"num_swarms: {args.swarms}\nlr: {args.lr}\nenv: {{num_robots: {n}}}\n")
                 write_curve(Path(experiment.folder_name), out, args.swarms * 200 * n)
                 print(f"{level} {algo} seed {seed}: {experiment.total_frames} frames, "
                       f"time-avg inside {np.mean([r['time_avg_fraction_inside'] for r in rows]):.3f}, "
