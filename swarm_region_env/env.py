@@ -20,6 +20,7 @@ from pettingzoo import ParallelEnv
 from swarm_region_env import actions as act
 from swarm_region_env.config import SwarmConfig, load_config
 from swarm_region_env.core import INFO_KEYS, SwarmBatch
+from swarm_region_env.global_state import global_state, state_bounds
 from swarm_region_env.metrics import EpisodeMetrics
 from swarm_region_env.motion import PUBLISHED_FIELDS, RegionState, to_world
 
@@ -146,7 +147,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         obs_space, act_space = self.interface.observation_space, act.space(cfg.action)
         self.observation_spaces = {a: obs_space for a in self.possible_agents}
         self.action_spaces = {a: act_space for a in self.possible_agents}
-        lo, hi = self._state_bounds()
+        self._state_bounds = lo, hi = state_bounds(cfg, self.core.slots, self.core.view)
         self.state_space = gymnasium.spaces.Box(lo.astype(np.float32), hi.astype(np.float32), dtype=np.float32)
         self.agents: list[str] = []
         self._row_of: dict[str, int] = {}
@@ -238,50 +239,12 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             self._renderer = None
 
     def state(self) -> np.ndarray:
-        """Global state (float32) for centralised critics, P = len(possible_agents):
-        positions (P, 2) and velocities (P, 2) in the world frame (zeros for absent robots),
-        the active mask (P,), x_o (2), the 13 published region values, C = R S (4) and Ċ (4)
-        row-major, and t (1)."""
+        """Global state (S,) float32 for centralised critics, in :mod:`swarm_region_env.global_state`'s layout
+        (P = len(possible_agents) slots: positions relative to x_o, velocities, mask, x_o, the 13 region
+        values, C, Ċ, t); in :attr:`state_space`."""
         snap = self._require_reset("state()")
-        p = len(self.possible_agents)
-        pos, vel, active = np.zeros((p, 2)), np.zeros((p, 2)), np.zeros(p)
-        pos[snap.slot], vel[snap.slot], active[snap.slot] = snap.x, snap.v, 1.0
-        clip = self.config.observation_clip
-        if clip is not None:
-            pos = np.clip(pos, self._state_low_pos, self._state_high_pos)
-            vel = np.clip(vel, -clip, clip)
-        st = snap.region
-        parts = [pos.ravel(), vel.ravel(), active, st.xo[0], st.published()[0], st.C[0].ravel(), st.C_dot[0].ravel(),
-                 st.t]
-        return np.concatenate(parts).astype(np.float32)
-
-    def _state_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """Finite wherever the scenario bounds a value: the mask, the path, the schedules and the frame."""
-        from swarm_region_env.interfaces.paper import region_bounds
-
-        cfg = self.config
-        p = len(self.possible_agents)
-        x0, x1, y0, y1 = self.view
-        clip = cfg.observation_clip
-        self._state_low_pos = np.array([x0 - (clip or 0), y0 - (clip or 0)])
-        self._state_high_pos = np.array([x1 + (clip or 0), y1 + (clip or 0)])
-        pos_lo = np.tile(self._state_low_pos, p) if clip else np.full(2 * p, -np.inf)
-        pos_hi = np.tile(self._state_high_pos, p) if clip else np.full(2 * p, np.inf)
-        vel = np.full(2 * p, clip if clip else np.inf)
-        t_end = (cfg.start_time if isinstance(cfg.start_time, float) else cfg.start_time[1]) + cfg.duration
-        path = np.array([cfg.motion.start, np.add(cfg.motion.start, np.multiply(cfg.motion.velocity, t_end))])
-        rl, rh = region_bounds(cfg)
-        s_lo = min(rl[7], rl[8])
-        c_max = 1.0 / s_lo
-        cd_max = max(abs(rl[5]), abs(rh[5])) / s_lo + max(abs(rl[9]), abs(rh[9]), abs(rl[10]), abs(rh[10])) / s_lo**2
-        lo = np.concatenate([pos_lo, -vel, np.zeros(p), path.min(axis=0), rl, np.full(4, -c_max), np.full(4, -cd_max),
-                             [0.0]])
-        hi = np.concatenate([pos_hi, vel, np.ones(p), path.max(axis=0), rh, np.full(4, c_max), np.full(4, cd_max),
-                             [t_end]])
-        fixed = lo == hi  # as the observation: normalising wrappers divide by high − low
-        lo[fixed] -= 1.0
-        hi[fixed] += 1.0
-        return lo, hi
+        return global_state(snap, len(self.possible_agents), self.config.observation_clip,
+                            self._state_bounds)[0].astype(np.float32)
 
     # ----- array path -----------------------------------------------------------------
 

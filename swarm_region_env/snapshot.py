@@ -9,7 +9,7 @@ Shapes: R robots (rows, ordered by swarm), K swarms, M constraints, K_nb neighbo
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -45,9 +45,10 @@ class Snapshot:
     wall_distance: np.ndarray  # (R,) its length, the wall range if none
     contacts_robot: np.ndarray  # (R,) robot–robot contacts during the last step
     contacts_wall: np.ndarray  # (R,) robot–wall contacts during the last step
-    # the paper interface's observation (R, D) where the compiled pass built it; handed out once
-    # (PaperInterface.observe pops it), so no caller shares an array another may change
-    observation: list[np.ndarray] = field(default_factory=list)
+    # the paper interface's observation (R, D) where the compiled pass built it, else None; read-only,
+    # so that every reader of the snapshot (the agents, the controller's paper_observations) sees the same
+    # values and none can change them under another
+    observation: np.ndarray | None = None
 
     @property
     def t(self) -> np.ndarray:
@@ -125,8 +126,10 @@ class Observer:
                 pairs, d2, spacing_pen = backend.spacing(candidates, y, cfg.spacing_radius, cfg.k_spacing)
             if not self._closed_form:
                 outside = backend.outside(self.region, states.C_inv, swarm, y, f)
+        if obs.shape[0]:
+            obs.flags.writeable = False
         return Snapshot(states, world.swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen,
-                        outside, wall_vec, wall_dist, contacts_robot, contacts_wall, [obs] if obs.shape[0] else [])
+                        outside, wall_vec, wall_dist, contacts_robot, contacts_wall, obs if obs.shape[0] else None)
 
 
 def _check_finite(x: np.ndarray, v: np.ndarray) -> None:

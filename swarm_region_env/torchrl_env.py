@@ -9,8 +9,8 @@ Keys, as TorchRL's VMAS and PettingZoo wrappers lay out multi-agent data:
 ``("robots", "observation")`` (K, P, D), ``("robots", "action")`` (K, P, 2), ``("robots", "reward")``,
 ``("robots", "done" | "terminated" | "truncated")`` (K, P, 1), ``("robots", "mask")`` (K, P) (a
 slot holds a robot), root ``done``/``terminated``/``truncated`` (K, 1) (the swarm's episode is
-over) and ``state`` (K, S) for centralised critics (positions, velocities and mask of every slot,
-the region's published state, relative to the region's centre). A swarm that is done waits for a
+over) and ``state`` (K, S) for centralised critics (:mod:`swarm_region_env.global_state`, the layout
+of the PettingZoo env's ``state()``). A swarm that is done waits for a
 reset (TorchRL's collectors send ``_reset`` for it); actions of empty slots are ignored.
 """
 
@@ -24,6 +24,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
+from swarm_region_env.global_state import global_state, state_bounds, state_size
 from swarm_region_env.vector import SwarmVectorEnv, make_vector
 
 GROUP = "robots"
@@ -45,7 +46,7 @@ class SwarmTorchEnv(EnvBase):
         self.K, self.P = K, P
         obs = self.vector.single_observation_space
         act = self.vector.single_action_space
-        self.state_dim = 5 * P + 13
+        self.state_dim = state_size(P)
         self.observation_spec = Composite(
             {GROUP: Composite(
                 observation=Bounded(torch.as_tensor(obs.low).expand(K, P, -1),
@@ -67,6 +68,7 @@ class SwarmTorchEnv(EnvBase):
                       for key in ("done", "terminated", "truncated")}
         self.done_spec = Composite({**done, GROUP: Composite(agent_done, shape=(K, P))}, shape=(K,))
         self._seed_value: int | None = None
+        self._state_bounds = state_bounds(self.vector.config, P, self.vector.core.view)
 
     # ----- helpers ------------------------------------------------------------------------
 
@@ -74,15 +76,9 @@ class SwarmTorchEnv(EnvBase):
         return torch.as_tensor(np.asarray(a, dtype=np.float32).reshape(*shape), device=self.device)
 
     def _state(self) -> np.ndarray:
-        """(K, S): per swarm, every slot's position and velocity relative to the region's centre, its
-        mask, and the region's 13 published values."""
+        """(K, S): :func:`~swarm_region_env.global_state.global_state` of every swarm."""
         v = self.vector
-        snap = v.core.snapshot
-        rel, vel = v.to_slots(snap.rel), v.to_slots(snap.v)
-        mask = v.active.astype(float)
-        K, P = self.K, self.P
-        return np.concatenate([rel.reshape(K, 2 * P), vel.reshape(K, 2 * P), mask.reshape(K, P),
-                               snap.region.published()], axis=1)
+        return global_state(v.core.snapshot, self.P, v.config.observation_clip, self._state_bounds)
 
     def _observation_td(self, obs: np.ndarray) -> dict:
         K, P = self.K, self.P

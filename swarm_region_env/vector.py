@@ -164,9 +164,10 @@ class SwarmVectorEnv(VectorEnv):
         done = res.terminated | res.truncated
         done_rows = rows[done]
         done_obs = res.observations[done]
-        obs = scatter(res.observations)
+        obs = scatter(res.observations)  # the snapshot's read-only array where nothing is scattered
         left = res.any_left
         if left:
+            obs = obs if obs.flags.writeable else obs.copy()
             obs[rows[res.terminated]] = 0.0  # robots that left hold no row from now on
         summaries = {int(k): core.summary(int(k)) for k in np.flatnonzero(res.ended)} if res.any_ended else {}
         infos = {key: scatter(v) for key, v in res.infos.items()}
@@ -176,6 +177,7 @@ class SwarmVectorEnv(VectorEnv):
             # a swarm that ended without a reset keeps no active row
             self._set_active(self._scatter(np.ones(core.world.num_robots, dtype=bool), self._rows())
                              & ~np.repeat(core.done, self.slots))
+            obs = obs if obs.flags.writeable else obs.copy()
             obs[~self._active] = 0.0
         return VectorStep(obs, scatter(res.rewards), scatter(res.terminated), scatter(res.truncated),
                           self._active.copy(), done_rows, done_obs, res.ended, summaries, infos)

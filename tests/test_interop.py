@@ -150,3 +150,30 @@ def test_all_agents_gives_every_possible_agent_finite_values_through_a_departure
     with pytest.raises(KeyError, match="missing actions for live agents"):
         env.reset(seed=1)
         env.step({"robot_0": np.zeros(2)})
+
+
+def test_env_state_and_torchrl_state_are_one_layout():
+    """The PettingZoo env's state() and TorchRL's "state" of the same swarm, seed and clip are the same
+    values, laid out as global_state says: slot-ordered positions relative to x_o, velocities, mask,
+    x_o, the region values, C, Ċ, t."""
+    pytest.importorskip("torchrl", reason="TorchRL is in the 'torchrl' extra")
+    from swarm_region_env.global_state import state_size
+    from swarm_region_env.torchrl_env import SwarmTorchEnv
+
+    events = [{"time": 0.02, "kind": "leave", "robot": 1}]
+    env = make("level1_translating", events=events, observation_clip=5.0)
+    torch_env = SwarmTorchEnv("level1_translating", num_swarms=1, events=events, observation_clip=5.0)
+    env.reset(seed=3)
+    torch_env.set_seed(3)
+    td = torch_env.reset()
+    for _ in range(2):  # robot_1 leaves at the second step
+        env.step({a: np.zeros(2) for a in env.agents})
+        td = torch_env.step(td.set(("robots", "action"), torch_env.action_spec.zero()[("robots", "action")]))["next"]
+    state, p = env.state(), len(env.possible_agents)
+    assert state.shape == (state_size(p),) and env.state_space.contains(state)
+    np.testing.assert_array_equal(state, td["state"][0].numpy())
+    snap = env.snapshot
+    np.testing.assert_allclose(state[: 2 * p].reshape(p, 2)[snap.slot], snap.x - snap.region.xo[0], rtol=1e-6)
+    assert state[4 * p + 1] == 0.0 and state[4 * p: 5 * p].sum() == p - 1  # robot_1 has left
+    np.testing.assert_allclose(state[5 * p: 5 * p + 2], snap.region.xo[0], rtol=1e-6)
+    assert state[-1] == np.float32(snap.region.t[0])

@@ -256,7 +256,7 @@ def test_fused_pass_equals_the_reference_pass(scenario, swarms, overrides):
         np.testing.assert_allclose(getattr(fused, name), getattr(ref, name), rtol=1e-13, atol=1e-15, err_msg=name)
     assert {tuple(p) for p in fused.spacing_pairs} == {tuple(p) for p in ref.spacing_pairs}
     assert len(fused.spacing_pairs) > 0 and (ref.neighbors >= 0).sum() > 0
-    # the paper observation the same call builds, handed out once, then computed afresh
+    # the paper observation the same call builds: one read-only array for every reader of the snapshot
     with_obs = Observer(core.config, core.region, core.motion, NUMBA, paper_observation=True).take(
         core.time, core.world, core.slot, fused.contacts_robot, fused.contacts_wall)
     expected = NUMPY.observations(ref.rel, ref.v, ref.region.published(), ref.swarm, ref.neighbors, ref.wall_vector,
@@ -265,7 +265,9 @@ def test_fused_pass_equals_the_reference_pass(scenario, swarms, overrides):
     first, second = paper.observe(with_obs), paper.observe(with_obs)
     np.testing.assert_array_equal(first, expected)
     np.testing.assert_array_equal(second, expected)
-    assert first is not second and not with_obs.observation
+    assert first is second and not first.flags.writeable
+    with pytest.raises(ValueError, match="read-only"):
+        first[0, 0] = 1.0
 
 
 def test_fused_pass_hands_a_sparse_swarm_to_the_tree():
@@ -278,7 +280,8 @@ def test_fused_pass_hands_a_sparse_swarm_to_the_tree():
     np.testing.assert_allclose(snap.neighbor_distance[:, 0], [0.2, 0.2, 0.3, 0.3])
     # the pass builds no observation from a neighbour table it did not finish
     core = env.core
-    assert not core.observer.take(core.time, core.world, core.slot, snap.contacts_robot, snap.contacts_wall).observation
+    assert core.observer.take(core.time, core.world, core.slot, snap.contacts_robot, snap.contacts_wall
+                              ).observation is None
     obs = env.core.interface.observe(snap)
     np.testing.assert_array_equal(obs, NUMPY.observations(snap.rel, snap.v, snap.region.published(), snap.swarm,
                                                            snap.neighbors, snap.wall_vector, snap.wall_distance))

@@ -74,12 +74,14 @@ class PaperInterface:
         return lo, hi
 
     def observe(self, snap: Snapshot) -> np.ndarray:
-        """(R, D) float64 observations in the layout's order (a new array for every call)."""
-        if snap.observation:  # built by the compiled pass, not yet handed out
-            obs = snap.observation.pop()
-        else:
+        """(R, D) float64 observations in the layout's order: the compiled pass's read-only array of the
+        snapshot where it built one and nothing is clipped (the same array for every call), else a new one."""
+        obs = snap.observation
+        if obs is None:
             obs = self.backend.observations(snap.rel, snap.v, snap.region.published(), snap.swarm, snap.neighbors,
                                             snap.wall_vector, snap.wall_distance)
+        elif self.clip is not None:
+            obs = obs.copy()
         if self.clip is not None:
             for name in UNBOUNDED:
                 sl = self.layout[name][0]
