@@ -163,27 +163,26 @@ class NumbaBackend(NumpyBackend):
                                contacts_wall, outside, float(tolerance))
 
     def fused_pass(self, cfg, region, motion, paper_observation=False):
-        """``pass(time, world) → (states, the pass's arrays and status, whether the spacing pairs came
-        from the sensed ones, the paper observation or an empty array)``: the regions' states and the
+        """``pass(time, world) → (states, kernels.PassArrays, whether the spacing pairs came from the
+        sensed ones, the paper observation or an empty array)``: the regions' states and the
         observation pass in one compiled call (:func:`kernels._take`) from the world's body records,
-        the scenario's constants bound once; with ``paper_observation`` the call also builds the
-        paper interface's observation."""
+        the scenario's constants (:class:`kernels.PassConstants`) bound once; with ``paper_observation``
+        the call also builds the paper interface's observation."""
         closed = region.closed_form
-        kind, size = region.closed_form_kind, (0.0 if closed is None else float(closed[1]))
-        (th_t, th_v, th_lin), (s1_t, s1_v, s1_lin), (s2_t, s2_v, s2_lin) = motion.compiled_schedules
-        constants = (motion.start, motion.velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
-                     *region.parameters, float(cfg.k_region), float(cfg.sensing.radius), int(cfg.sensing.k_neighbors),
-                     float(cfg.spacing_radius), float(cfg.k_spacing), kind, size, float(cfg.sensing.wall_range),
-                     layout_offsets(cfg.sensing.k_neighbors) if paper_observation else np.empty(0, np.int64),
-                     observation_size(cfg.sensing.k_neighbors))
+        th, s1, s2 = motion.compiled_schedules
+        constants = kernels.PassConstants(
+            motion.start, motion.velocity, *th, *s1, *s2, *region.parameters, float(cfg.k_region),
+            float(cfg.sensing.radius), int(cfg.sensing.k_neighbors), float(cfg.spacing_radius), float(cfg.k_spacing),
+            region.closed_form_kind, 0.0 if closed is None else float(closed[1]), float(cfg.sensing.wall_range),
+            layout_offsets(cfg.sensing.k_neighbors) if paper_observation else np.empty(0, np.int64),
+            observation_size(cfg.sensing.k_neighbors))
         kernel, from_block = kernels._take, RegionStates.from_block
 
         def fused(time, world):
             t = np.asarray(time, dtype=float)
             lo, hi = world.wall_boxes
-            block, out, in_sensed, obs = kernel(t, world.native(), world.row_native, world.offsets, world.swarm, lo,
-                                                hi, *constants)
-            return from_block(t, block), out, in_sensed, obs
+            res = kernel(t, world.native(), world.row_native, world.offsets, world.swarm, lo, hi, constants)
+            return from_block(t, res.block), res.arrays, res.in_sensed, res.observation
         return fused
 
     def region_states(self, motion, t):

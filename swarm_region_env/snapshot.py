@@ -113,8 +113,9 @@ class Observer:
     def _take_fused(self, time: np.ndarray, world: World, slot: np.ndarray, contacts_robot: np.ndarray,
                     contacts_wall: np.ndarray) -> Snapshot:
         states, out, in_sensed, obs = self._fused(time, world)
-        (x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside, wall_vec, wall_dist, sensed,
-         status) = out
+        x, v, y, f, idx, dist, sensed = out.x, out.v, out.y, out.f, out.neighbors, out.neighbor_distance, out.sensed
+        pairs, d2, spacing_pen, outside = out.spacing_pairs, out.spacing_d2, out.spacing_penalty, out.outside
+        status = out.status
         if status >= 0:
             _check_finite(x, v)
         if status == -2 or not in_sensed or not self._closed_form:
@@ -128,8 +129,9 @@ class Observer:
                 outside = backend.outside(self.region, states.C_inv, swarm, y, f)
         if obs.shape[0]:
             obs.flags.writeable = False
-        return Snapshot(states, world.swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen,
-                        outside, wall_vec, wall_dist, contacts_robot, contacts_wall, obs if obs.shape[0] else None)
+        return Snapshot(states, world.swarm, slot, x, v, out.rel, y, f, out.region_penalty, idx, dist, pairs, d2,
+                        spacing_pen, outside, out.wall_vector, out.wall_distance, contacts_robot, contacts_wall,
+                        obs if obs.shape[0] else None)
 
 
 def _check_finite(x: np.ndarray, v: np.ndarray) -> None:

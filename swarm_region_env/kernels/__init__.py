@@ -23,6 +23,9 @@ from __future__ import annotations
 
 from swarm_region_env.kernels._jit import AVAILABLE, jit, numba
 from swarm_region_env.kernels.fused import (  # noqa: F401 (the kernels' one namespace)
+    FusedPass,
+    PassArrays,
+    PassConstants,
     _observe_pass,
     _take,
 )

@@ -4,6 +4,7 @@ body records in one compiled call (:func:`_take`)."""
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numpy as np
 
@@ -11,6 +12,26 @@ from swarm_region_env.kernels._jit import jit
 from swarm_region_env.kernels.neighbors import _sense, _spacing
 from swarm_region_env.kernels.observations import _observations, _wall_vectors
 from swarm_region_env.kernels.regions import _outside_distances, _region_block, _region_terms
+
+# namedtuples, not dataclasses: numba builds, passes and returns them in compiled code, by field name.
+PassConstants = namedtuple("PassConstants", [
+    "start", "velocity",  # the path: x_o(t) = start + velocity t
+    "th_t", "th_v", "th_lin", "s1_t", "s1_v", "s1_lin", "s2_t", "s2_v", "s2_lin",  # the schedules' knots
+    "a", "b", "p", "factor", "k_region",  # the region's constraints (Region.parameters) and gain
+    "radius", "k", "spacing_r", "k_spacing",  # sensing radius and neighbour slots; spacing radius and gain
+    "outside_kind", "outside_size",  # the closed-form outside distance (−1: the caller's polyline path)
+    "wall_range", "obs_offsets", "obs_size"])  # wall sensing; the paper observation's field starts and size
+"""The scenario's constants of the fused pass, bound once (:meth:`backend.NumbaBackend.fused_pass`)."""
+
+PassArrays = namedtuple("PassArrays", [
+    "x", "v", "rel", "y", "f", "region_penalty", "neighbors", "neighbor_distance", "spacing_pairs", "spacing_d2",
+    "spacing_penalty", "outside", "wall_vector", "wall_distance", "sensed", "status"])
+"""The observation pass's arrays, named as the :class:`~swarm_region_env.snapshot.Snapshot` fields,
+with the sensed pairs and the status (see :func:`_observe_pass`)."""
+
+FusedPass = namedtuple("FusedPass", ["block", "arrays", "in_sensed", "observation"])
+"""What :func:`_take` returns: the regions' block (K, 31), the :class:`PassArrays`, whether the spacing
+pairs are within the sensed ones, and the paper observation ((0, 0) where none was built)."""
 
 
 @jit
@@ -50,8 +71,8 @@ def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv
             status = i
     pairs = np.empty((8 * n, 2), np.int64)
     if status >= 0:
-        return (x, v, rel, y, f, region_pen, index, distance, pairs[:0], np.empty(0), spacing_pen, outside, wall_vec,
-                wall_dist, pairs[:0], status)
+        return PassArrays(x, v, rel, y, f, region_pen, index, distance, pairs[:0], np.empty(0), spacing_pen, outside,
+                          wall_vec, wall_dist, pairs[:0], status)
     for i in range(n):
         sw = swarm[i]
         r0, r1 = x[i, 0] - xo[sw, 0], x[i, 1] - xo[sw, 1]
@@ -79,30 +100,30 @@ def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv
     if outside_kind >= 0:
         _outside_distances(y, f, C_inv, swarm, outside_kind, outside_size, outside)
     _wall_vectors(x, lo, hi, wall_range, wall_vec, wall_dist)
-    return (x, v, rel, y, f, region_pen, index, distance, close[:kept], d2[:kept], spacing_pen, outside, wall_vec,
-            wall_dist, sensed, status)
+    return PassArrays(x, v, rel, y, f, region_pen, index, distance, close[:kept], d2[:kept], spacing_pen, outside,
+                      wall_vec, wall_dist, sensed, status)
 
 
 @jit
-def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin,
-          s2_t, s2_v, s2_lin, a, b, p, factor, k_region, radius, k, spacing_r, k_spacing, outside_kind, outside_size,
-          wall_range, obs_offsets, obs_size):
+def _take(t, native, robot_native, offsets, swarm, lo, hi, c):
     """The regions' states at times t (K,) (:func:`region_states`) and then the observation pass
-    (:func:`_observe_pass`), in one call; returns (the regions' block, the pass, whether the spacing
-    pairs are within the sensed ones, the paper observation (R, obs_size) by :func:`_observations`
-    with field starts ``obs_offsets``, or (0, 0) when ``obs_offsets`` is empty or the pass did not
-    finish its neighbour table)."""
-    block, xo, s, C, C_inv = _region_block(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v,
-                                           s2_lin)
+    (:func:`_observe_pass`) with the :class:`PassConstants` ``c``, in one call; returns a
+    :class:`FusedPass`, whose paper observation (R, c.obs_size) is built by :func:`_observations`
+    with field starts ``c.obs_offsets``, or is (0, 0) when those are empty or the pass did not
+    finish its neighbour table."""
+    block, xo, s, C, C_inv = _region_block(t, c.start, c.velocity, c.th_t, c.th_v, c.th_lin, c.s1_t, c.s1_v,
+                                           c.s1_lin, c.s2_t, c.s2_v, c.s2_lin)
     s_max = -np.inf
     for i in range(s.shape[0]):
         s_max = max(s_max, s[i, 0], s[i, 1])
     # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair
-    in_sensed = spacing_r * s_max < radius
-    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, a, b, p, factor, k_region,
-                        radius, k, spacing_r, k_spacing, in_sensed, outside_kind, outside_size, lo, hi, wall_range)
-    if obs_offsets.shape[0] == 0 or out[15] != -1:  # out[15]: the pass's status
-        return block, out, in_sensed, np.empty((0, 0))
-    obs = np.empty((robot_native.shape[0], obs_size))
-    _observations(out[2], out[1], block[:, 2:15], swarm, out[6], out[12], out[13], obs_offsets, obs)
-    return block, out, in_sensed, obs
+    in_sensed = c.spacing_r * s_max < c.radius
+    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, c.a, c.b, c.p, c.factor,
+                        c.k_region, c.radius, c.k, c.spacing_r, c.k_spacing, in_sensed, c.outside_kind,
+                        c.outside_size, lo, hi, c.wall_range)
+    if c.obs_offsets.shape[0] == 0 or out.status != -1:
+        return FusedPass(block, out, in_sensed, np.empty((0, 0)))
+    obs = np.empty((robot_native.shape[0], c.obs_size))
+    _observations(out.rel, out.v, block[:, 2:15], swarm, out.neighbors, out.wall_vector, out.wall_distance,
+                  c.obs_offsets, obs)
+    return FusedPass(block, out, in_sensed, obs)
