@@ -4,8 +4,8 @@
 
 One swarm at the paper's density (door_circle scaled to N robots, paper interface, one physics step
 of 2 ms per env step, zero actions): (a) bare pymunk stepping the same bodies and walls, (a+) the same
-plus cKDTree.query_pairs at the sensing radius, (b) the env's array path with the numba kernels and
-with the numpy path, (c) the PettingZoo parallel API, (d) the analytic controller's compute. Many
+plus cKDTree.query_pairs at the sensing radius, (b) the env's array path (the numba kernels), (c) the
+PettingZoo parallel API, (d) the analytic controller's compute. Many
 swarms: ``make_vector`` at K swarms × N robots (paper interface, the same door_circle scaled to N),
 and VMAS 1.5.2 ``navigation`` with K vectorised envs × N agents on the CPU (one torch thread) where
 installed. Learning: SB3 PPO end to end on level 0 with K = 32 × N = 10, and the share of its wall
@@ -82,10 +82,6 @@ def single_swarm(n: int, repeats: int, min_time: float) -> dict[str, float]:
     ctrl = AnalyticController()
     ctrl.reset(env)
     zeros = np.zeros((n, 2))
-    env_np = make("door_circle", num_robots=n, kernels="numpy", **SCALED)
-    obs_np = env_np.reset_arrays(seed=0)
-    ctrl_np = AnalyticController()
-    ctrl_np.reset(env_np)
     par = make("door_circle", num_robots=n, **SCALED)
     par.reset(seed=0)
     zero_actions = {a: np.zeros(2, dtype=np.float32) for a in par.possible_agents}
@@ -106,13 +102,9 @@ def single_swarm(n: int, repeats: int, min_time: float) -> dict[str, float]:
         "a_bare_pymunk": lambda: space.step(dt),
         "a_plus_query_pairs": lambda: (space.step(dt), cKDTree(x).query_pairs(radius, output_type="ndarray")),
         "b_env_array": stepper(env),
-        "b_env_array_numpy_path": stepper(env_np),
         "c_pettingzoo_parallel": par_step,
         "d_analytic_controller": lambda: ctrl.act(obs, env.agent_indices),
-        "d_analytic_controller_numpy_path": lambda: ctrl_np.act(obs_np, env_np.agent_indices),
     }
-    if not env.core.backend.compiled:  # numba not installed: both rows would time the numpy path
-        del cases["b_env_array_numpy_path"], cases["d_analytic_controller_numpy_path"]
     return _medians(cases, repeats, min_time)
 
 
@@ -232,7 +224,6 @@ def plot(single: dict[int, dict[str, float]], path: Path) -> None:
 def run(sizes: list[int], out: Path, repeats: int = 5, swarms: list[int] | None = None, vmas: bool = True,
         ppo: bool = True, min_time: float = 0.3, memory: bool = True) -> str:
     """Measure everything named in the module docstring; write bench.json, table.md, cost_vs_n.png; the table."""
-    from swarm_region_env import kernels
 
     single = {}
     for n in sizes:
@@ -252,8 +243,7 @@ def run(sizes: list[int], out: Path, repeats: int = 5, swarms: list[int] | None 
     if ppo:
         many["ppo"] = ppo_end_to_end()
     out.mkdir(parents=True, exist_ok=True)
-    report = {"seconds_per_step": {str(n): r for n, r in single.items()}, "many_swarms": many,
-              "numba": kernels.AVAILABLE}
+    report = {"seconds_per_step": {str(n): r for n, r in single.items()}, "many_swarms": many}
     if memory:
         report["memory"] = memory_over_resets()
     (out / "bench.json").write_text(json.dumps(report, indent=1))

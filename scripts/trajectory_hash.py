@@ -3,7 +3,8 @@
     python scripts/trajectory_hash.py            # one line per case: name, digest
 
 Each case steps the analytic controller (or fixed random actions) 300 times and hashes positions,
-velocities, observations and rewards after every step.
+velocities, observations and rewards after every step. ``door_square_numpy`` runs the engine and the
+controller on the numpy references of tests/oracles.py.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from baselines.analytic import AnalyticController
 from swarm_region_env import make
+from tests import oracles  # noqa: F401 (registers kernels: numpy, the references of door_square_numpy)
 
 CASES = {
     "robust_30": ("door_circle", {"num_robots": 30, "region": {"radius": 0.9}, "robot": {"mass": [0.8, 1.2]}}, 11),

@@ -87,15 +87,6 @@ def forces(actions: np.ndarray, action: ActionConfig, n: int, name: Callable[[in
     return u
 
 
-def force_command(a: np.ndarray, factor: float, u_max: float) -> tuple[np.ndarray, int]:
-    """The numpy reference of the force pass: (a·factor, or a copy when factor is 1) saturated to
-    u_max, and the first row holding NaN/inf (−1 if none; the forces are then not computed)."""
-    bad = first_non_finite(a)
-    if bad >= 0:
-        return a, bad
-    return saturate(a * factor if factor != 1.0 else a.copy(), u_max), -1
-
-
 def saturate(u: np.ndarray, u_max: float) -> np.ndarray:
     """Forces (N, 2) scaled down, in place, to ‖u‖ ≤ u_max."""
     norm = np.hypot(u[:, 0], u[:, 1])
@@ -120,21 +111,18 @@ def region_axes(snap: Snapshot) -> np.ndarray:
     return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], 1)
 
 
-def to_command(actions: np.ndarray, action: ActionConfig, snap: Snapshot, compiled: bool = False
+def to_command(actions: np.ndarray, action: ActionConfig, snap: Snapshot, flow_velocity_targets=None
                ) -> np.ndarray | VelocityCommand:
     """What checked actions (R, 2) command: forces (R, 2), N, saturated to u_max, or a velocity command
-    (``compiled``: the flow-relative target in one kernel pass, bit for bit the numpy expression)."""
+    (the flow-relative target by the backend's ``flow_velocity_targets``, default the kernel's)."""
     a = actions * physical_bound(action) if action.scale == "normalized" else actions.copy()
     if action.kind == "force":
         return saturate(a, action.u_max)
     if action.kind == "flow_velocity":
-        if compiled:
-            st = snap.region
-            th = st.theta[snap.swarm]
-            a = kernels.flow_velocity_targets(a, st.xo_dot, st.C_inv, st.C_dot, snap.rel, snap.swarm, np.cos(th),
-                                              np.sin(th))
-        else:
-            a = flow_velocity(snap) + np.einsum("nij,nj->ni", region_axes(snap), a)
+        st = snap.region
+        th = st.theta[snap.swarm]
+        a = (flow_velocity_targets or kernels.flow_velocity_targets)(a, st.xo_dot, st.C_inv, st.C_dot, snap.rel,
+                                                                     snap.swarm, np.cos(th), np.sin(th))
     return VelocityCommand(a, action.gain, action.u_max)
 
 

@@ -1,164 +1,94 @@
-"""Where the step's hot loops run, chosen once: the numba kernels or the numpy reference.
+"""The step's hot loops, behind one object the engine calls: the compiled numba kernels.
 
-    backend = make_backend("auto")      # numba when it is installed, else numpy
+    backend = make_backend()           # the package's kernels ("numba")
     pairs, index, distance = backend.sense(x, radius, k, swarm, num_swarms)
 
-:class:`NumpyBackend` is the readable reference (:mod:`neighbors`, :mod:`rewards`,
-:mod:`metrics`, :mod:`observations`, :mod:`physics`); :class:`NumbaBackend` runs the compiled
-kernels of :mod:`kernels`, which the tests hold to it (same neighbours and ties, values equal
-to rounding). Shapes: N robots (rows), K swarms; ``swarm`` (N,) gives each row's swarm.
+:class:`Backend` is the one implementation the package runs (:mod:`kernels`); where a kernel gives
+way it takes the general path: scipy's cKDTree (:mod:`neighbors`) for a swarm too sparse for the
+grid, the polyline nearest point (:func:`metrics.outside_distances`) for a region without a
+closed form. ``tests/oracles.py`` holds the numpy references the tests compare every kernel with,
+as a backend registered under ``kernels: numpy``. Shapes: N robots (rows), K swarms; ``swarm``
+(N,) gives each row's swarm.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from swarm_region_env import actions as act
-from swarm_region_env import kernels, metrics, neighbors, rewards
-from swarm_region_env.errors import ConfigError, MissingExtraError
+from swarm_region_env import kernels, neighbors
+from swarm_region_env.errors import ConfigError
 from swarm_region_env.metrics import STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
-from swarm_region_env.observations import build_observations, layout_offsets, observation_size
-from swarm_region_env.physics import _track_velocity as physics_track_velocity
-from swarm_region_env.physics import _velocity_update as physics_velocity_update
-from swarm_region_env.physics import wall_vectors
-from swarm_region_env.regions import Region
-
-CHOICES = ("auto", "numba", "numpy")
+from swarm_region_env.observations import layout_offsets, observation_size
 
 
-class NumpyBackend:
-    """The numpy reference path."""
+class Backend:
+    """The compiled kernels, and the general path where one gives way (see the module docstring)."""
 
-    name = "numpy"
-    compiled = False
+    name = "numba"
+    compiled = True  # the controller (baselines.analytic) runs its compiled terms too
 
-    def sense(self, x: np.ndarray, radius: float, k: int, swarm: np.ndarray, num_swarms: int
-              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def sense(self, x, radius, k, swarm, num_swarms):
         """Pairs (P, 2) within ``radius`` (≤) in the same swarm; index (N, K), distance (N, K) of the K nearest."""
-        return neighbors.sense(x, radius, k, swarm, num_swarms)
+        found = kernels.sense(x, radius, k, swarm, num_swarms)
+        return found if found is not None else neighbors.sense(x, radius, k, swarm, num_swarms)
 
-    def pairs_within(self, y: np.ndarray, radius: float, swarm: np.ndarray, num_swarms: int) -> np.ndarray:
+    def pairs_within(self, y, radius, swarm, num_swarms):
         """Pairs (P, 2) closer than ``radius`` in the same swarm (the spacing candidates when sensing
         does not hold them all)."""
         return neighbors.pairs_within(y, radius, True, swarm, num_swarms)
 
-    def region_terms(self, region: Region, y: np.ndarray, k_region: float) -> tuple[np.ndarray, np.ndarray]:
-        """f (N, M) at region-frame positions y (N, 2) and Σ_l k_l f_l⁺² (N,)."""
-        return rewards.region_terms(region, y, k_region)
-
-    def spacing(self, candidates: np.ndarray, y: np.ndarray, r: float, k_spacing: float
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Spacing pairs (Q, 2) with ‖y_i − y_j‖ < r, their d² (Q,), Σ_j k_ij g_ij⁺² (N,)."""
-        return rewards.spacing_terms(candidates, y, r, k_spacing)
-
-    def outside(self, region: Region, C_inv: np.ndarray, swarm: np.ndarray, y: np.ndarray, f: np.ndarray
-                ) -> np.ndarray:
-        """World-frame distance (N,) of each robot outside the region, m; C_inv (K, 2, 2)."""
-        return outside_distances(region, C_inv, swarm, y, f)
-
-    def walls(self, x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
-              ) -> tuple[np.ndarray, np.ndarray]:
-        """Vector (N, 2) to the nearest wall point and its length (N,), m (``max_range`` if none nearer)."""
-        return wall_vectors(x, lo, hi, max_range)
-
-    def observations(self, rel: np.ndarray, v: np.ndarray, published: np.ndarray, swarm: np.ndarray,
-                     index: np.ndarray, wall_vec: np.ndarray, wall_dist: np.ndarray) -> np.ndarray:
-        """The paper observation (N, D) float64; ``published`` (K, 13)."""
-        return build_observations(rel, v, published, swarm, index, wall_vec, wall_dist)
-
-    def paper_reward(self, region: np.ndarray, spacing: np.ndarray, forces: np.ndarray, contacts_robot: np.ndarray,
-                     contacts_wall: np.ndarray, weights, dt: float) -> np.ndarray:
-        """(R,) the paper's reward :func:`rewards.reward` of the penalties, forces (R, 2) and contacts."""
-        return rewards.reward(region, spacing, forces, contacts_robot + contacts_wall, weights, dt)
-
-    def account(self, rewards: np.ndarray, paper: np.ndarray, swarm: np.ndarray, slot: np.ndarray,
-                returns: np.ndarray, paper_returns: np.ndarray, time_up: np.ndarray, contacts_robot: np.ndarray,
-                contacts_wall: np.ndarray, outside: np.ndarray, tolerance: float
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """A step's bookkeeping: rewards and paper rewards (R,) added into the returns (K, P) at
-        (swarm, slot), in place; returns truncated (R,) (``time_up`` (K,) of the row's swarm), all
-        contacts (R,) and inside (R,) (outside ≤ tolerance)."""
-        flat = swarm * returns.shape[1] + slot
-        returns.reshape(-1)[flat] += rewards
-        paper_returns.reshape(-1)[flat] += paper
-        return time_up[swarm], contacts_robot + contacts_wall, outside <= tolerance
-
-    @staticmethod
-    def tick(steps: np.ndarray, done: np.ndarray, t0: np.ndarray, dt: float, max_steps: int
-             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:
-        """One control period on K swarms' clocks (:class:`~swarm_region_env.clock.Clocks`): returns
-        ``steps`` (K,) int64 advanced where not ``done`` (K,) (a new array), the schedule times
-        t0 + steps·dt (K,), s, which live swarms reached ``max_steps`` (K,), and whether any did."""
-        live = ~done
-        steps = steps + live
-        ending = (steps >= max_steps) & live
-        return steps, t0 + steps * dt, ending, bool(ending.any())
-
-    def region_states(self, motion: RegionMotion, t: np.ndarray) -> RegionStates:
-        """The K regions at times t (K,), s."""
-        return motion.states(t)
-
-    # actions (R, 2) float64 → (forces saturated to u_max, first non-finite row or −1)
-    force_command = staticmethod(act.force_command)
-    # out = v + dt/M (u − β v): the semi-implicit velocity step (rows (P, 2); β, dt/M (P, 1))
-    velocity_update = staticmethod(physics_velocity_update)
-    # the same after a velocity command's P loop u = gain (v_cmd − v), ‖u‖ ≤ u_max
-    track_velocity = staticmethod(physics_track_velocity)
-
-    def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
-                     lost, formation_d2=0.0) -> np.ndarray:
-        """One step's metrics of K swarms, (K, len(STEP_KEYS)) (:func:`metrics.step_metrics`)."""
-        return metrics.step_metrics(snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions,
-                                    new_wall_hits, lost, formation_d2)
-
-
-class NumbaBackend(NumpyBackend):
-    """The compiled kernels (the ``fast`` extra); the numpy path where a kernel gives way."""
-
-    name = "numba"
-    compiled = True
-
-    def sense(self, x, radius, k, swarm, num_swarms):
-        found = kernels.sense(x, radius, k, swarm, num_swarms)
-        return found if found is not None else super().sense(x, radius, k, swarm, num_swarms)
-
     def region_terms(self, region, y, k_region):
+        """f (N, M) at region-frame positions y (N, 2) and Σ_l k_l f_l⁺² (N,)."""
         return kernels.region_terms(y, region.parameters, k_region)
 
     def spacing(self, candidates, y, r, k_spacing):
+        """Spacing pairs (Q, 2) with ‖y_i − y_j‖ < r, their d² (Q,), Σ_j k_ij g_ij⁺² (N,)."""
         return kernels.spacing(candidates, y, r, k_spacing)
 
     def outside(self, region, C_inv, swarm, y, f):
+        """World-frame distance (N,) of each robot outside the region, m; C_inv (K, 2, 2)."""
         if region.closed_form is None:
-            return super().outside(region, C_inv, swarm, y, f)
+            return outside_distances(region, C_inv, swarm, y, f)
         return kernels.outside_distances(y, f, C_inv, swarm, *region.closed_form)
 
     def walls(self, x, lo, hi, max_range):
-        if len(lo) == 0 or len(x) == 0:
-            return super().walls(x, lo, hi, max_range)
+        """Vector (N, 2) to the nearest wall point and its length (N,), m (``max_range`` if none nearer)."""
         return kernels.wall_vectors(x, lo, hi, max_range)
 
     def observations(self, rel, v, published, swarm, index, wall_vec, wall_dist):
+        """The paper observation (N, D) float64; ``published`` (K, 13)."""
         k = index.shape[1]
-        obs = np.empty((index.shape[0], observation_size(k)))
-        kernels._observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout_offsets(k), obs)
-        return obs
+        return kernels.observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout_offsets(k),
+                                    observation_size(k))
 
     def paper_reward(self, region, spacing, forces, contacts_robot, contacts_wall, weights, dt):
+        """(R,) r = −dt (w_region·region + w_spacing·spacing + w_effort ‖u‖² + w_collision·contacts) of the
+        penalties (R,), forces (R, 2) and contacts (R,)."""
         return kernels.paper_reward(region, spacing, forces, contacts_robot, contacts_wall, float(weights.w_region),
                                     float(weights.w_spacing), float(weights.w_effort), float(weights.w_collision),
                                     float(dt))
 
+    # out = v + dt/M (u − β v): the semi-implicit velocity step (rows (P, 2); β, dt/M (P, 1))
     velocity_update = staticmethod(kernels.semi_implicit_velocity)
+    # the same after a velocity command's P loop u = gain (v_cmd − v), ‖u‖ ≤ u_max
     track_velocity = staticmethod(kernels.track_velocity)
+    # actions (R, 2) float64 → (forces saturated to u_max, first non-finite row or −1)
     force_command = staticmethod(kernels.force_command)
+    # (R, 2) flow-relative velocity commands: ẋ_o − C⁻¹Ċ (x − x_o) + Rᵀ a (actions.to_command)
+    flow_velocity_targets = staticmethod(kernels.flow_velocity_targets)
 
     def tick(self, steps, done, t0, dt, max_steps):
+        """One control period on K swarms' clocks (:class:`~swarm_region_env.clock.Clocks`): returns
+        ``steps`` (K,) int64 advanced where not ``done`` (K,) (a new array), the schedule times
+        t0 + steps·dt (K,), s, which live swarms reached ``max_steps`` (K,), and whether any did."""
         return kernels.tick(steps, done, t0, float(dt), int(max_steps))
 
     def account(self, rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot, contacts_wall,
                 outside, tolerance):
+        """A step's bookkeeping: rewards and paper rewards (R,) added into the returns (K, P) at
+        (swarm, slot), in place; returns truncated (R,) (``time_up`` (K,) of the row's swarm), all
+        contacts (R,) and inside (R,) (outside ≤ tolerance)."""
         return kernels.account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot,
                                contacts_wall, outside, float(tolerance))
 
@@ -185,13 +115,13 @@ class NumbaBackend(NumpyBackend):
             return from_block(t, res.block), res.arrays, res.in_sensed, res.observation
         return fused
 
-    def region_states(self, motion, t):
-        t = np.ascontiguousarray(t, dtype=float)
-        return RegionStates.from_block(t, kernels.region_states(t, motion.start, motion.velocity,
-                                                                motion.compiled_schedules))
+    def region_states(self, motion: RegionMotion, t: np.ndarray) -> RegionStates:
+        """The K regions at times t (K,), s."""
+        return motion.states(t)
 
     def step_metrics(self, snap, forces, dt, r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits,
-                     lost, formation_d2=0.0):
+                     lost, formation_d2=0.0) -> np.ndarray:
+        """One step's metrics of K swarms, (K, len(STEP_KEYS)) in :data:`metrics.STEP_KEYS` order."""
         out = np.empty((len(snap.region), len(STEP_KEYS)))
         kernels._step_metrics(snap.swarm, snap.outside, snap.f, snap.neighbor_distance, snap.spacing_pairs,
                               snap.spacing_d2, snap.wall_distance, snap.x, snap.region.xo, forces, snap.region.t, dt,
@@ -200,14 +130,23 @@ class NumbaBackend(NumpyBackend):
         return out
 
 
-def make_backend(choice: str = "auto") -> NumpyBackend:
-    """The backend for the config's ``kernels`` setting: ``auto`` (numba when installed), ``numba``, ``numpy``.
+BACKENDS: dict[str, type[Backend]] = {"numba": Backend}
+
+
+def register_backend(name: str, cls: type[Backend]) -> None:
+    """Make ``kernels: <name>`` run the step on ``cls`` (a :class:`Backend` subclass; the tests register
+    their numpy references as ``numpy``)."""
+    BACKENDS[name] = cls
+
+
+def make_backend(choice: str = "numba") -> Backend:
+    """The backend the config's ``kernels`` names: ``numba`` (also ``auto``, the old default) or a registered one.
 
     Raises:
-        ConfigError: an unknown choice. MissingExtraError: ``numba`` asked for but not installed.
+        ConfigError: a name that is not registered.
     """
-    if choice not in CHOICES:
-        raise ConfigError(f"kernels: {choice!r} is not one of {CHOICES}")
-    if choice == "numba" and not kernels.AVAILABLE:
-        raise MissingExtraError('kernels="numba" needs numba: pip install "swarm-region-env[fast]" (or kernels="auto")')
-    return NumbaBackend() if kernels.AVAILABLE and choice != "numpy" else NumpyBackend()
+    cls = BACKENDS.get("numba" if choice == "auto" else choice)
+    if cls is None:
+        raise ConfigError(f"kernels: {choice!r} is not one of {sorted(BACKENDS)} (numba is the package's; "
+                          "the numpy references live in tests/oracles.py)")
+    return cls()

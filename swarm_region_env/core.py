@@ -243,7 +243,7 @@ class SwarmBatch:
             return act.forces(actions, self.config.action, self.world.num_robots, self.name,
                               self.backend.force_command)
         a = act.check(actions, self.world.num_robots, self.name)
-        return act.to_command(a, self.config.action, self.snapshot, self.backend.compiled)
+        return act.to_command(a, self.config.action, self.snapshot, self.backend.flow_velocity_targets)
 
     def step(self, actions: np.ndarray) -> CoreStep:
         """Act for one control period with actions (R, 2) in row order; see :class:`CoreStep`.

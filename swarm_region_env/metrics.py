@@ -65,20 +65,6 @@ def outside_distances(region, C_inv: np.ndarray, swarm: np.ndarray, y: np.ndarra
     return out
 
 
-def _sum(values: np.ndarray, swarm: np.ndarray, K: int) -> np.ndarray:
-    if K == 1:
-        return np.array([float(np.sum(values))])
-    return np.bincount(swarm, weights=values, minlength=K)
-
-
-def _extreme(values: np.ndarray, swarm: np.ndarray, K: int, op, initial: float) -> np.ndarray:
-    if K == 1:
-        return np.array([float(op.reduce(values, initial=initial))])
-    out = np.full(K, initial)
-    op.at(out, swarm, values)
-    return out
-
-
 def out_of_formation(snap, tolerance: float, formation_d2: float) -> np.ndarray:
     """(R,) bool: robots not in formation: farther than ``tolerance`` (m) outside, touching a robot, or
     with a neighbour closer than √formation_d2 in the region frame (a spacing pair, ‖y_i − y_j‖ < r)."""
@@ -88,54 +74,6 @@ def out_of_formation(snap, tolerance: float, formation_d2: float) -> np.ndarray:
         bad[close[:, 0]] = True
         bad[close[:, 1]] = True
     return bad
-
-
-def step_metrics(snap, forces: np.ndarray, dt: float, r: float, tolerance: float, walls: bool,
-                 wall_far_side: float, new_collisions: np.ndarray, new_wall_hits: np.ndarray,
-                 lost: np.ndarray, formation_d2: float = 0.0) -> np.ndarray:
-    """One step's metrics of K swarms, (K, len(STEP_KEYS)) in :data:`STEP_KEYS` order.
-
-    Args:
-        snap: the :class:`~swarm_region_env.snapshot.Snapshot` after the step.
-        forces: (R, 2) applied over the step, N. dt: the control period, s.
-        r: spacing radius. tolerance: the inside tolerance, m.
-        walls: whether the scenario has walls; wall_far_side: their largest x1, m.
-        new_collisions, new_wall_hits: (K,) contacts that began. lost: (K,) robots lost so far.
-        formation_d2: (formation_spacing · r)², the squared region-frame distance a robot's neighbours
-            must keep for it to be in formation.
-    """
-    K = len(snap.region)
-    sw = snap.swarm
-    out = np.zeros((K, len(STEP_KEYS)))
-    robots = np.bincount(sw, minlength=K).astype(float) if K > 1 else np.array([float(len(sw))])
-    denom = np.maximum(robots + lost, 1.0)
-    c = _COL
-    out[:, c["time"]] = snap.region.t
-    out[:, c["robots"]] = robots
-    out[:, c["lost"]] = lost
-    out[:, c["fraction_inside"]] = _sum((snap.outside <= tolerance).astype(float), sw, K) / denom
-    out[:, c["fraction_strictly_inside"]] = _sum((snap.f.max(axis=1, initial=-np.inf) <= 0.0).astype(float), sw,
-                                                 K) / denom
-    out[:, c["max_outside_distance"]] = _extreme(snap.outside, sw, K, np.maximum, 0.0)
-    out[:, c["min_pair_distance"]] = _extreme(snap.neighbor_distance[:, 0], sw, K, np.minimum, np.inf) \
-        if snap.neighbor_distance.shape[1] else np.inf
-    pair_swarm = sw[snap.spacing_pairs[:, 0]] if len(snap.spacing_pairs) else np.empty(0, dtype=int)
-    min_d2 = _extreme(snap.spacing_d2, pair_swarm, K, np.minimum, np.inf)
-    out[:, c["min_pair_distance_over_rs"]] = np.minimum(np.sqrt(min_d2) / r, 1.0)
-    if walls:
-        out[:, c["robots_inside_walls"]] = _sum((snap.wall_distance <= 0.0).astype(float), sw, K)
-        out[:, c["robots_before_obstacle"]] = _sum((snap.x[:, 0] < wall_far_side).astype(float), sw, K)
-    mean_x = _sum(snap.x[:, 0], sw, K) / np.maximum(robots, 1.0)
-    out[:, c["centroid_lag"]] = np.where(robots > 0, snap.region.xo[:, 0] - mean_x, 0.0)
-    norms = np.sqrt(np.einsum("ni,ni->n", forces, forces)) if forces.size else np.zeros(0)
-    out[:, c["max_force"]] = _extreme(norms, sw, K, np.maximum, 0.0)
-    out[:, c["mean_force"]] = _sum(norms, sw, K) / np.maximum(robots, 1.0)
-    out[:, c["effort"]] = _sum(norms**2, sw, K) * dt
-    out[:, c["collisions_began"]] = new_collisions
-    out[:, c["wall_hits_began"]] = new_wall_hits
-    good = (~out_of_formation(snap, tolerance, formation_d2)).astype(float)
-    out[:, c["fraction_in_formation"]] = _sum(good, sw, K) / denom
-    return out
 
 
 def full_metrics(snap, k: int, r: float, tolerance: float, lost: float = 0.0, formation_d2: float = 0.0

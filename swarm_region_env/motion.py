@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from swarm_region_env import kernels
 from swarm_region_env.config import MotionConfig
 
 # Fields of the published region state, in observation order (13 values).
@@ -181,35 +182,6 @@ class _BlockStates(RegionStates):
         return self.__dict__["_block"][:, 2:15]
 
 
-def frame_batch(theta: np.ndarray, theta_dot: np.ndarray, theta_ddot: np.ndarray, s: np.ndarray,
-                s_dot: np.ndarray, s_ddot: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """C, Ċ, C̈ and C⁻¹ (K, 2, 2) of K regions: :func:`frame_matrices` element by element, and
-    equal to it bit for bit (the same operations in the same order)."""
-    c, sn = np.cos(theta), np.sin(theta)
-    R = ((c, sn), (-sn, c))
-    dR = ((-sn, c), (-c, -sn))
-    K = len(theta)
-    C, C_dot, C_ddot = np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2))
-    pw = np.float_power
-    for j in range(2):
-        sj, sdj, sddj = s[:, j], s_dot[:, j], s_ddot[:, j]
-        sigma = 1.0 / sj
-        sigma_dot = -sdj / pw(sj, 2)
-        sigma_ddot = -sddj / pw(sj, 2) + 2.0 * pw(sdj, 2) / pw(sj, 3)
-        for k in range(2):
-            r, dr = R[k][j], dR[k][j]
-            r_dot = theta_dot * dr
-            r_ddot = theta_ddot * dr - pw(theta_dot, 2) * r
-            C[:, k, j] = r * sigma
-            C_dot[:, k, j] = r_dot * sigma + r * sigma_dot
-            C_ddot[:, k, j] = r_ddot * sigma + 2.0 * r_dot * sigma_dot + r * sigma_ddot
-    det = C[:, 0, 0] * C[:, 1, 1] - C[:, 0, 1] * C[:, 1, 0]
-    C_inv = np.empty((K, 2, 2))
-    C_inv[:, 0, 0], C_inv[:, 0, 1] = C[:, 1, 1] / det, -C[:, 0, 1] / det
-    C_inv[:, 1, 0], C_inv[:, 1, 1] = -C[:, 1, 0] / det, C[:, 0, 0] / det
-    return C, C_dot, C_ddot, C_inv
-
-
 class RegionMotion:
     """Evaluates the region's state at any time from a :class:`MotionConfig`."""
 
@@ -239,17 +211,11 @@ class RegionMotion:
             s_ddot=np.array([s1[2], s2[2]], dtype=float),
         )
 
-
     def states(self, t: np.ndarray) -> RegionStates:
-        """K regions at times t (K,), s, in one pass (equal bit for bit to calling the motion per time)."""
-        t = np.asarray(t, dtype=float)
-        th, dth, ddth = self.theta.at_times(t)
-        s1, s2 = self.s1.at_times(t), self.s2.at_times(t)
-        s, s_dot, s_ddot = (np.column_stack([s1[i], s2[i]]) for i in range(3))
-        C, C_dot, C_ddot, C_inv = frame_batch(th, dth, ddth, s, s_dot, s_ddot)
-        K = len(t)
-        return RegionStates(t, self.start + self.velocity * t[:, None], np.tile(self.velocity, (K, 1)),
-                            np.zeros((K, 2)), th, dth, ddth, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv)
+        """K regions at times t (K,), s, in one kernel pass (equal bit for bit to calling the motion per time)."""
+        t = np.ascontiguousarray(t, dtype=float)
+        return RegionStates.from_block(t, kernels.region_states(t, self.start, self.velocity,
+                                                                self.compiled_schedules))
 
 
 def to_region_frame(state: RegionState, x: np.ndarray) -> np.ndarray:

@@ -1,8 +1,9 @@
-"""Neighbour search, the numpy path: pairs within a radius, then the K nearest per robot.
+"""Neighbour search by scipy's cKDTree: pairs within a radius, then the K nearest per robot.
 
-scipy's cKDTree ``query_pairs`` at the sensing radius (several times cheaper than a k-nearest
-query), then the K nearest picked from the pairs by one sort. The compiled path
-(:mod:`kernels`, numba) does both in one pass over a cell grid, with the same result.
+The step senses with the kernels' cell grid (:mod:`kernels`, numba: both in one pass); this is the
+path it gives way to when a swarm is spread too thin for the grid, and the spacing search wider than
+sensing. ``query_pairs`` at the sensing radius (several times cheaper than a k-nearest query), then
+the K nearest picked from the pairs by one sort, with the grid's result.
 """
 
 from __future__ import annotations

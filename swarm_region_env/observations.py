@@ -65,36 +65,6 @@ def layout_offsets(k: int) -> np.ndarray:
     return field_starts(observation_layout(k))
 
 
-def build_observations(
-    rel_position: np.ndarray,
-    velocity: np.ndarray,
-    published: np.ndarray,
-    swarm: np.ndarray,
-    neighbor_index: np.ndarray,
-    wall_vector: np.ndarray,
-    wall_distance: np.ndarray,
-) -> np.ndarray:
-    """Observations (N, D) float64 from the state; ``published`` (K, 13) per swarm, ``swarm`` (N,)
-    each robot's swarm, ``neighbor_index`` (N, K) with −1 for empty."""
-    n, k = neighbor_index.shape
-    layout = observation_layout(k)
-    obs = np.empty((n, observation_size(k)))
-    obs[:, layout["rel_position"][0]] = rel_position
-    obs[:, layout["velocity"][0]] = velocity
-    obs[:, layout["region"][0]] = published[swarm]
-    valid = neighbor_index >= 0
-    j = np.where(valid, neighbor_index, np.arange(n)[:, None])  # empty slots point at the robot itself: 0
-    # write the neighbour blocks in place, through (N, K, 2) views of the flat rows
-    rel_p = obs[:, layout["neighbor_rel_position"][0]].reshape(n, k, 2)
-    rel_v = obs[:, layout["neighbor_rel_velocity"][0]].reshape(n, k, 2)
-    np.subtract(rel_position[j], rel_position[:, None, :], out=rel_p)
-    np.subtract(velocity[j], velocity[:, None, :], out=rel_v)
-    obs[:, layout["neighbor_mask"][0]] = valid
-    obs[:, layout["wall_vector"][0]] = wall_vector
-    obs[:, layout["wall_distance"][0]] = wall_distance[:, None]
-    return obs
-
-
 def split(obs: np.ndarray, k: int) -> dict[str, np.ndarray]:
     """Views of a batch of observations (N, D) by field, each (N, *shape)."""
     return {name: obs[:, s].reshape(obs.shape[0], *shape) for name, (s, shape) in observation_layout(k).items()}

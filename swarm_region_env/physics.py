@@ -29,6 +29,7 @@ import numpy as np
 import pymunk
 import pymunk.batch as pb
 
+from swarm_region_env import kernels
 from swarm_region_env.pymunk_native import Buffer
 
 ROBOT_TYPE = 1
@@ -78,9 +79,9 @@ class World:
         dt: physics step, s. iterations, collision_slop, spatial_hash: pymunk settings.
         overlap_correction: fraction of a contact's overlap removed per physics step.
         offsets: (K, 2) where each swarm's frame sits in the space, m (default: one swarm at 0).
-        velocity_update: ``f(v, u, β, dt/M, out)`` computing v + dt/M (u − β v) (the backend's; numpy by default).
+        velocity_update: ``f(v, u, β, dt/M, out)`` computing v + dt/M (u − β v) (the backend's; the kernel by default).
         track_velocity: ``f(v, v_cmd, gain, u_max, β, dt/M, out, force_sum)``, the same after a velocity
-            command's P loop (the backend's; numpy by default).
+            command's P loop (the backend's; the kernel by default).
     """
 
     def __init__(
@@ -97,8 +98,8 @@ class World:
         track_velocity=None,
     ) -> None:
         self.dt = float(dt)
-        self._update = velocity_update or _velocity_update
-        self._track = track_velocity or _track_velocity
+        self._update = velocity_update or kernels.semi_implicit_velocity
+        self._track = track_velocity or kernels.track_velocity
         self.radius = float(radius)
         self.offsets = np.zeros((1, 2)) if offsets is None else np.asarray(offsets, dtype=float).reshape(-1, 2)
         self.num_swarms = len(self.offsets)
@@ -403,46 +404,6 @@ class World:
         return inside
 
     def wall_vectors(self, positions: np.ndarray, max_range: float) -> tuple[np.ndarray, np.ndarray]:
-        """:func:`wall_vectors` against this world's walls (positions in a swarm's frame)."""
-        return wall_vectors(positions, self._box_lo, self._box_hi, max_range)
-
-
-def wall_vectors(positions: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
-                 ) -> tuple[np.ndarray, np.ndarray]:
-    """Vector (N, 2) from each position to its nearest point of the boxes [lo, hi] (W, 2) and its length (N,), m.
-
-    Walls farther than ``max_range`` (or none) read as a zero vector at distance ``max_range``.
-    """
-    n = positions.shape[0]
-    if len(lo) == 0 or n == 0:
-        return np.zeros((n, 2)), np.full(n, float(max_range))
-    # clamp every position into every box at once: (N, W, 2)
-    d_vec = np.clip(positions[:, None, :], lo, hi) - positions[:, None, :]
-    d2 = np.einsum("nwi,nwi->nw", d_vec, d_vec)
-    k = np.argmin(d2, axis=1)
-    rows = np.arange(n)
-    vec, dist = d_vec[rows, k], np.sqrt(d2[rows, k])
-    far = dist >= max_range
-    vec[far], dist[far] = 0.0, max_range
-    return vec, dist
-
-
-def _velocity_update(v: np.ndarray, u: np.ndarray, beta: np.ndarray, dt_m: np.ndarray, out: np.ndarray) -> None:
-    """out = v + dt/M (u − β v), in numpy (the same operations as the backend's compiled one)."""
-    np.multiply(beta, v, out=out)
-    np.subtract(u, out, out=out)
-    np.multiply(out, dt_m, out=out)
-    np.add(v, out, out=out)
-
-
-def _track_velocity(v: np.ndarray, target: np.ndarray, gain: float, u_max: float, beta: np.ndarray,
-                    dt_m: np.ndarray, out: np.ndarray, force_sum: np.ndarray) -> None:
-    """A velocity command's physics step in numpy: u = gain (v_cmd − v), ‖u‖ ≤ u_max, into force_sum;
-    then out = v + dt/M (u − β v)."""
-    u = (target - v) * gain
-    norm = np.hypot(u[:, 0], u[:, 1])
-    over = norm > u_max
-    if np.any(over):
-        u[over] *= (u_max / norm[over])[:, None]
-    force_sum += u
-    _velocity_update(v, u, beta, dt_m, out)
+        """Vector (N, 2) from each position (a swarm's frame) to its nearest wall point and its length (N,),
+        m; walls farther than ``max_range`` (or none) read as a zero vector at distance ``max_range``."""
+        return kernels.wall_vectors(positions, self._box_lo, self._box_hi, max_range)

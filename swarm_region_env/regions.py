@@ -259,8 +259,8 @@ SHAPES: dict[str, Shape] = {}
 def register_shape(name: str, build: Callable[..., Region], lengths: tuple[str, ...] = ()) -> None:
     """Make ``region: {shape: <name>, ...}`` build its region with ``build`` (returning a :class:`Region`).
 
-    A shape made of :class:`Constraint` s runs on every path (numpy and the compiled kernels); its
-    nearest boundary points come from its boundary polylines unless its name is in :data:`CLOSED_FORMS`.
+    A shape made of :class:`Constraint` s runs on the compiled kernels (and their numpy references in the
+    tests); its nearest boundary points come from its boundary polylines unless its name is in :data:`CLOSED_FORMS`.
     """
     params = inspect.signature(build).parameters
     unknown = [k for k in lengths if k not in params]

@@ -89,23 +89,3 @@ class Schedule:
         return ((float(values.min()), float(values.max())), (float(d.min()), float(d.max())),
                 (float(-dd.max()), float(dd.max())))
 
-    def at_times(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(v, dv/dt, d²v/dt²) at times t (K,), s, each (K,): :meth:`at` for many times at once,
-        equal to it bit for bit."""
-        t = np.asarray(t, dtype=float)
-        times, values = np.asarray(self.times), np.asarray(self.values)
-        v, dv, ddv = np.full(t.shape, values[0]), np.zeros(t.shape), np.zeros(t.shape)
-        if len(times) == 1:
-            return v, dv, ddv
-        v[t >= times[-1]] = values[-1]
-        ramping = (t >= times[0]) & (t < times[-1])
-        if np.any(ramping):
-            tr = t[ramping]
-            k = np.searchsorted(times, tr, side="right") - 1
-            width = times[k + 1] - times[k]
-            jump = values[k + 1] - values[k]
-            p, dp, ddp = _ramp((tr - times[k]) / width, self.ramp)
-            v[ramping] = values[k] + jump * p
-            dv[ramping] = jump * dp / width
-            ddv[ramping] = jump * ddp / np.float_power(width, 2)
-        return v, dv, ddv

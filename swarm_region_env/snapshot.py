@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swarm_region_env.backend import NumpyBackend
+from swarm_region_env.backend import Backend
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.physics import World
@@ -69,18 +69,17 @@ class Observer:
     """The observation pass of one scenario, set up once: :meth:`take` gives the :class:`Snapshot`
     of a world's robots (rows) of K swarms whose regions are at ``time`` (K,), s.
 
-    With the numba backend the regions' states and the whole pass are one compiled call from
-    pymunk's body records (the scenario's constants bound here, not per step); the numpy
-    reference does it piece by piece, and the compiled call hands it the pieces it gives way on
-    (a swarm too sparse for the grid, spacing pairs beyond the sensed ones, regions without a
-    closed-form outside distance). With ``paper_observation`` (the agents read the paper's
-    interface) the compiled call also builds that observation (:attr:`Snapshot.observation`).
+    The regions' states and the whole pass are one call of the backend's fused pass from pymunk's
+    body records (the scenario's constants bound here, not per step), which hands back the pieces it
+    gives way on: a swarm too sparse for the grid, spacing pairs beyond the sensed ones, regions
+    without a closed-form outside distance. With ``paper_observation`` (the agents read the paper's
+    interface) the call also builds that observation (:attr:`Snapshot.observation`).
     """
 
-    def __init__(self, cfg: SwarmConfig, region: Region, motion: RegionMotion, backend: NumpyBackend,
+    def __init__(self, cfg: SwarmConfig, region: Region, motion: RegionMotion, backend: Backend,
                  paper_observation: bool = False) -> None:
         self.cfg, self.region, self.motion, self.backend = cfg, region, motion, backend
-        self._fused = backend.fused_pass(cfg, region, motion, paper_observation) if backend.compiled else None
+        self._fused = backend.fused_pass(cfg, region, motion, paper_observation)
         self._closed_form = region.closed_form is not None
 
     def take(self, time: np.ndarray, world: World, slot: np.ndarray, contacts_robot: np.ndarray,
@@ -88,30 +87,6 @@ class Observer:
         """Raises:
             NonFiniteState: a robot's position or velocity is not finite.
         """
-        if self._fused is not None:
-            return self._take_fused(time, world, slot, contacts_robot, contacts_wall)
-        cfg, region, backend = self.cfg, self.region, self.backend
-        states = backend.region_states(self.motion, time)
-        swarm = world.swarm
-        x, v = world.read()
-        _check_finite(x, v)
-        K = len(states)
-        rel = x - states.xo[swarm]
-        # y = C (x − x_o) by einsum for every K (a BLAS matmul could fuse multiply and add, and differ by CPU)
-        y = np.einsum("nji,ni->nj", states.C[swarm], rel)
-        f, region_pen = backend.region_terms(region, y, cfg.k_region)
-        sensed, idx, dist = backend.sense(x, cfg.sensing.radius, cfg.sensing.k_neighbors, swarm, K)
-        # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair.
-        in_sensed = cfg.spacing_radius * float(np.max(states.s)) < cfg.sensing.radius
-        candidates = sensed if in_sensed else backend.pairs_within(y, cfg.spacing_radius, swarm, K)
-        pairs, d2, spacing_pen = backend.spacing(candidates, y, cfg.spacing_radius, cfg.k_spacing)
-        outside = backend.outside(region, states.C_inv, swarm, y, f)
-        wall_vec, wall_dist = backend.walls(x, *world.wall_boxes, cfg.sensing.wall_range)
-        return Snapshot(states, swarm, slot, x, v, rel, y, f, region_pen, idx, dist, pairs, d2, spacing_pen, outside,
-                        wall_vec, wall_dist, contacts_robot, contacts_wall)
-
-    def _take_fused(self, time: np.ndarray, world: World, slot: np.ndarray, contacts_robot: np.ndarray,
-                    contacts_wall: np.ndarray) -> Snapshot:
         states, out, in_sensed, obs = self._fused(time, world)
         x, v, y, f, idx, dist, sensed = out.x, out.v, out.y, out.f, out.neighbors, out.neighbor_distance, out.sensed
         pairs, d2, spacing_pen, outside = out.spacing_pairs, out.spacing_d2, out.spacing_penalty, out.outside

@@ -6,6 +6,7 @@ os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
 import pytest
 
 from swarm_region_env import regions, swarm_region_v0
+from tests import oracles  # noqa: F401 (registers the numpy references as kernels: numpy)
 
 # A small swarm keeps the API tests fast; the physics is the same at any N.
 SMALL = {"num_robots": 12, "region": {"radius": 0.6}}

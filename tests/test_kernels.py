@@ -1,18 +1,18 @@
-"""The compiled (numba) kernels against the numpy path and brute force: same neighbours and ties,
-same values to rounding, same trajectories; and the numpy path itself against brute force."""
+"""The compiled (numba) kernels against their numpy references (tests/oracles.py) and brute force: same
+neighbours and ties, same values to rounding, same trajectories; and the references against brute force."""
 
 import numpy as np
 import pytest
 
 from baselines.analytic import AnalyticController, control_terms
 from swarm_region_env import ConfigError, kernels, make, neighbors
-from swarm_region_env.backend import NumbaBackend, NumpyBackend, make_backend
+from swarm_region_env.backend import Backend, make_backend
 from swarm_region_env.interfaces.paper import PaperInterface
+from tests import oracles
 from tests.conftest import SHAPES
+from tests.oracles import NumpyBackend
 
-pytest.importorskip("numba")
-
-NUMPY, NUMBA = NumpyBackend(), NumbaBackend()
+NUMPY, NUMBA = NumpyBackend(), Backend()
 BACKENDS = {"numpy": NUMPY, "numba": NUMBA}
 
 RADIUS, K = 0.45, 12
@@ -174,13 +174,11 @@ def test_whole_episodes_agree_between_numpy_and_numba():
     assert not np.array_equal(a[:60], _trajectory("numpy", steps=10)[:60])  # the robots moved
 
 
-def test_kernels_setting_is_checked(monkeypatch):
-    with pytest.raises(ConfigError, match="kernels"):
+def test_kernels_setting_is_checked():
+    with pytest.raises(ConfigError, match=r"kernels: 'fortran' is not one of \['numba', 'numpy'\]"):
         make("door_circle", kernels="fortran")
-    monkeypatch.setattr(kernels, "AVAILABLE", False)
-    with pytest.raises(ImportError, match=r"swarm-region-env\[fast\]"):
-        make("door_circle", kernels="numba")
-    assert make_backend("auto").name == "numpy" and make("door_circle", kernels="auto").core.backend.name == "numpy"
+    assert make_backend().name == "numba" and make("door_circle", kernels="auto").core.backend.name == "numba"
+    assert make("door_circle", kernels="numpy").core.backend.name == "numpy"  # registered by tests/oracles.py
 
 
 @pytest.mark.parametrize("shape", ["circle", "square"])
@@ -212,12 +210,18 @@ def test_velocity_commands_are_bit_identical_between_the_backends(scenario, form
         env = make(scenario, kernels=choice, start_time=2.5, learner={"reward": {"shaping": 0.5,
                                                                                  "formation": formation}})
         obs = env.reset_arrays(seed=3)
+        iface = env.core.interface
         rng = np.random.default_rng(0)
         rewards = []
         for _ in range(150):
+            prev = iface.potential(env.snapshot)
             res = env.step_arrays(rng.uniform(-1, 1, (len(env.agents), 2)))
             obs = res.observations
             rewards.append(res.rewards.sum())
+            if choice == "numpy" and not res.terminated.any():  # the learner's kernels against their references
+                np.testing.assert_array_equal(obs, oracles.learner_observations(iface, env.snapshot))
+                np.testing.assert_array_equal(res.rewards, oracles.learner_reward(iface, env.snapshot, prev,
+                                                                                  env.core.last_forces))
         assert env.region_state.theta != 0.0 or scenario == "level3_door"
         out.append((env.positions, env.velocities, obs, np.array(rewards)))
     for a, b in zip(*out, strict=True):
@@ -289,18 +293,17 @@ def test_fused_pass_hands_a_sparse_swarm_to_the_tree():
 
 def test_force_and_account_kernels_are_the_reference():
     """Bit for bit: action checks and saturation, the paper's reward, the step's bookkeeping."""
-    from swarm_region_env import actions
     from swarm_region_env.config import RewardConfig
 
     rng = np.random.default_rng(3)
     a = rng.normal(0, 150, (500, 2))
     for factor in (1.0, 200.0):
-        u_ref, bad_ref = actions.force_command(a / factor, factor, 200.0)
+        u_ref, bad_ref = oracles.force_command(a / factor, factor, 200.0)
         u, bad = kernels.force_command(a / factor, factor, 200.0)
         np.testing.assert_array_equal(u, u_ref)
         assert bad == bad_ref == -1 and (np.hypot(*u.T) > 199.0).any()
     a[7, 1] = np.nan
-    assert kernels.force_command(a, 1.0, 200.0)[1] == actions.force_command(a, 1.0, 200.0)[1] == 7
+    assert kernels.force_command(a, 1.0, 200.0)[1] == oracles.force_command(a, 1.0, 200.0)[1] == 7
     region, spacing = rng.uniform(0, 5, 500), rng.uniform(0, 5, 500)
     cr, cw = rng.integers(0, 3, 500), rng.integers(0, 2, 500)
     weights = RewardConfig(w_effort=1e-4, w_collision=2.0)
@@ -338,7 +341,6 @@ def test_clock_tick_kernel_is_the_reference():
 
 
 def test_clocks_are_replaced_not_edited():
-    from swarm_region_env.backend import NumpyBackend
     from swarm_region_env.clock import Clocks
 
     clock = Clocks.stopped(3, 0.02, 2)

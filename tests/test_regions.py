@@ -7,6 +7,7 @@ from swarm_region_env.config import load_config
 from swarm_region_env.motion import RegionMotion, frame_matrices, rotation
 from swarm_region_env.schedules import Schedule
 from tests.conftest import SHAPES
+from tests.oracles import schedule_at_times
 
 
 @pytest.mark.parametrize("name", SHAPES)
@@ -86,10 +87,10 @@ def test_schedule_at_holds_outside_the_knots_and_batches_bit_for_bit(ramp):
     assert sched.at(9.0) == (0.5, 0.0, 0.0) and sched.at(14.0) == (1.0, 0.0, 0.0) and sched.at(99) == (1.0, 0, 0)
     assert sched.at(6.0)[0] == pytest.approx(0.75)  # half way up a symmetric ramp
     t = np.concatenate([np.random.default_rng(0).uniform(-2, 18, 500), [4.0, 8.0, 10.0, 14.0]])
-    batch = np.stack(sched.at_times(t), axis=1)
+    batch = np.stack(schedule_at_times(sched, t), axis=1)
     np.testing.assert_array_equal(batch, np.array([sched.at(float(x)) for x in t]))
     single = Schedule.from_knots([(2.0, 0.3)], ramp)
-    np.testing.assert_array_equal(np.stack(single.at_times(t), 1), np.array([single.at(float(x)) for x in t]))
+    np.testing.assert_array_equal(np.stack(schedule_at_times(single, t), 1), np.array([single.at(float(x)) for x in t]))
 
 
 def test_door_schedule_hits_breakpoints():
@@ -148,7 +149,7 @@ def test_only_shapes_with_their_own_nearest_point_formula_take_the_closed_form()
     f = SHAPES["ellipse"].values(y)
     with pytest.raises(ValueError, match="'ellipse' has no closed-form nearest point"):
         kernels.outside_distances(y, f, np.eye(2)[None], np.zeros(1, dtype=np.int64), "ellipse", 1.0)
-    if kernels.AVAILABLE:  # the compiled branch of a code without a formula gives no distance, not a square's
-        out = np.empty(1)
-        kernels._outside_distances(y, f, np.eye(2)[None], np.zeros(1, dtype=np.int64), 7, 1.0, out)
-        assert np.isnan(out[0])
+    # the compiled branch of a code without a formula gives no distance, not a square's
+    out = np.empty(1)
+    kernels._outside_distances(y, f, np.eye(2)[None], np.zeros(1, dtype=np.int64), 7, 1.0, out)
+    assert np.isnan(out[0])

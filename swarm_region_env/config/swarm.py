@@ -74,9 +74,10 @@ class SwarmConfig(_Strict):
         "for (action.v_max, learner.velocity_scale, learner.lost_distance, learner.reward.region_scale): they "
         "scale by √(num_robots / this), as the region's size and speed do, so that the task is the same at every "
         "N in the region's units; None: they stay as given")
-    kernels: Literal["auto", "numba", "numpy"] = Field(
-        "auto", description="compiled numba kernels for the step's hot loops; auto: when numba is installed"
-    )
+    kernels: str = Field(
+        "numba", description="the backend of the step's hot loops: numba, the package's compiled kernels (auto, "
+        "the old default, is the same), or a name given to backend.register_backend (the tests register their "
+        "numpy references as numpy)")
     action: ActionConfig = ActionConfig()
     robot: RobotConfig = RobotConfig()
     region: RegionConfig = RegionConfig()
@@ -102,6 +103,16 @@ class SwarmConfig(_Strict):
         if self.max_cycles is not None:
             return self.max_cycles
         return max(1, round(self.duration / self.control_dt))
+
+    @field_validator("kernels")
+    @classmethod
+    def _registered_kernels(cls, v: str) -> str:
+        from swarm_region_env.backend import BACKENDS
+
+        if v != "auto" and v not in BACKENDS:
+            raise ValueError(f"{v!r} is not one of {sorted(BACKENDS)} (numba is the package's kernels; the numpy "
+                             "references live in tests/oracles.py)")
+        return v
 
     @field_validator("interface")
     @classmethod

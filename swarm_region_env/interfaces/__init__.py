@@ -13,7 +13,7 @@ from typing import Protocol, runtime_checkable
 import gymnasium
 import numpy as np
 
-from swarm_region_env.backend import NumpyBackend
+from swarm_region_env.backend import Backend
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.interfaces.learner import LearnerInterface
 from swarm_region_env.interfaces.paper import PaperInterface
@@ -35,7 +35,7 @@ class Interface(Protocol):
     # reward() is the paper's cost, so the info's paper_reward is a copy of it instead of a second pass.
     reward_is_paper: bool
 
-    def __init__(self, cfg: SwarmConfig, backend: NumpyBackend) -> None: ...
+    def __init__(self, cfg: SwarmConfig, backend: Backend) -> None: ...
 
     def observe(self, snap) -> np.ndarray:
         """(R, D) float observations of the snapshot's robots."""
@@ -61,7 +61,7 @@ def register_interface(name: str, cls: type[Interface]) -> None:
     INTERFACES[name] = cls
 
 
-def make_interface(cfg: SwarmConfig, backend: NumpyBackend) -> Interface:
+def make_interface(cfg: SwarmConfig, backend: Backend) -> Interface:
     """The interface the config names."""
     return INTERFACES[cfg.interface](cfg, backend)
 

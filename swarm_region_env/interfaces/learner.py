@@ -42,7 +42,7 @@ import gymnasium
 import numpy as np
 
 from swarm_region_env import kernels
-from swarm_region_env.backend import NumpyBackend
+from swarm_region_env.backend import Backend
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.observations import field_starts, layout_from_sizes
 from swarm_region_env.snapshot import Snapshot
@@ -81,7 +81,7 @@ class LearnerInterface:
     fused_observation = False
     reward_is_paper = False
 
-    def __init__(self, cfg: SwarmConfig, backend: NumpyBackend) -> None:
+    def __init__(self, cfg: SwarmConfig, backend: Backend) -> None:
         self.cfg, self.backend = cfg, backend
         self.settings = cfg.learner
         self.shaping = cfg.learner.reward.shaping
@@ -110,42 +110,8 @@ class LearnerInterface:
             lo[sl], hi[sl] = low, high
         return lo, hi
 
-    def _frame_velocity(self, snap: Snapshot) -> np.ndarray:
-        """ẏ (R, 2) = Ċ Δx + C Δẋ, the region-frame velocity."""
-        st = snap.region
-        dxd = snap.v - st.xo_dot[snap.swarm]
-        C, Cd = st.C[snap.swarm], st.C_dot[snap.swarm]
-        return np.einsum("nij,nj->ni", Cd, snap.rel) + np.einsum("nij,nj->ni", C, dxd)
-
     def observe(self, snap: Snapshot) -> np.ndarray:
-        """(R, D) float64 observations in :func:`learner_layout` order (one compiled pass with the
-        numba backend, bit for bit the numpy code below)."""
-        if self.backend.compiled:
-            return self._observe_compiled(snap)
-        cfg, s = self.cfg, self.settings
-        n, k = snap.neighbors.shape
-        L = self.layout
-        obs = np.zeros((n, self.size))
-        st = snap.region
-        yd = self._frame_velocity(snap)
-        obs[:, L["position"][0]] = snap.y / self.extent
-        obs[:, L["velocity"][0]] = yd / s.velocity_scale
-        s_mean = st.s.mean(axis=1)[snap.swarm]
-        obs[:, L["outside"][0]] = (snap.outside / (cfg.spacing_radius * s_mean))[:, None]
-        obs[:, L["phase"][0]] = np.column_stack([st.s, st.s_dot, st.theta_dot])[snap.swarm]
-        valid = snap.neighbors >= 0
-        j = np.where(valid, snap.neighbors, np.arange(n)[:, None])
-        obs[:, L["neighbor_position"][0]] = ((snap.y[j] - snap.y[:, None, :]) / cfg.spacing_radius).reshape(n, 2 * k)
-        obs[:, L["neighbor_velocity"][0]] = ((yd[j] - yd[:, None, :]) / s.velocity_scale).reshape(n, 2 * k)
-        obs[:, L["neighbor_mask"][0]] = valid
-        th = st.theta[snap.swarm]
-        c, sn = np.cos(th), np.sin(th)
-        w = snap.wall_vector / cfg.sensing.wall_range
-        obs[:, L["wall_vector"][0]] = np.column_stack([c * w[:, 0] + sn * w[:, 1], -sn * w[:, 0] + c * w[:, 1]])
-        obs[:, L["wall_distance"][0]] = (snap.wall_distance / cfg.sensing.wall_range)[:, None]
-        return np.clip(obs, *self.observation_space_bounds)
-
-    def _observe_compiled(self, snap: Snapshot) -> np.ndarray:
+        """(R, D) float64 observations in :func:`learner_layout` order, clipped into the space (one kernel pass)."""
         cfg, st = self.cfg, snap.region
         th = st.theta[snap.swarm]
         lo, hi = self._bounds
@@ -159,51 +125,13 @@ class LearnerInterface:
     def observation_space_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         return self.observation_space.low.astype(float), self.observation_space.high.astype(float)
 
-    def terms(self, snap: Snapshot, forces: np.ndarray) -> dict[str, np.ndarray]:
-        """Each reward term (R,) in [0, 1], before its weight."""
-        cfg, w = self.cfg, self.settings.reward
-        spacing = snap.spacing_penalty / self._spacing_unit
-        effort = np.einsum("ni,ni->n", forces, forces) / self._effort_unit
-        return {
-            "region": saturate(snap.outside / w.region_scale),
-            "outside": (snap.outside > cfg.inside_tolerance).astype(float),
-            "spacing": saturate(spacing / w.spacing_scale),
-            "collision": ((snap.contacts_robot + snap.contacts_wall) > 0).astype(float),
-            "effort": np.minimum(effort, 1.0),
-            "formation": (self.crowded(snap) | ((snap.outside > cfg.inside_tolerance) | (snap.contacts_robot > 0))
-                          & (w.formation == "out_of_formation")).astype(float),
-        }
-
-    def crowded(self, snap: Snapshot) -> np.ndarray:
-        """(R,) bool: a neighbour closer than formation_spacing · r (region frame), which puts the robot out
-        of formation (:func:`metrics.out_of_formation`)."""
-        out = np.zeros(len(snap.outside), dtype=bool)
-        if len(snap.spacing_pairs):
-            close = snap.spacing_pairs[snap.spacing_d2 < self._formation_d2]
-            out[close[:, 0]] = True
-            out[close[:, 1]] = True
-        return out
-
     def potential(self, snap: Snapshot) -> np.ndarray:
         """Φ (R,) = −sat(d / d0) of the shaping term."""
         return -saturate(snap.outside / self.settings.reward.region_scale)
 
     def reward(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
-        """(R,) the bounded reward of the last control period (see the module docstring);
+        """(R,) the bounded reward of the last control period (see the module docstring; one kernel pass);
         ``prev_potential`` (R,) is Φ of each row before the step (None: no shaping this step)."""
-        w = self.settings.reward
-        if self.backend.compiled:
-            return self._reward_compiled(snap, prev_potential, forces)
-        t = self.terms(snap, forces)
-        r = -(w.w_region * t["region"] + w.w_outside * t["outside"] + w.w_spacing * t["spacing"]
-              + w.w_collision * t["collision"] + w.w_effort * t["effort"])
-        if w.w_formation != 0.0:
-            r -= w.w_formation * t["formation"]
-        if w.shaping and prev_potential is not None:
-            r += w.shaping * (w.gamma * self.potential(snap) - prev_potential)
-        return r
-
-    def _reward_compiled(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
         cfg, w = self.cfg, self.settings.reward
         prev = prev_potential if (w.shaping and prev_potential is not None) else np.empty(0)
         return kernels.learner_reward(

@@ -12,7 +12,7 @@ from __future__ import annotations
 import gymnasium
 import numpy as np
 
-from swarm_region_env.backend import NumpyBackend
+from swarm_region_env.backend import Backend
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.observations import observation_layout, observation_size
 from swarm_region_env.snapshot import Snapshot
@@ -38,7 +38,7 @@ class PaperInterface:
 
     name = "paper"
 
-    def __init__(self, cfg: SwarmConfig, backend: NumpyBackend) -> None:
+    def __init__(self, cfg: SwarmConfig, backend: Backend) -> None:
         self.cfg, self.backend = cfg, backend
         self._dt = cfg.control_dt
         k = cfg.sensing.k_neighbors

@@ -7,11 +7,10 @@ and the whole observation pass, from pymunk's body records: region frame, constr
 neighbour table, spacing pairs, outside distances, wall vectors), :func:`force_command`,
 the velocity update, :func:`paper_reward` or the learner's :func:`learner_reward`, the
 observations (:func:`_observations`, :func:`learner_observations`), :func:`account` and
-:func:`_step_metrics`. numba is an optional extra (``pip install "swarm-region-env[fast]"``);
-without it the environment runs the numpy versions in :mod:`neighbors`, :mod:`rewards`,
-:mod:`physics`, :mod:`metrics`, :mod:`observations`, :mod:`actions` and the interfaces, which
-the tests hold these kernels to (same neighbours and ties; values bit for bit, each kernel doing
-the reference's operations in its order, sums as numpy's einsum sums them).
+:func:`_step_metrics`. These are the package's one implementation
+of each; ``tests/oracles.py`` holds the numpy references the tests hold them to (same neighbours
+and ties; values bit for bit, each kernel doing the reference's operations in its order, sums as
+numpy's einsum sums them).
 
 Neighbour search here is a uniform cell grid of the sensing radius (counting sort, then the
 3×3 cells around each robot), which is what the paper's fixed sensing radius asks for; when
@@ -21,7 +20,7 @@ caller falls back to scipy's cKDTree.
 
 from __future__ import annotations
 
-from swarm_region_env.kernels._jit import AVAILABLE, jit, numba
+from swarm_region_env.kernels._jit import jit
 from swarm_region_env.kernels.fused import (  # noqa: F401 (the kernels' one namespace)
     FusedPass,
     PassArrays,
@@ -71,4 +70,4 @@ from swarm_region_env.kernels.rewards import (  # noqa: F401 (the kernels' one n
     tick,
 )
 
-__all__ = ["AVAILABLE", "jit", "numba"]
+__all__ = ["jit"]

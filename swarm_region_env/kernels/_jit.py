@@ -1,14 +1,8 @@
-"""numba's njit with this project's settings, or the plain function without numba."""
+"""numba's njit with this project's settings."""
 
-try:
-    import numba
-except ImportError:  # the numpy path is used instead
-    numba = None
-
-AVAILABLE = numba is not None
+import numba
 
 
 def jit(fn):
-    """``numba.njit`` with this project's settings (cached on disk); the function itself without numba."""
-    return numba.njit(cache=True, nogil=True, boundscheck=False)(fn) if AVAILABLE else fn
-
+    """``numba.njit`` with this project's settings (cached on disk, no GIL, no bounds checks)."""
+    return numba.njit(cache=True, nogil=True, boundscheck=False)(fn)

@@ -21,7 +21,7 @@ PassConstants = namedtuple("PassConstants", [
     "radius", "k", "spacing_r", "k_spacing",  # sensing radius and neighbour slots; spacing radius and gain
     "outside_kind", "outside_size",  # the closed-form outside distance (−1: the caller's polyline path)
     "wall_range", "obs_offsets", "obs_size"])  # wall sensing; the paper observation's field starts and size
-"""The scenario's constants of the fused pass, bound once (:meth:`backend.NumbaBackend.fused_pass`)."""
+"""The scenario's constants of the fused pass, bound once (:meth:`backend.Backend.fused_pass`)."""
 
 PassArrays = namedtuple("PassArrays", [
     "x", "v", "rel", "y", "f", "region_penalty", "neighbors", "neighbor_distance", "spacing_pairs", "spacing_d2",

@@ -12,8 +12,8 @@ from swarm_region_env.kernels._jit import jit
 @jit
 def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x, xo, forces, t, dt, r, tol,
                   walls, far_side, new_pairs, new_walls, lost, contacts, formation_d2, out):
-    """:func:`metrics.step_metrics` in one pass (columns in STEP_KEYS order; sums run in row order);
-    the nearest neighbour is column 0 of neighbor_distance (R, K_nb), inf without slots."""
+    """One step's metrics (tests/oracles.py's ``step_metrics``) in one pass (columns in STEP_KEYS order;
+    sums run in row order); the nearest neighbour is column 0 of neighbor_distance (R, K_nb), inf without slots."""
     K = out.shape[0]
     bad = np.zeros(swarm.shape[0], np.bool_)  # out of formation (metrics.out_of_formation)
     for p in range(pairs.shape[0]):

@@ -193,7 +193,7 @@ def _spacing(pairs, y, r, k_spacing, close, d2_out, penalty):
 def spacing(pairs: np.ndarray, y: np.ndarray, r: float, k_spacing: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The spacing pairs among ``pairs`` (P, 2) in the region frame y (N, 2): pairs (Q, 2) with
     ‖y_i − y_j‖ < r, their squared distances (Q,), and Σ_j k_ij g_ij⁺² per robot (N,).
-    As ``rewards.spacing_penalty`` over the filtered pairs."""
+    As tests/oracles.py's ``spacing_penalty`` over the filtered pairs."""
     close = np.empty((pairs.shape[0], 2), np.int64)
     d2 = np.empty(pairs.shape[0])
     penalty = np.empty(y.shape[0])

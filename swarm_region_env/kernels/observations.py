@@ -28,7 +28,7 @@ def _observations(rel, vel, published, swarm, index, wall_vec, wall_dist, offset
             row[o_pub + c] = pub[c]
         for s in range(k):
             j = index[i, s]
-            if j < 0:  # an empty slot reads as zeros, as in the numpy path
+            if j < 0:  # an empty slot reads as zeros, as in the numpy reference
                 row[o_np + 2 * s], row[o_np + 2 * s + 1] = 0.0, 0.0
                 row[o_nv + 2 * s], row[o_nv + 2 * s + 1] = 0.0, 0.0
                 row[o_mask + s] = 0.0
@@ -43,7 +43,8 @@ def _observations(rel, vel, published, swarm, index, wall_vec, wall_dist, offset
 def observations(rel_position: np.ndarray, velocity: np.ndarray, published: np.ndarray, swarm: np.ndarray,
                  neighbor_index: np.ndarray, wall_vector: np.ndarray, wall_distance: np.ndarray,
                  offsets: np.ndarray, size: int) -> np.ndarray:
-    """As :func:`observations.build_observations`: (N, ``size``) float64; ``published`` (K, 13)."""
+    """The paper observation (N, ``size``) in :func:`observations.observation_layout` order (tests/oracles.py's
+    ``build_observations``); ``published`` (K, 13)."""
     n = neighbor_index.shape[0]
     obs = np.empty((n, size))
     _observations(np.ascontiguousarray(rel_position), np.ascontiguousarray(velocity),
@@ -72,7 +73,8 @@ def _wall_vectors(x, lo, hi, max_range, vec, dist):
 
 
 def wall_vectors(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float) -> tuple[np.ndarray, np.ndarray]:
-    """As :meth:`physics.World.wall_vectors` for boxes with corners lo (W, 2), hi (W, 2), W ≥ 1."""
+    """Vector (N, 2) from each position to the nearest point of the boxes [lo, hi] (W, 2) and its length (N,),
+    m; walls farther than ``max_range`` (or none, W = 0) read as a zero vector at distance ``max_range``."""
     n = x.shape[0]
     vec, dist = np.empty((n, 2)), np.empty(n)
     _wall_vectors(np.ascontiguousarray(x), lo, hi, float(max_range), vec, dist)
@@ -109,7 +111,7 @@ def learner_observations(y, v, rel, xo_dot, C, C_dot, s, s_dot, theta_dot, swarm
         for q in range(k):
             j = neighbors[i, q]
             if j < 0:
-                j = i  # an empty slot reads as zeros (its own offset), as in the numpy path
+                j = i  # an empty slot reads as zeros (its own offset), as in the numpy reference
             row[o_np + 2 * q] = (y[j, 0] - y[i, 0]) / spacing_r
             row[o_np + 2 * q + 1] = (y[j, 1] - y[i, 1]) / spacing_r
             row[o_nv + 2 * q] = (yd[j, 0] - yd[i, 0]) / velocity_scale

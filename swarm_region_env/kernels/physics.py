@@ -21,7 +21,7 @@ def semi_implicit_velocity(v, u, beta, dt_m, out):
 @jit
 def track_velocity(v, target, gain, u_max, beta, dt_m, out, force_sum):
     """One physics step of velocity commands: u = gain (v_cmd − v) saturated to ‖u‖ ≤ u_max (added to
-    force_sum), then out = v + dt/M (u − β v); as physics._track_velocity, operation by operation."""
+    force_sum), then out = v + dt/M (u − β v); as tests/oracles.py's ``_track_velocity``, operation by operation."""
     for i in range(v.shape[0]):
         u0 = (target[i, 0] - v[i, 0]) * gain
         u1 = (target[i, 1] - v[i, 1]) * gain

@@ -30,7 +30,8 @@ def _region_terms(y, a, b, p, factor, k_region, f, penalty):
 
 def region_terms(y: np.ndarray, params: tuple[np.ndarray, ...], k_region: float) -> tuple[np.ndarray, np.ndarray]:
     """Constraint values f (N, M) and Σ_l k_l f_l⁺² (N,) at y (N, 2); ``params`` = (a, b, p, factor),
-    each (M,), from :meth:`regions.Region.parameters`. As ``Region.values`` and ``rewards.region_penalty``."""
+    each (M,), from :meth:`regions.Region.parameters`. As ``Region.values`` and tests/oracles.py's
+    ``region_terms``."""
     n, m = y.shape[0], params[0].shape[0]
     f = np.empty((n, m))
     penalty = np.empty(n)

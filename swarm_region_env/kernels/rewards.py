@@ -10,7 +10,7 @@ from swarm_region_env.kernels._jit import jit
 @jit
 def paper_reward(region, spacing, forces, contacts_robot, contacts_wall, w_region, w_spacing, w_effort, w_collision,
                  dt):
-    """:func:`rewards.reward` row by row, the same operations in the same order."""
+    """The paper's reward (tests/oracles.py's ``reward``) row by row, the same operations in the same order."""
     n = region.shape[0]
     out = np.empty(n)
     for i in range(n):
@@ -23,7 +23,7 @@ def paper_reward(region, spacing, forces, contacts_robot, contacts_wall, w_regio
 
 @jit
 def tick(steps, done, t0, dt, max_steps):
-    """:meth:`backend.NumpyBackend.tick` in one pass (t0 + steps·dt as numpy computes it)."""
+    """:meth:`backend.Backend.tick` in one pass (t0 + steps·dt as numpy computes it)."""
     K = steps.shape[0]
     new_steps, time, ending = np.empty(K, np.int64), np.empty(K), np.empty(K, np.bool_)
     any_ending = False
@@ -39,7 +39,7 @@ def tick(steps, done, t0, dt, max_steps):
 @jit
 def account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot, contacts_wall, outside,
             tolerance):
-    """:meth:`backend.NumpyBackend.account` in one pass."""
+    """:meth:`backend.Backend.account` in one pass."""
     n = rewards.shape[0]
     truncated, inside = np.empty(n, np.bool_), np.empty(n, np.bool_)
     contacts = np.empty(n, np.int64)
