@@ -111,7 +111,7 @@ class Backend:
         def fused(time, world):
             t = np.asarray(time, dtype=float)
             lo, hi = world.wall_boxes
-            res = kernel(t, world.native(), world.row_native, world.offsets, world.swarm, lo, hi, constants)
+            res = kernel(t, world.native(), world.row_native, world.offsets, world.swarm, lo, hi, *constants)
             return from_block(t, res.block), res.arrays, res.in_sensed, res.observation
         return fused
 

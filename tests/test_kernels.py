@@ -353,3 +353,13 @@ def test_clocks_are_replaced_not_edited():
     last = tick.clock.tick(NumpyBackend)
     assert last.time_up.tolist() == [False, True, False] and last.any_time_up
     assert last.clock.ended(last.time_up).done.all() and not last.clock.done[1]
+
+
+def test_fused_pass_constants_are_the_kernels_parameters_by_name():
+    """The backend passes PassConstants positionally (*constants): its fields must be _take's parameters
+    after the per-step ones, in the same order, or a value would land in another's place."""
+    import inspect
+
+    params = list(inspect.signature(kernels._take.py_func).parameters)
+    assert params[:7] == ["t", "native", "robot_native", "offsets", "swarm", "lo", "hi"]
+    assert tuple(params[7:]) == kernels.PassConstants._fields
