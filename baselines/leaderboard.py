@@ -97,7 +97,8 @@ def agent_steps(train_config: dict[str, Any], runs: Path | None = None) -> int |
 
 
 def policy_family(train_config: dict[str, Any], folder: str, runs: Path | None = None) -> str:
-    """A trained run's row name: its algorithm, ``-set`` for the Deep Sets extractor, ``residual`` for
+    """A trained run's row name: its algorithm, ``-set`` for the Deep Sets extractor, ``-speed`` for a
+    policy that observes its speed (``learner.observe_speed``), ``residual`` for
     residual PPO, ``<first>+ppo`` for PPO started from another run's model (``init_from``); the folder's
     name when there is no training config (BenchMARL's runs: mappo, ippo)."""
     if not train_config:
@@ -108,9 +109,10 @@ def policy_family(train_config: dict[str, Any], folder: str, runs: Path | None =
         return f"{policy_family(before, folder, runs)}+{algo}"
     if train_config.get("residual"):
         return "residual"
-    if train_config.get("extractor", "flat") == "neighbor_set":
-        return f"{algo}-set"
-    return algo
+    name = f"{algo}-set" if train_config.get("extractor", "flat") == "neighbor_set" else algo
+    if ((train_config.get("env") or {}).get("learner") or {}).get("observe_speed"):
+        name += "-speed"  # the policy sees how far its action carries (learner.observe_speed)
+    return name
 
 
 def _train_size(train_config: dict[str, Any], sizes: dict[str, int]) -> int | str | None:

@@ -366,6 +366,8 @@ def learner_observations(iface: LearnerInterface, snap: Snapshot) -> np.ndarray:
     w = snap.wall_vector / cfg.sensing.wall_range
     obs[:, L["wall_vector"][0]] = np.column_stack([c * w[:, 0] + sn * w[:, 1], -sn * w[:, 0] + c * w[:, 1]])
     obs[:, L["wall_distance"][0]] = (snap.wall_distance / cfg.sensing.wall_range)[:, None]
+    if "speed" in L:
+        obs[:, L["speed"][0]] = iface.speed
     return np.clip(obs, *iface.observation_space_bounds)
 
 

@@ -297,3 +297,27 @@ def test_every_training_config_validates_and_names_its_first_stage():
             first = Path(cfg.init_from).parts[-3]
             assert (folder / f"{first}.yaml").is_file(), (path.name, first)
             assert TrainConfig.from_sources(folder / f"{first}.yaml").extractor == cfg.extractor, path.name
+
+
+def test_observe_speed_appends_how_far_an_action_carries_at_each_size():
+    """learner.observe_speed adds one last field, r / (10 v_max dt): 1.5 on level 3 at N = 10, smaller by
+    √(N / 10) at larger N (v_max grows with the geometry); the other fields are unchanged, and the kernel
+    writes what the numpy reference does."""
+    from tests import oracles
+
+    values = {}
+    for n in (10, 40):
+        plain = make("level3_door", num_robots=n)
+        env = make("level3_door", num_robots=n, learner={"observe_speed": True})
+        a, b = plain.reset_arrays(seed=5), env.reset_arrays(seed=5)
+        layout = env.core.interface.layout
+        assert list(layout)[-1] == "speed" and b.shape[1] == a.shape[1] + 1
+        np.testing.assert_array_equal(b[:, :-1], a)
+        assert env.observation_space("robot_0").contains(b[0].astype(np.float32))
+        res = env.step_arrays(np.full((n, 2), 0.3))
+        np.testing.assert_array_equal(res.observations, oracles.learner_observations(env.core.interface,
+                                                                                     env.snapshot))
+        values[n] = b[:, -1]
+        assert np.all(values[n] == values[n][0])
+    assert values[10][0] == pytest.approx(1.5)
+    assert values[40][0] == pytest.approx(1.5 / 2.0)

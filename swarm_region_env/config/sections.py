@@ -282,6 +282,11 @@ class LearnerConfig(_Strict):
     lost_penalty: float | None = Field(
         None, ge=0, description="paid once by a lost robot; None: the per-step bound / (1 − reward.gamma), the "
         "most a robot can lose by staying for a learner discounting by reward.gamma or less")
+    observe_speed: bool = Field(
+        False, description="append one field, speed: the spacing r over the distance a robot covers in one control "
+        "period at its speed bound, r / (10 v_max dt) (1.5 on the levels at N = 10, 0.47 at N = 100); v_max grows "
+        "with √N under learner_reference_robots, so this tells one policy over several sizes how far its action "
+        "carries")
     reward: LearnerRewardConfig = LearnerRewardConfig()
 
 

@@ -16,6 +16,8 @@ L is the region's half extent in its own frame, r the spacing radius, v the velo
     neighbor_mask        K    1 where the slot holds a robot
     wall_vector          2    R · (nearest wall point − x_i) / wall range, in the region's axes
     wall_distance        1    its length / wall range, 1 if none in range
+    speed                1    with ``observe_speed``: r / (10 v_max dt), the control periods (in tens) a robot
+                              needs to cross one spacing at full speed; smaller at larger N, where v_max grows
 
 Reward per robot and step, every term in [0, 1] and the total in [−Σ w, 0] (−4 by default). The two
 indicator terms are the two halves of the benchmark's formation score (beyond the tolerance; a
@@ -49,11 +51,12 @@ from swarm_region_env.snapshot import Snapshot
 
 
 @cache
-def learner_layout(k: int) -> dict[str, tuple[slice, tuple[int, ...]]]:
-    """Name → (slice into the flat vector, shape of the field) for K neighbour slots."""
+def learner_layout(k: int, speed: bool = False) -> dict[str, tuple[slice, tuple[int, ...]]]:
+    """Name → (slice into the flat vector, shape of the field) for K neighbour slots (and the ``speed``
+    field last, with ``observe_speed``)."""
     sizes = [("position", (2,)), ("velocity", (2,)), ("outside", (1,)), ("phase", (5,)),
              ("neighbor_position", (k, 2)), ("neighbor_velocity", (k, 2)), ("neighbor_mask", (k,)),
-             ("wall_vector", (2,)), ("wall_distance", (1,))]
+             ("wall_vector", (2,)), ("wall_distance", (1,))] + ([("speed", (1,))] if speed else [])
     return layout_from_sizes(sizes)
 
 
@@ -86,7 +89,9 @@ class LearnerInterface:
         self.settings = cfg.learner
         self.shaping = cfg.learner.reward.shaping
         k = cfg.sensing.k_neighbors
-        self.layout = learner_layout(k)
+        self.layout = learner_layout(k, cfg.learner.observe_speed)
+        # r / (10 v_max dt): the control periods, in tens, to cross one spacing at full speed (observe_speed)
+        self.speed = cfg.spacing_radius / (10.0 * cfg.action.v_max * cfg.control_dt)
         self.size = max(sl.stop for sl, _ in self.layout.values())
         region = cfg.region.build()
         self.extent = float(np.abs(np.concatenate(region.boundaries)).max())
@@ -105,7 +110,9 @@ class LearnerInterface:
         c = self.settings.clip
         lo, hi = np.full(self.size, -c), np.full(self.size, c)
         for name, (low, high) in {"outside": (0.0, c), "neighbor_mask": (0.0, 1.0), "wall_vector": (-1.0, 1.0),
-                                  "wall_distance": (0.0, 1.0)}.items():
+                                  "wall_distance": (0.0, 1.0), "speed": (0.0, c)}.items():
+            if name not in self.layout:
+                continue
             sl = self.layout[name][0]
             lo[sl], hi[sl] = low, high
         return lo, hi
@@ -119,7 +126,7 @@ class LearnerInterface:
             snap.y, snap.v, snap.rel, st.xo_dot, st.C, st.C_dot, st.s, st.s_dot, st.theta_dot, snap.swarm,
             snap.outside, snap.neighbors, snap.wall_vector, snap.wall_distance, np.cos(th), np.sin(th),
             float(self.extent), float(self.settings.velocity_scale), float(cfg.spacing_radius),
-            float(cfg.sensing.wall_range), self._offsets, lo, hi)
+            float(cfg.sensing.wall_range), float(self.speed), self._offsets, lo, hi)
 
     @property
     def observation_space_bounds(self) -> tuple[np.ndarray, np.ndarray]:

@@ -83,10 +83,12 @@ def wall_vectors(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
 
 @jit
 def learner_observations(y, v, rel, xo_dot, C, C_dot, s, s_dot, theta_dot, swarm, outside, neighbors, wall_vec,
-                         wall_dist, cos_th, sin_th, extent, velocity_scale, spacing_r, wall_range, offsets, lo, hi):
+                         wall_dist, cos_th, sin_th, extent, velocity_scale, spacing_r, wall_range, speed, offsets, lo,
+                         hi):
     """:meth:`interfaces.learner.LearnerInterface.observe` in one pass, the same operations in the
     same order (ẏ summed as numpy's einsum, the clip as numpy's); cos_th, sin_th (R,) of each
-    row's region angle; offsets the layout's field starts; lo, hi (D,) the clip bounds."""
+    row's region angle; offsets the layout's field starts (a tenth, the speed field's, writes
+    ``speed``); lo, hi (D,) the clip bounds."""
     n, k = neighbors.shape
     D = lo.shape[0]
     o_pos, o_vel, o_out, o_phase, o_np, o_nv, o_mask, o_wall, o_wd = (offsets[0], offsets[1], offsets[2], offsets[3],
@@ -121,6 +123,8 @@ def learner_observations(y, v, rel, xo_dot, C, C_dot, s, s_dot, theta_dot, swarm
         c, sn = cos_th[i], sin_th[i]
         row[o_wall], row[o_wall + 1] = c * w0 + sn * w1, -sn * w0 + c * w1
         row[o_wd] = wall_dist[i] / wall_range
+        if offsets.shape[0] > 9:
+            row[offsets[9]] = speed
         for d in range(D):  # numpy's clip: maximum, then minimum
             x = row[d]
             x = x if x >= lo[d] else lo[d]
