@@ -59,4 +59,5 @@ class Clocks:
     def tick(self, backend) -> Tick:
         """One control period: every live swarm's clock advances by one step (``backend.tick``)."""
         steps, time, time_up, any_up = backend.tick(self.steps, self.done, self.t0, self.dt, self.max_steps)
-        return Tick(replace(self, steps=steps), time, time_up, any_up)
+        # the constructor, not dataclasses.replace: this runs every step, and replace inspects the fields each time
+        return Tick(Clocks(self.t0, steps, self.done, self.dt, self.max_steps), time, time_up, any_up)
