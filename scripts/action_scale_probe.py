@@ -1,6 +1,7 @@
 """Does a student lose at a size because its actions are too large there? Scale them and see.
 
-    python scripts/action_scale_probe.py docs/leaderboard/models/level3_door_mixed_imitation_ppo.zip \
+    python scripts/action_scale_probe.py \
+        docs/leaderboard/experiments/standard_mix/models/level3_door_mixed_imitation_ppo.zip \
         --robots 200 --scales 1.0 0.75 0.65
 
 Runs the model at N robots on the held-out seeds 1000..1000+episodes−1 with its actions times each
