@@ -20,6 +20,7 @@ from swarm_region_env.errors import ConfigError
 from swarm_region_env.metrics import STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import layout_offsets, observation_size
+from swarm_region_env.regions import Region
 
 
 class Backend:
@@ -28,41 +29,47 @@ class Backend:
     name = "numba"
     compiled = True  # the controller (baselines.analytic) runs its compiled terms too
 
-    def sense(self, x, radius, k, swarm, num_swarms):
+    def sense(self, x: np.ndarray, radius: float, k: int, swarm: np.ndarray, num_swarms: int
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Pairs (P, 2) within ``radius`` (≤) in the same swarm; index (N, K), distance (N, K) of the K nearest."""
         found = kernels.sense(x, radius, k, swarm, num_swarms)
         return found if found is not None else neighbors.sense(x, radius, k, swarm, num_swarms)
 
-    def pairs_within(self, y, radius, swarm, num_swarms):
+    def pairs_within(self, y: np.ndarray, radius: float, swarm: np.ndarray, num_swarms: int) -> np.ndarray:
         """Pairs (P, 2) closer than ``radius`` in the same swarm (the spacing candidates when sensing
         does not hold them all)."""
         return neighbors.pairs_within(y, radius, True, swarm, num_swarms)
 
-    def region_terms(self, region, y, k_region):
+    def region_terms(self, region: Region, y: np.ndarray, k_region: float) -> tuple[np.ndarray, np.ndarray]:
         """f (N, M) at region-frame positions y (N, 2) and Σ_l k_l f_l⁺² (N,)."""
         return kernels.region_terms(y, region.parameters, k_region)
 
-    def spacing(self, candidates, y, r, k_spacing):
+    def spacing(self, candidates: np.ndarray, y: np.ndarray, r: float, k_spacing: float
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Spacing pairs (Q, 2) with ‖y_i − y_j‖ < r, their d² (Q,), Σ_j k_ij g_ij⁺² (N,)."""
         return kernels.spacing(candidates, y, r, k_spacing)
 
-    def outside(self, region, C_inv, swarm, y, f):
+    def outside(self, region: Region, C_inv: np.ndarray, swarm: np.ndarray, y: np.ndarray, f: np.ndarray
+                ) -> np.ndarray:
         """World-frame distance (N,) of each robot outside the region, m; C_inv (K, 2, 2)."""
         if region.closed_form is None:
             return outside_distances(region, C_inv, swarm, y, f)
         return kernels.outside_distances(y, f, C_inv, swarm, *region.closed_form)
 
-    def walls(self, x, lo, hi, max_range):
+    def walls(self, x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
+              ) -> tuple[np.ndarray, np.ndarray]:
         """Vector (N, 2) to the nearest wall point and its length (N,), m (``max_range`` if none nearer)."""
         return kernels.wall_vectors(x, lo, hi, max_range)
 
-    def observations(self, rel, v, published, swarm, index, wall_vec, wall_dist):
+    def observations(self, rel: np.ndarray, v: np.ndarray, published: np.ndarray, swarm: np.ndarray,
+                     index: np.ndarray, wall_vec: np.ndarray, wall_dist: np.ndarray) -> np.ndarray:
         """The paper observation (N, D) float64; ``published`` (K, 13)."""
         k = index.shape[1]
         return kernels.observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout_offsets(k),
                                     observation_size(k))
 
-    def paper_reward(self, region, spacing, forces, contacts_robot, contacts_wall, weights, dt):
+    def paper_reward(self, region: np.ndarray, spacing: np.ndarray, forces: np.ndarray, contacts_robot: np.ndarray,
+                     contacts_wall: np.ndarray, weights, dt: float) -> np.ndarray:
         """(R,) r = −dt (w_region·region + w_spacing·spacing + w_effort ‖u‖² + w_collision·contacts) of the
         penalties (R,), forces (R, 2) and contacts (R,)."""
         return kernels.paper_reward(region, spacing, forces, contacts_robot, contacts_wall, float(weights.w_region),
@@ -78,21 +85,24 @@ class Backend:
     # (R, 2) flow-relative velocity commands: ẋ_o − C⁻¹Ċ (x − x_o) + Rᵀ a (actions.to_command)
     flow_velocity_targets = staticmethod(kernels.flow_velocity_targets)
 
-    def tick(self, steps, done, t0, dt, max_steps):
+    def tick(self, steps: np.ndarray, done: np.ndarray, t0: np.ndarray, dt: float, max_steps: int
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:
         """One control period on K swarms' clocks (:class:`~swarm_region_env.clock.Clocks`): returns
         ``steps`` (K,) int64 advanced where not ``done`` (K,) (a new array), the schedule times
         t0 + steps·dt (K,), s, which live swarms reached ``max_steps`` (K,), and whether any did."""
         return kernels.tick(steps, done, t0, float(dt), int(max_steps))
 
-    def account(self, rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot, contacts_wall,
-                outside, tolerance):
+    def account(self, rewards: np.ndarray, paper: np.ndarray, swarm: np.ndarray, slot: np.ndarray,
+                returns: np.ndarray, paper_returns: np.ndarray, time_up: np.ndarray, contacts_robot: np.ndarray,
+                contacts_wall: np.ndarray, outside: np.ndarray, tolerance: float
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """A step's bookkeeping: rewards and paper rewards (R,) added into the returns (K, P) at
         (swarm, slot), in place; returns truncated (R,) (``time_up`` (K,) of the row's swarm), all
         contacts (R,) and inside (R,) (outside ≤ tolerance)."""
         return kernels.account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot,
                                contacts_wall, outside, float(tolerance))
 
-    def fused_pass(self, cfg, region, motion, paper_observation=False):
+    def fused_pass(self, cfg, region: Region, motion: RegionMotion, paper_observation: bool = False):
         """``pass(time, world) → (states, kernels.PassArrays, whether the spacing pairs came from the
         sensed ones, the paper observation or an empty array)``: the regions' states and the
         observation pass in one compiled call (:func:`kernels._take`) from the world's body records,
