@@ -149,14 +149,23 @@ def register_backend(name: str, cls: type[Backend]) -> None:
     BACKENDS[name] = cls
 
 
-def make_backend(choice: str = "numba") -> Backend:
-    """The backend the config's ``kernels`` names: ``numba`` (also ``auto``, the old default) or a registered one.
+def backend_class(choice: str) -> type[Backend]:
+    """The class the config's ``kernels`` names: ``numba`` (also ``auto``, the old default) or a registered one.
 
     Raises:
-        ConfigError: a name that is not registered.
+        ConfigError: a name that is not registered (naming the registered ones).
     """
     cls = BACKENDS.get("numba" if choice == "auto" else choice)
     if cls is None:
         raise ConfigError(f"kernels: {choice!r} is not one of {sorted(BACKENDS)} (numba is the package's; "
                           "the numpy references live in tests/oracles.py)")
-    return cls()
+    return cls
+
+
+def make_backend(choice: str = "numba") -> Backend:
+    """A backend of :func:`backend_class` (``kernels``).
+
+    Raises:
+        ConfigError: a name that is not registered.
+    """
+    return backend_class(choice)()

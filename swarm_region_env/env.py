@@ -243,8 +243,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         (P = len(possible_agents) slots: positions relative to x_o, velocities, mask, x_o, the 13 region
         values, C, Ċ, t); in :attr:`state_space`."""
         snap = self._require_reset("state()")
-        return global_state(snap, len(self.possible_agents), self.config.observation_clip,
-                            self._state_bounds)[0].astype(np.float32)
+        return global_state(snap, len(self.possible_agents), self._state_bounds)[0].astype(np.float32)
 
     # ----- array path -----------------------------------------------------------------
 

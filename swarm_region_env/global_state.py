@@ -27,16 +27,15 @@ def state_size(slots: int) -> int:
     return 5 * slots + 24
 
 
-def global_state(snap: Snapshot, slots: int, clip: float | None = None,
-                 bounds: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+def global_state(snap: Snapshot, slots: int, bounds: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """(K, S) float64: every swarm's state in the module's layout.
 
     Args:
         snap: the current snapshot (K swarms, rows with their ``swarm`` and ``slot``).
         slots: P, slots per swarm.
-        clip: the config's ``observation_clip``; where set, positions and velocities are clipped into
-            ``bounds`` (from :func:`state_bounds`), so that the state lies in them.
-        bounds: (low, high) (S,) from :func:`state_bounds`.
+        bounds: (low, high) (S,) from :func:`state_bounds`: positions and velocities are clipped into
+            them (a no-op where they are infinite, without ``observation_clip``), so that the state lies
+            in them.
     """
     K = len(snap.region.t)
     rel, vel, mask = np.zeros((K, slots, 2)), np.zeros((K, slots, 2)), np.zeros((K, slots))
@@ -46,7 +45,7 @@ def global_state(snap: Snapshot, slots: int, clip: float | None = None,
     st = snap.region
     out = np.concatenate([rel.reshape(K, -1), vel.reshape(K, -1), mask, st.xo, st.published(),
                           st.C.reshape(K, 4), st.C_dot.reshape(K, 4), st.t[:, None]], axis=1)
-    if clip is not None and bounds is not None:
+    if bounds is not None:
         n = 4 * slots
         np.clip(out[:, :n], bounds[0][:n], bounds[1][:n], out=out[:, :n])
     return out

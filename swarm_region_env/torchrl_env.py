@@ -78,7 +78,7 @@ class SwarmTorchEnv(EnvBase):
     def _state(self) -> np.ndarray:
         """(K, S): :func:`~swarm_region_env.global_state.global_state` of every swarm."""
         v = self.vector
-        return global_state(v.core.snapshot, self.P, v.config.observation_clip, self._state_bounds)
+        return global_state(v.core.snapshot, self.P, self._state_bounds)
 
     def _observation_td(self, obs: np.ndarray) -> dict:
         K, P = self.K, self.P

@@ -107,11 +107,13 @@ class SwarmConfig(_Strict):
     @field_validator("kernels")
     @classmethod
     def _registered_kernels(cls, v: str) -> str:
-        from swarm_region_env.backend import BACKENDS
+        from swarm_region_env.backend import backend_class
+        from swarm_region_env.errors import ConfigError
 
-        if v != "auto" and v not in BACKENDS:
-            raise ValueError(f"{v!r} is not one of {sorted(BACKENDS)} (numba is the package's kernels; the numpy "
-                             "references live in tests/oracles.py)")
+        try:
+            backend_class(v)
+        except ConfigError as err:  # pydantic names the field itself: keep the rest of the message
+            raise ValueError(str(err).removeprefix("kernels: ")) from None
         return v
 
     @field_validator("interface")
