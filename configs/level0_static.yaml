@@ -11,6 +11,10 @@ scale_geometry: true
 # The learner's speed bound (1 m/s, 3.16 × the region's speed at 10 robots), velocity scale, lost
 # distance and reward length are given for 10 robots and scale with the geometry for other N.
 learner_reference_robots: 10
+# Above 100 robots the control period shrinks by √(100/N) (20 ms → 14 ms at N = 200): the speed bound
+# grows with √N, the spacing r does not, and a policy reading its neighbours at a fixed period must
+# not reach further per step than at the paper's size. N ≤ 100 keeps the 20 ms period.
+control_reference_robots: 100
 interface: learner
 action: {kind: flow_velocity, v_max: 1.0}
 physics_dt: 0.001

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from swarm_region_env import load_config, make
+from swarm_region_env.errors import ConfigError
 from swarm_region_env.metrics import STEP_KEYS
 
 STATIC = {"num_robots": 4, "region": {"shape": "circle", "radius": 1.5}, "obstacle": {"kind": "none"},
@@ -82,6 +83,22 @@ def test_the_learners_speeds_and_lengths_scale_with_the_geometry_and_stay_exactl
         assert cfg.action.v_max / cfg.motion.velocity[0] == pytest.approx(np.sqrt(10.0))
     # a paper scenario, which has no learner_reference_robots, keeps its action bound when scaled
     assert load_config("door_circle", num_robots=400, scale_geometry=True).action.v_max == 1.0
+
+
+@pytest.mark.parametrize("n, substeps", [(10, 20), (100, 20), (150, 16), (200, 14), (1000, 6)])
+def test_above_the_control_reference_the_control_period_shrinks_so_that_a_step_reaches_no_further(n, substeps):
+    cfg, paper = load_config("level3_door", num_robots=n), load_config("level3_door", num_robots=100)
+    assert cfg.substeps == substeps and cfg.physics_dt == paper.physics_dt
+    # the step's reach at the speed bound, in units of the spacing r (which does not scale), within the
+    # rounding of the substeps of the paper's size's
+    reach = cfg.action.v_max * cfg.control_dt / cfg.spacing_radius
+    assert reach <= paper.action.v_max * paper.control_dt / paper.spacing_radius * (1 + 1 / (2 * substeps))
+    assert cfg.num_steps == round(cfg.duration / cfg.control_dt)
+
+
+def test_a_control_reference_without_the_learners_reference_is_refused():
+    with pytest.raises(ConfigError, match="control_reference_robots"):
+        load_config("door_circle", control_reference_robots=100)
 
 
 def test_the_kinematic_ceiling_of_a_static_circle_has_its_closed_form():

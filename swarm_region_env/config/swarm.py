@@ -74,6 +74,11 @@ class SwarmConfig(_Strict):
         "for (action.v_max, learner.velocity_scale, learner.lost_distance, learner.reward.region_scale): they "
         "scale by √(num_robots / this), as the region's size and speed do, so that the task is the same at every "
         "N in the region's units; None: they stay as given")
+    control_reference_robots: int | None = Field(
+        None, ge=1, description="with scale_geometry and learner_reference_robots, the largest swarm whose control "
+        "period stays as given: above it the substeps shrink by √(this / num_robots) (rounded, at least 1), so "
+        "that a robot at its speed bound, which grows with √N, moves no further per control period in the "
+        "spacing's units than at this N; the physics step stays. None: the control period stays at every N")
     kernels: str = Field(
         "numba", description="the backend of the step's hot loops: numba, the package's compiled kernels (auto, "
         "the old default, is the same), or a name given to backend.register_backend (the tests register their "
@@ -151,6 +156,13 @@ class SwarmConfig(_Strict):
         return self
 
     @model_validator(mode="after")
+    def _check_control_reference(self) -> SwarmConfig:
+        if self.control_reference_robots is not None and self.learner_reference_robots is None:
+            raise ValueError("control_reference_robots: applies to the learner's speed bound, which scales only "
+                             "with learner_reference_robots; set both, or neither")
+        return self
+
+    @model_validator(mode="after")
     def _check_capacity(self) -> SwarmConfig:
         if self.scale_geometry:  # checked on the scaled geometry, once load_config has applied it
             return self
@@ -173,7 +185,9 @@ class SwarmConfig(_Strict):
         Times, the spacing r, the robots and their sensing stay as they are, so the region reaches the
         walls at the same times, c times faster, holding the same density of robots. With
         ``learner_reference_robots`` set, the learner's speed bound, velocity scale, lost distance and
-        reward length scale too, by √(num_robots / learner_reference_robots)."""
+        reward length scale too, by √(num_robots / learner_reference_robots), and with
+        ``control_reference_robots`` the substeps shrink by √(control_reference_robots / num_robots) above
+        it."""
         if not self.scale_geometry:
             return self
         c = math.sqrt(self.num_robots / self.reference_robots)
@@ -194,6 +208,10 @@ class SwarmConfig(_Strict):
             for key in ("velocity_scale", "lost_distance"):
                 data["learner"][key] *= q
             data["learner"]["reward"]["region_scale"] *= q
+            if self.control_reference_robots is not None and self.num_robots > self.control_reference_robots:
+                # v_max·dt, the step's reach, is what a policy acting on r-relative neighbours is calibrated to
+                shrink = math.sqrt(self.control_reference_robots / self.num_robots)
+                data["substeps"] = max(1, round(self.substeps * shrink))
         data.update(scale_geometry=False, geometry_scale=self.geometry_scale * c)
         return SwarmConfig.model_validate(data)
 
