@@ -42,7 +42,7 @@ from swarm_region_env.torchrl_env import SwarmTorchEnv
 
 
 def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path, num_robots: int,
-          lr: float = 3e-4) -> Experiment:
+          lr: float = 3e-4, critic_per_robot: bool = False) -> Experiment:
     task = getattr(SwarmRegionTask, level.upper()).get_task(
         {"scenario": level, "num_robots": num_robots, "duration": 4.0,
          "start_time": [0.0, 12.0] if level in ("level2_scaling", "level3_door")
@@ -64,6 +64,10 @@ def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path,
     out.mkdir(parents=True, exist_ok=True)
     cfg.save_folder = str(out)
     algorithm = (MappoConfig if algo == "mappo" else IppoConfig).get_from_yaml()
+    if critic_per_robot:
+        # BenchMARL's default MAPPO critic (share_param_critic) gives the swarm one value, copied to every
+        # robot, while each robot has its own return; unshared, it has one output per robot
+        algorithm.share_param_critic = False
     experiment = Experiment(task=task, algorithm_config=algorithm, model_config=MlpConfig.get_from_yaml(),
                             critic_model_config=MlpConfig.get_from_yaml(), seed=seed, config=cfg)
     experiment.run()
@@ -111,6 +115,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--swarms", type=int, default=32)
     p.add_argument("--lr", type=float, default=3e-4,
                    help="Adam step size (default 3e-4; MAPPO at N = 100 diverged with it and ran at 1e-4)")
+    p.add_argument("--critic-per-robot", action="store_true",
+                   help="MAPPO: one critic output per robot (share_param_critic false) instead of BenchMARL's "
+                   "one value per swarm; the run's folder gets the suffix _pr")
     p.add_argument("--episodes", type=int, default=20)
     p.add_argument("--out", type=Path, default=Path("runs/scale"))
     args = p.parse_args(argv)
@@ -120,16 +127,19 @@ def main(argv: list[str] | None = None) -> int:
     for seed in args.seeds:
         for level in args.levels:
             for algo in args.algos:
-                out = args.out / (f"{level}_{algo}" if n == 10 else f"{level}_n{n}_{algo}") / f"seed{seed}"
+                name = f"{algo}_pr" if args.critic_per_robot and algo == "mappo" else algo
+                out = args.out / (f"{level}_{name}" if n == 10 else f"{level}_n{n}_{name}") / f"seed{seed}"
                 if (out / f"eval_n{n}" / "metrics.json").is_file():
                     continue
                 start = time.perf_counter()
-                experiment = train(level, algo, seed, frames, args.swarms, out, n, args.lr)
+                experiment = train(level, algo, seed, frames, args.swarms, out, n, args.lr,
+                                   args.critic_per_robot and algo == "mappo")
                 rows = evaluate(experiment.policy, level, algo, args.episodes, out, n)
                 (out / "train_config.yaml").write_text(
                     f"# BenchMARL 1.5.2 ({algo}), written by scripts/benchmarl_runs.py\nscenario: {level}\n"
                     f"algo: {algo}\ntotal_timesteps: {experiment.total_frames * n}\nseed: {seed}\n"
-                    f"num_swarms: {args.swarms}\nlr: {args.lr}\nenv: {{num_robots: {n}}}\n")
+                    f"num_swarms: {args.swarms}\nlr: {args.lr}\nshare_param_critic: {not args.critic_per_robot}\n"
+                    f"env: {{num_robots: {n}}}\n")
                 write_curve(Path(experiment.folder_name), out, args.swarms * 200 * n)
                 print(f"{level} {algo} seed {seed}: {experiment.total_frames} frames, "
                       f"time-avg inside {np.mean([r['time_avg_fraction_inside'] for r in rows]):.3f}, "
