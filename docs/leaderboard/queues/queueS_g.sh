@@ -1,6 +1,6 @@
 #!/bin/bash
-# After queueR_ippo4.sh: PPO over mixed sizes on L3 to 5 runs.
+# After queueR_ippo4.sh: MAPPO with a critic per robot, seed 1.
 while pgrep -f queueR_ippo4.sh > /dev/null; do sleep 30; done
 export PYTHONPATH=$PWD OMP_NUM_THREADS=1
-PY=/work/main/.venv/bin/python
-$PY scripts/scale_runs.py --parallel 1 --out runs/scale --configs level3_door_mixed_ppo --seeds 1 2 3 4 --sizes 10 20 50 100 200
+/work/main/.venv-benchmarl/bin/python scripts/benchmarl_runs.py --levels level3_door --algos mappo --seeds 1 \
+  --num-robots 100 --agent-steps 5000000 --swarms 4 --critic-per-robot --out runs/scale
