@@ -114,7 +114,8 @@ def main(argv: list[str] | None = None) -> int:
                    help="robot-steps per run, PPO's budget (default 3 M, the N = 10 one; 5 M at N = 100)")
     p.add_argument("--swarms", type=int, default=32)
     p.add_argument("--lr", type=float, default=3e-4,
-                   help="Adam step size (default 3e-4; MAPPO at N = 100 diverged with it and ran at 1e-4)")
+                   help="Adam step size (default 3e-4; MAPPO at N = 100 with the default critic diverged with it "
+                   "and with 1e-4)")
     p.add_argument("--critic-per-robot", action="store_true",
                    help="MAPPO: one critic output per robot (share_param_critic false) instead of BenchMARL's "
                    "one value per swarm; the run's folder gets the suffix _pr")
