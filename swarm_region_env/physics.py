@@ -325,7 +325,11 @@ class World:
             force_sum = np.zeros_like(native_u)
         else:
             native_u[self._row_native] = command  # the static body's record stays 0
-        records = []
+        K = self.num_swarms
+        robot, wall, new_pairs, new_walls = (np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64),
+                                             np.zeros(K, dtype=np.int64), np.zeros(K, dtype=np.int64))
+        scratch = np.empty((2, n), dtype=np.int64)
+        buf, count, ids, rows, swarm = self._arb_buf, kernels.count_contacts, self._sorted_ids, self._sorted, self.swarm
         for _ in range(substeps):
             v = self._velocities()
             # v ← v + dt (u − β v) / M (u from the P loop of a velocity command), then pymunk moves x
@@ -336,50 +340,15 @@ class World:
                 self._update(v, native_u, beta, dt_m, vel)
             pb.set_space_bodies(self.space, _VEL, self._velocity_buf)
             self.space.step(self.dt)
-            records.append(self._arbiters())
-        robot, wall, new_pairs, new_walls = self._contacts(records, n)
+            buf.clear()
+            pb.get_space_arbiters(self.space, _ARB, buf)
+            count(np.frombuffer(buf.int_buf(), dtype=np.int64), ids, rows, swarm, robot, wall, new_pairs, new_walls,
+                  scratch[0], scratch[1])
         if track:
             mean = (force_sum / substeps)[self._row_native]
         else:
             mean = np.asarray(command, dtype=float)
         return Contacts(robot, wall, new_pairs, new_walls, mean)
-
-    def _arbiters(self) -> np.ndarray:
-        """(A, 4) int64 of this physics step's arbiters with contacts: body ids a, b, first contact, count."""
-        buf = self._arb_buf
-        buf.clear()
-        pb.get_space_arbiters(self.space, _ARB, buf)
-        ints = np.frombuffer(buf.int_buf(), dtype=np.int64)
-        if ints.size == 0:
-            return np.empty((0, 4), dtype=np.int64)
-        ints = ints.reshape(-1, 4)
-        return ints[ints[:, 3] > 0]
-
-    def _contacts(self, records: list[np.ndarray], n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """From each physics step's arbiters: per robot the most robot–robot and robot–wall contacts at any
-        step (R,), and per swarm the contacts that began (K,) (processed once per env step)."""
-        K = self.num_swarms
-        robot, wall = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
-        new_pairs, new_walls = np.zeros(K, dtype=np.int64), np.zeros(K, dtype=np.int64)
-        sizes = [len(r) for r in records]
-        if sum(sizes) == 0:
-            return robot, wall, new_pairs, new_walls
-        ints = np.concatenate(records)
-        step = np.repeat(np.arange(len(records)), sizes)
-        a, b, first = self._rows_of(ints[:, 0]), self._rows_of(ints[:, 1]), ints[:, 2].astype(bool)
-        pair = (a >= 0) & (b >= 0)
-        walled = (a >= 0) ^ (b >= 0)
-        per_step = np.zeros((len(records), n), dtype=np.int64)
-        np.add.at(per_step, (np.concatenate([step[pair], step[pair]]), np.concatenate([a[pair], b[pair]])), 1)
-        robot = per_step.max(axis=0)
-        wall_rows = np.where(a >= 0, a, b)[walled]
-        per_step[:] = 0
-        np.add.at(per_step, (step[walled], wall_rows), 1)
-        wall = per_step.max(axis=0)
-        if first.any():
-            new_pairs += np.bincount(self.swarm[a[first & pair]], minlength=K)
-            new_walls += np.bincount(self.swarm[wall_rows[first[walled]]], minlength=K)
-        return robot, wall, new_pairs, new_walls
 
     def _rows_of(self, ids: np.ndarray) -> np.ndarray:
         if len(self._sorted_ids) == 0:

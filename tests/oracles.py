@@ -225,6 +225,35 @@ def _track_velocity(v: np.ndarray, target: np.ndarray, gain: float, u_max: float
     _velocity_update(v, u, beta, dt_m, out)
 
 
+def contact_counts(records: list[np.ndarray], rows_of, swarm: np.ndarray, n: int, num_swarms: int
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The numpy reference of ``kernels.count_contacts`` over an env step: ``records`` per physics step
+    (A, 4) arbiter ints (body ids a, b, first contact, contact count), ``rows_of`` body ids → rows
+    (−1 not a robot). Per robot the most robot–robot and robot–wall contacts at any step (R,), per
+    swarm the contacts that began (K,)."""
+    records = [r[r[:, 3] > 0] for r in records]
+    robot, wall = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+    new_pairs, new_walls = np.zeros(num_swarms, dtype=np.int64), np.zeros(num_swarms, dtype=np.int64)
+    sizes = [len(r) for r in records]
+    if sum(sizes) == 0:
+        return robot, wall, new_pairs, new_walls
+    ints = np.concatenate(records)
+    step = np.repeat(np.arange(len(records)), sizes)
+    a, b, first = rows_of(ints[:, 0]), rows_of(ints[:, 1]), ints[:, 2].astype(bool)
+    pair = (a >= 0) & (b >= 0)
+    walled = (a >= 0) ^ (b >= 0)
+    per_step = np.zeros((len(records), n), dtype=np.int64)
+    np.add.at(per_step, (np.concatenate([step[pair], step[pair]]), np.concatenate([a[pair], b[pair]])), 1)
+    robot = per_step.max(axis=0)
+    wall_rows = np.where(a >= 0, a, b)[walled]
+    per_step[:] = 0
+    np.add.at(per_step, (step[walled], wall_rows), 1)
+    wall = per_step.max(axis=0)
+    new_pairs += np.bincount(swarm[a[first & pair]], minlength=num_swarms)
+    new_walls += np.bincount(swarm[wall_rows[first[walled]]], minlength=num_swarms)
+    return robot, wall, new_pairs, new_walls
+
+
 def force_command(a: np.ndarray, factor: float, u_max: float) -> tuple[np.ndarray, int]:
     """The numpy reference of the force pass: (a·factor, or a copy when factor is 1) saturated to
     u_max, and the first row holding NaN/inf (−1 if none; the forces are then not computed)."""

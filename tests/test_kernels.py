@@ -363,3 +363,36 @@ def test_fused_pass_constants_are_the_kernels_parameters_by_name():
     params = list(inspect.signature(kernels._take.py_func).parameters)
     assert params[:7] == ["t", "native", "robot_native", "offsets", "swarm", "lo", "hi"]
     assert tuple(params[7:]) == kernels.PassConstants._fields
+
+
+def test_contact_counts_kernel_is_the_reference():
+    """kernels.count_contacts, a physics step at a time, against the numpy reference over random arbiter
+    records: robot–robot and robot–wall arbiters, the static body, arbiters without contacts, several swarms."""
+    rng = np.random.default_rng(5)
+    for trial in range(30):
+        n, K, steps = int(rng.integers(1, 40)), int(rng.integers(1, 4)), int(rng.integers(1, 5))
+        swarm = np.sort(rng.integers(0, K, n))
+        ids = rng.permutation(np.arange(100, 100 + n))  # the body id of each row; 7 is the static body's
+        order = np.argsort(ids, kind="stable")
+        sorted_ids = ids[order]
+
+        def rows_of(body_ids, sorted_ids=sorted_ids, order=order, n=n):
+            pos = np.clip(np.searchsorted(sorted_ids, body_ids), 0, n - 1)
+            return np.where(sorted_ids[pos] == body_ids, order[pos], -1)
+
+        records = []
+        for _ in range(steps):
+            A = int(rng.integers(0, 3 * n + 1))
+            bodies = np.append(ids, 7)
+            rec = np.column_stack([rng.choice(bodies, A), rng.choice(ids, A), rng.integers(0, 2, A),
+                                   rng.integers(0, 3, A)]).astype(np.int64)
+            records.append(rec[rec[:, 0] != rec[:, 1]])
+        robot, wall = np.zeros(n, np.int64), np.zeros(n, np.int64)
+        new_pairs, new_walls = np.zeros(K, np.int64), np.zeros(K, np.int64)
+        scratch = np.empty((2, n), np.int64)
+        for rec in records:
+            kernels.count_contacts(rec.reshape(-1), sorted_ids, order, swarm, robot, wall, new_pairs, new_walls,
+                                   scratch[0], scratch[1])
+        expected = oracles.contact_counts(records, rows_of, swarm, n, K)
+        for got, want in zip((robot, wall, new_pairs, new_walls), expected, strict=True):
+            np.testing.assert_array_equal(got, want, err_msg=f"trial {trial}")

@@ -47,6 +47,7 @@ from swarm_region_env.kernels.observations import (  # noqa: F401 (the kernels' 
     wall_vectors,
 )
 from swarm_region_env.kernels.physics import (  # noqa: F401 (the kernels' one namespace)
+    count_contacts,
     flow_velocity_targets,
     force_command,
     semi_implicit_velocity,

@@ -74,3 +74,45 @@ def flow_velocity_targets(a, xo_dot, C_inv, C_dot, rel, swarm, cos_th, sin_th):
         out[i, 0] = (xo_dot[k, 0] - (A[k, 0, 0] * r0 + A[k, 0, 1] * r1)) + (c * a[i, 0] + -s * a[i, 1])
         out[i, 1] = (xo_dot[k, 1] - (A[k, 1, 0] * r0 + A[k, 1, 1] * r1)) + (s * a[i, 0] + c * a[i, 1])
     return out
+
+
+@jit
+def _row_of(body_id, sorted_ids, sorted_rows):
+    """The row of the body with this id (−1: not a robot)."""
+    at = np.searchsorted(sorted_ids, body_id)
+    if at < sorted_ids.shape[0] and sorted_ids[at] == body_id:
+        return sorted_rows[at]
+    return -1
+
+
+@jit
+def count_contacts(ints, sorted_ids, sorted_rows, swarm, robot, wall, new_pairs, new_walls, step_robot, step_wall):
+    """One physics step's arbiters into the env step's contact counts, in place.
+
+    ``ints`` (4A,) int64: pymunk's arbiter records (body id a, body id b, first contact, contact count);
+    an arbiter without contacts counts for nothing. A body id is a robot's row through ``sorted_ids``
+    (ascending) and ``sorted_rows``, or none (a wall's static body). Per robot, ``robot`` / ``wall`` (R,)
+    keep the most robot–robot / robot–wall contacts at any step so far (this step's counts in
+    ``step_robot`` / ``step_wall``, scratch (R,)); per swarm, ``new_pairs`` / ``new_walls`` (K,) add the
+    contacts that began at this step.
+    """
+    step_robot[:] = 0
+    step_wall[:] = 0
+    for p in range(ints.shape[0] // 4):
+        if ints[4 * p + 3] <= 0:
+            continue
+        a, b = _row_of(ints[4 * p], sorted_ids, sorted_rows), _row_of(ints[4 * p + 1], sorted_ids, sorted_rows)
+        first = ints[4 * p + 2] != 0
+        if a >= 0 and b >= 0:
+            step_robot[a] += 1
+            step_robot[b] += 1
+            if first:
+                new_pairs[swarm[a]] += 1
+        elif a >= 0 or b >= 0:
+            r = a if a >= 0 else b
+            step_wall[r] += 1
+            if first:
+                new_walls[swarm[r]] += 1
+    for i in range(robot.shape[0]):
+        robot[i] = max(robot[i], step_robot[i])
+        wall[i] = max(wall[i], step_wall[i])
