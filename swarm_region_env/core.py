@@ -54,6 +54,7 @@ class CoreStep:
     infos: dict[str, np.ndarray] = field(default_factory=dict)  # per-row columns, INFO_KEYS
     any_left: bool = False  # terminated.any()
     any_ended: bool = False  # ended.any()
+    any_truncated: bool = False  # truncated.any()
 
 
 def scenario_view(cfg: SwarmConfig) -> tuple[float, float, float, float]:
@@ -312,6 +313,7 @@ class SwarmBatch:
             any_ended = bool(ended.any())
         else:
             ended, any_ended = time_up, any_up
+        any_truncated = bool(any_up and truncated.any())
         if any_ended:
             for k in np.flatnonzero(ended):
                 self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k],
@@ -325,7 +327,8 @@ class SwarmBatch:
             # Those who stay see the swarm without the robots that left, from this step on.
             obs = obs.copy()
             obs[~leaving] = interface.observe(self.snapshot)
-        return CoreStep(swarm, slot, obs, rewards, leaving, truncated, lost, ended, infos, bool(any_leaving), any_ended)
+        return CoreStep(swarm, slot, obs, rewards, leaving, truncated, lost, ended, infos, bool(any_leaving), any_ended,
+                        any_truncated)
 
     def _non_finite(self, row: int) -> NonFiniteStateError:
         k = int(self.world.swarm[row])

@@ -98,6 +98,8 @@ class StepResult:
     agents: list[str]
     indices: np.ndarray  # (N,) k of robot_k for each row
     infos: dict[str, np.ndarray] = field(default_factory=dict)  # per-robot terms, each (N,)
+    any_terminated: bool = False  # terminated.any()
+    any_truncated: bool = False  # truncated.any()
 
 
 class SwarmRegionEnv(ParallelEnv, EzPickle):
@@ -201,7 +203,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         obs = dict(zip(names, obs32, strict=True))
         rew = dict(zip(names, res.rewards.tolist(), strict=True))
         # most steps end no one: one shared False per agent instead of a list of them
-        any_term, any_trunc = res.terminated.any(), res.truncated.any()
+        any_term, any_trunc = res.any_terminated, res.any_truncated
         no_one, blank = self._blank_dicts(names)
         term = dict(zip(names, res.terminated.tolist(), strict=True)) if any_term else no_one.copy()
         trunc = dict(zip(names, res.truncated.tolist(), strict=True)) if any_trunc else no_one.copy()
@@ -280,7 +282,8 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         res = self.core.step(actions)
         rows_changed = len(res.slot) != len(before) or res.any_left
         names = [self.possible_agents[i] for i in res.slot] if rows_changed else list(before)
-        result = StepResult(res.observations, res.rewards, res.terminated, res.truncated, names, res.slot, res.infos)
+        result = StepResult(res.observations, res.rewards, res.terminated, res.truncated, names, res.slot, res.infos,
+                            res.any_left, res.any_truncated)
         if res.ended[0]:
             self.agents, self._row_of = [], {}
         elif rows_changed:

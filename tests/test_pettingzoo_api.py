@@ -31,6 +31,21 @@ def test_parallel_api_with_robots_leaving_and_joining():
     assert len(env.possible_agents) == 13
 
 
+def test_step_result_flags_say_whether_any_row_ended():
+    """StepResult.any_terminated / any_truncated (what the dict layer reads instead of scanning the arrays)
+    equal terminated.any() / truncated.any() at every step: a leave, a join, the time limit."""
+    env = make(**SMALL, **EVENTS, duration=0.08)
+    env.reset_arrays(seed=2)
+    seen = set()
+    while env.agents:
+        res = env.step_arrays(np.zeros((len(env.agents), 2)))
+        assert res.any_terminated == bool(res.terminated.any())
+        assert res.any_truncated == bool(res.truncated.any())
+        seen |= {"term"} if res.any_terminated else set()
+        seen |= {"trunc"} if res.any_truncated else set()
+    assert seen == {"term", "trunc"}
+
+
 def test_aec_api():
     api_test(swarm_region_v0.env(**SMALL, max_cycles=20), num_cycles=40)
 
