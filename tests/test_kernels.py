@@ -396,3 +396,21 @@ def test_contact_counts_kernel_is_the_reference():
         expected = oracles.contact_counts(records, rows_of, swarm, n, K)
         for got, want in zip((robot, wall, new_pairs, new_walls), expected, strict=True):
             np.testing.assert_array_equal(got, want, err_msg=f"trial {trial}")
+
+
+def test_step_floor_makes_the_steps_compiled_calls():
+    """benchmarks/step_floor.py's floor (the array step's compiled calls back to back, docs/performance.md)
+    computes what the engine's step computes: the same observation and reward after each of a few steps."""
+    from baselines.bench import SCALED
+    from benchmarks.step_floor import floor_step
+
+    engine, bare = (make("door_circle", num_robots=12, **SCALED) for _ in range(2))
+    engine.reset_arrays(seed=3)
+    bare.reset_arrays(seed=3)
+    actions = np.random.default_rng(0).uniform(-1, 1, (12, 2))
+    floor = floor_step(bare, actions)
+    for _ in range(5):
+        res = engine.step_arrays(actions)
+        obs, reward = floor()
+        np.testing.assert_array_equal(obs, res.observations)
+        np.testing.assert_array_equal(reward, res.rewards)
