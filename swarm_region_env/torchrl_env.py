@@ -24,7 +24,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-from swarm_region_env.global_state import global_state, state_bounds, state_size
+from swarm_region_env.global_state import state_size
 from swarm_region_env.vector import SwarmVectorEnv, make_vector
 
 GROUP = "robots"
@@ -68,33 +68,28 @@ class SwarmTorchEnv(EnvBase):
                       for key in ("done", "terminated", "truncated")}
         self.done_spec = Composite({**done, GROUP: Composite(agent_done, shape=(K, P))}, shape=(K,))
         self._seed_value: int | None = None
-        self._state_bounds = state_bounds(self.vector.config, P, self.vector.core.view)
+        self._started = False  # the vector env has been reset once
 
     # ----- helpers ------------------------------------------------------------------------
 
     def _t(self, a: np.ndarray, *shape: int) -> torch.Tensor:
         return torch.as_tensor(np.asarray(a, dtype=np.float32).reshape(*shape), device=self.device)
 
-    def _state(self) -> np.ndarray:
-        """(K, S): :func:`~swarm_region_env.global_state.global_state` of every swarm."""
-        v = self.vector
-        return global_state(v.core.snapshot, self.P, self._state_bounds)
-
     def _observation_td(self, obs: np.ndarray) -> dict:
         K, P = self.K, self.P
         group = TensorDict({"observation": self._t(obs, K, P, -1),
                             "mask": torch.as_tensor(self.vector.active.reshape(K, P), device=self.device)},
                            batch_size=(K, P), device=self.device)
-        return {GROUP: group, "state": self._t(self._state(), K, -1)}
+        return {GROUP: group, "state": self._t(self.vector.state(), K, -1)}
 
     # ----- EnvBase ---------------------------------------------------------------------------
 
     def _reset(self, tensordict: TensorDictBase | None = None, **kwargs: Any) -> TensorDictBase:
         K, P = self.K, self.P
         which = None if tensordict is None else tensordict.get("_reset", None)
-        if which is None or bool(which.all()) or self.vector.core.world is None:
+        if which is None or bool(which.all()) or not self._started:
             obs = self.vector.reset_arrays(seed=self._seed_value)
-            self._seed_value = None
+            self._seed_value, self._started = None, True
         else:
             swarms = np.flatnonzero(which.reshape(K).cpu().numpy())
             obs = self.vector.reset_swarms(swarms)
@@ -110,7 +105,7 @@ class SwarmTorchEnv(EnvBase):
         actions = tensordict.get((GROUP, "action")).detach().cpu().numpy().reshape(K * P, 2)
         out = self.vector.step_arrays(actions.astype(np.float64))
         term, trunc = out.terminated.reshape(K, P, 1), out.truncated.reshape(K, P, 1)
-        done_swarm = self.vector.core.done.reshape(K, 1).copy()  # torch.as_tensor would share the live array
+        done_swarm = self.vector.done.reshape(K, 1)  # a copy: torch.as_tensor would share a live array
         # a swarm is over when its time is up or every robot left; the robots that left are done too
         trunc_swarm = done_swarm & trunc.any(axis=1)
         data = self._observation_td(out.observations)

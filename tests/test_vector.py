@@ -204,3 +204,26 @@ def test_the_cleanrl_style_ppo_example_runs(tmp_path):
                          text=True, cwd=tmp_path, timeout=300)
     assert res.returncode == 0, res.stderr
     assert "update 2: 5120 agent-steps" in res.stdout
+
+
+def test_state_is_each_swarms_pettingzoo_state():
+    """make_vector's state() (K, S) is, row by row, the PettingZoo env's state() of the same swarm (seed
+    seed + k·P; swarm 0 bit for bit, the others to their offset's rounding), in the vector env's
+    state_space; before a reset it says what to call."""
+    venv = make_vector("level1_translating", num_swarms=2, observation_clip=5.0)
+    with pytest.raises(RuntimeError, match="reset"):
+        venv.state()
+    venv.reset_arrays(seed=3)
+    envs = [make("level1_translating", observation_clip=5.0) for _ in range(2)]
+    for k, env in enumerate(envs):
+        env.reset(seed=3 + k * venv.slots)
+    for _ in range(3):
+        venv.step_arrays(np.zeros((venv.num_rows, 2)))
+        for env in envs:
+            env.step({a: np.zeros(2) for a in env.agents})
+    state = venv.state()
+    assert state.shape == (2, envs[0].state_space.shape[0]) and state.dtype == np.float32
+    assert all(venv.state_space.contains(row) for row in state)
+    np.testing.assert_array_equal(state[0], envs[0].state())
+    np.testing.assert_allclose(state[1], envs[1].state(), rtol=0, atol=1e-5)
+    assert not np.allclose(state[0], state[1])
