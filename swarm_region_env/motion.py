@@ -6,7 +6,6 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -81,27 +80,11 @@ def rotation(theta: float) -> np.ndarray:
 
 def frame_matrices(theta: float, theta_dot: float, theta_ddot: float, s: np.ndarray, s_dot: np.ndarray,
                    s_ddot: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """C = R S with S = diag(1/s), and its first and second time derivatives."""
-    # Written out in scalars (2×2 numpy arithmetic costs µs per operation): C_kj = R_kj σ_j
-    # with σ = 1/s, so column j scales by σ_j; dR/dθ = [[−sin, cos], [−cos, −sin]], d²R/dθ² = −R.
-    c, sn = math.cos(theta), math.sin(theta)
-    R = ((c, sn), (-sn, c))
-    dR = ((-sn, c), (-c, -sn))
-    wd, wdd = float(theta_dot), float(theta_ddot)
-    C, C_dot, C_ddot = np.empty((2, 2)), np.empty((2, 2)), np.empty((2, 2))
-    for j in range(2):
-        sj, sdj, sddj = float(s[j]), float(s_dot[j]), float(s_ddot[j])
-        sigma = 1.0 / sj
-        sigma_dot = -sdj / sj**2
-        sigma_ddot = -sddj / sj**2 + 2.0 * sdj**2 / sj**3
-        for k in range(2):
-            r, dr = R[k][j], dR[k][j]
-            r_dot = wd * dr
-            r_ddot = wdd * dr - wd**2 * r
-            C[k, j] = r * sigma
-            C_dot[k, j] = r_dot * sigma + r * sigma_dot
-            C_ddot[k, j] = r_ddot * sigma + 2.0 * r_dot * sigma_dot + r * sigma_ddot
-    return C, C_dot, C_ddot
+    """C = R S with S = diag(1/s), and its first and second time derivatives (each (2, 2)): the kernels'
+    frame (:func:`kernels.frame`), the one the regions' states are computed with."""
+    as_array = np.ascontiguousarray
+    return kernels.frame(float(theta), float(theta_dot), float(theta_ddot), as_array(s, dtype=float),
+                         as_array(s_dot, dtype=float), as_array(s_ddot, dtype=float), 2.0, 3.0)
 
 
 @dataclass(frozen=True)

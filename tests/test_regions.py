@@ -153,3 +153,21 @@ def test_only_shapes_with_their_own_nearest_point_formula_take_the_closed_form()
     out = np.empty(1)
     kernels._outside_distances(y, f, np.eye(2)[None], np.zeros(1, dtype=np.int64), 7, 1.0, out)
     assert np.isnan(out[0])
+
+
+def test_one_regions_frame_is_the_batched_kernels_and_the_references():
+    """frame_matrices (one state, RegionState.frame) is the kernels' frame: equal bit for bit to the batched
+    region states and to the numpy reference (tests/oracles.py's frame_batch), turning and scaling."""
+    from tests.oracles import frame_batch
+
+    motion = RegionMotion(load_config("tunnel_ellipse", motion={"s1": {"knots": [[1, 1], [5, 0.6]]}}).motion)
+    t = np.linspace(0.0, 12.0, 97)
+    states = motion.states(t)
+    ref = frame_batch(states.theta, states.theta_dot, states.theta_ddot, states.s, states.s_dot, states.s_ddot)
+    for i, ti in enumerate(t):
+        st = motion(ti)
+        for got, batched, want in zip(frame_matrices(st.theta, st.theta_dot, st.theta_ddot, st.s, st.s_dot,
+                                                     st.s_ddot), (states.C, states.C_dot, states.C_ddot), ref,
+                                      strict=False):
+            np.testing.assert_array_equal(got, batched[i])
+            np.testing.assert_array_equal(got, want[i])

@@ -60,6 +60,7 @@ from swarm_region_env.kernels.regions import (  # noqa: F401 (the kernels' one n
     _region_states,
     _region_terms,
     _schedule,
+    frame,
     outside_distances,
     region_states,
     region_terms,

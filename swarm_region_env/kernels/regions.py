@@ -103,6 +103,37 @@ def _schedule(t, times, values, linear, two, three):
 
 
 @jit
+def _frame(th, wd, wdd, s, s_dot, s_ddot, C, C_dot, C_ddot, two, three):
+    """C = R S with S = diag(1/s), Ċ and C̈ of one region (each (2, 2), written) from θ, θ̇, θ̈ and s, ṡ, s̈ (2,):
+    C_kj = R_kj σ_j with σ = 1/s; dR/dθ = [[−sin, cos], [−cos, −sin]], d²R/dθ² = −R."""
+    c, sn = math.cos(th), math.sin(th)
+    for j in range(2):
+        sj, sdj, sddj = s[j], s_dot[j], s_ddot[j]
+        sigma = 1.0 / sj
+        sigma_dot = -sdj / math.pow(sj, two)
+        sigma_ddot = -sddj / math.pow(sj, two) + 2.0 * math.pow(sdj, two) / math.pow(sj, three)
+        for k in range(2):
+            if k == 0:
+                r, dr = (c, -sn) if j == 0 else (sn, c)
+            else:
+                r, dr = (-sn, -c) if j == 0 else (c, -sn)
+            r_dot = wd * dr
+            r_ddot = wdd * dr - math.pow(wd, two) * r
+            C[k, j] = r * sigma
+            C_dot[k, j] = r_dot * sigma + r * sigma_dot
+            C_ddot[k, j] = r_ddot * sigma + 2.0 * r_dot * sigma_dot + r * sigma_ddot
+
+
+@jit
+def frame(theta, theta_dot, theta_ddot, s, s_dot, s_ddot, two, three):
+    """C, Ċ, C̈ (each (2, 2)) of one region: :func:`_frame`, what :func:`_region_states` computes per region
+    (``two``, ``three``: 2.0 and 3.0, passed so that LLVM keeps the powers as the other kernels do)."""
+    C, C_dot, C_ddot = np.empty((2, 2)), np.empty((2, 2)), np.empty((2, 2))
+    _frame(theta, theta_dot, theta_ddot, s, s_dot, s_ddot, C, C_dot, C_ddot, two, three)
+    return C, C_dot, C_ddot
+
+
+@jit
 def _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
                    xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, two, three):
     for i in range(t.shape[0]):
@@ -116,23 +147,7 @@ def _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s
         b = _schedule(ti, s2_t, s2_v, s2_lin, two, three)
         s[i, 0], s_dot[i, 0], s_ddot[i, 0] = a[0], a[1], a[2]
         s[i, 1], s_dot[i, 1], s_ddot[i, 1] = b[0], b[1], b[2]
-        # motion.frame_matrices, operation by operation
-        c, sn = math.cos(th), math.sin(th)
-        for j in range(2):
-            sj, sdj, sddj = s[i, j], s_dot[i, j], s_ddot[i, j]
-            sigma = 1.0 / sj
-            sigma_dot = -sdj / math.pow(sj, two)
-            sigma_ddot = -sddj / math.pow(sj, two) + 2.0 * math.pow(sdj, two) / math.pow(sj, three)
-            for k in range(2):
-                if k == 0:
-                    r, dr = (c, -sn) if j == 0 else (sn, c)
-                else:
-                    r, dr = (-sn, -c) if j == 0 else (c, -sn)
-                r_dot = wd * dr
-                r_ddot = wdd * dr - math.pow(wd, two) * r
-                C[i, k, j] = r * sigma
-                C_dot[i, k, j] = r_dot * sigma + r * sigma_dot
-                C_ddot[i, k, j] = r_ddot * sigma + 2.0 * r_dot * sigma_dot + r * sigma_ddot
+        _frame(th, wd, wdd, s[i], s_dot[i], s_ddot[i], C[i], C_dot[i], C_ddot[i], two, three)
         det = C[i, 0, 0] * C[i, 1, 1] - C[i, 0, 1] * C[i, 1, 0]
         C_inv[i, 0, 0], C_inv[i, 0, 1] = C[i, 1, 1] / det, -C[i, 0, 1] / det
         C_inv[i, 1, 0], C_inv[i, 1, 1] = -C[i, 1, 0] / det, C[i, 0, 0] / det
