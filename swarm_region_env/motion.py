@@ -161,8 +161,9 @@ class _BlockStates(RegionStates):
         return value
 
     def published(self) -> np.ndarray:
-        """(K, 13): the published values are columns 2:15 of the block, in PUBLISHED_FIELDS order."""
-        return self.__dict__["_block"][:, 2:15]
+        """(K, 13): the published values are the block's columns kernels.PUBLISHED_FIRST:PUBLISHED_END, in
+        PUBLISHED_FIELDS order."""
+        return self.__dict__["_block"][:, kernels.PUBLISHED_FIRST:kernels.PUBLISHED_END]
 
 
 class RegionMotion:

@@ -54,6 +54,8 @@ from swarm_region_env.kernels.physics import (  # noqa: F401 (the kernels' one n
     track_velocity,
 )
 from swarm_region_env.kernels.regions import (  # noqa: F401 (the kernels' one namespace)
+    PUBLISHED_END,
+    PUBLISHED_FIRST,
     REGION_BLOCK,
     _outside_distances,
     _region_block,

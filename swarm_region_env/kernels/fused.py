@@ -11,7 +11,13 @@ import numpy as np
 from swarm_region_env.kernels._jit import jit
 from swarm_region_env.kernels.neighbors import _sense, _spacing
 from swarm_region_env.kernels.observations import _observations, _wall_vectors
-from swarm_region_env.kernels.regions import _outside_distances, _region_block, _region_terms
+from swarm_region_env.kernels.regions import (
+    PUBLISHED_END,
+    PUBLISHED_FIRST,
+    _outside_distances,
+    _region_block,
+    _region_terms,
+)
 
 # namedtuples, not dataclasses: numba builds and returns them in compiled code, read by field name there and
 # in Python. PassConstants reaches _take as its fields (*constants), which costs numba no type lookup per call.
@@ -130,6 +136,6 @@ def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t
     if obs_offsets.shape[0] == 0 or out.status != -1:
         return FusedPass(block, out, in_sensed, np.empty((0, 0)))
     obs = np.empty((robot_native.shape[0], obs_size))
-    _observations(out.rel, out.v, block[:, 2:15], swarm, out.neighbors, out.wall_vector, out.wall_distance,
-                  obs_offsets, obs)
+    _observations(out.rel, out.v, block[:, PUBLISHED_FIRST:PUBLISHED_END], swarm, out.neighbors, out.wall_vector,
+                  out.wall_distance, obs_offsets, obs)
     return FusedPass(block, out, in_sensed, obs)

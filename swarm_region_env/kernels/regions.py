@@ -157,6 +157,7 @@ def _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s
 # x_o 0:2 | ẋ_o 2:4, ẍ_o 4:6, θ, θ̇, θ̈ 6:9, s 9:11, ṡ 11:13, s̈ 13:15 (the published values, in order)
 # | C 15:19 | Ċ 19:23 | C̈ 23:27 | C⁻¹ 27:31 (each 2 × 2 row-major)
 REGION_BLOCK = 31
+PUBLISHED_FIRST, PUBLISHED_END = 2, 15  # the published values' columns (motion.PUBLISHED_FIELDS)
 
 
 @jit
