@@ -176,27 +176,14 @@ class RegionMotion:
         self.s1 = motion.s1.build()
         self.s2 = motion.s2.build()
         # (times, values, linear) of θ, s1, s2, as the compiled kernel takes them
-        self.compiled_schedules = tuple((np.asarray(x.times, dtype=float), np.asarray(x.values, dtype=float),
-                                         x.ramp == "linear") for x in (self.theta, self.s1, self.s2))
+        self.compiled_schedules = (self.theta.compiled, self.s1.compiled, self.s2.compiled)
 
     def __call__(self, t: float) -> RegionState:
-        th, dth, ddth = self.theta.at(float(t))
-        s1, s2 = self.s1.at(float(t)), self.s2.at(float(t))
-        return RegionState(
-            t=float(t),
-            xo=self.start + self.velocity * t,
-            xo_dot=self.velocity.copy(),
-            xo_ddot=np.zeros(2),
-            theta=th,
-            theta_dot=dth,
-            theta_ddot=ddth,
-            s=np.array([s1[0], s2[0]], dtype=float),
-            s_dot=np.array([s1[1], s2[1]], dtype=float),
-            s_ddot=np.array([s1[2], s2[2]], dtype=float),
-        )
+        """The region at time t, s (:meth:`states` at that one time)."""
+        return self.states(np.array([float(t)])).state(0)
 
     def states(self, t: np.ndarray) -> RegionStates:
-        """K regions at times t (K,), s, in one kernel pass (equal bit for bit to calling the motion per time)."""
+        """K regions at times t (K,), s, in one kernel pass."""
         t = np.ascontiguousarray(t, dtype=float)
         return RegionStates.from_block(t, kernels.region_states(t, self.start, self.velocity,
                                                                 self.compiled_schedules))

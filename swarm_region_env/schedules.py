@@ -9,31 +9,16 @@ continuous. ``"linear"`` is the paper-literal ramp, whose derivative jumps at th
 
 from __future__ import annotations
 
-import bisect
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Literal, get_args
 
 import numpy as np
 
+from swarm_region_env import kernels
+
 RampKind = Literal["quintic", "linear"]
 RAMPS: tuple[str, ...] = get_args(RampKind)
-
-
-def _ramp(tau, kind: str):
-    """Ramp shape p(τ) on τ ∈ [0, 1] with p' and p'' (derivatives in τ), for floats or arrays.
-
-    Powers go through ``float_power``, which rounds as Python's ``**`` does (numpy's ``power``
-    does not), so the per-time and the batched schedules agree bit for bit."""
-    if kind == "quintic":
-        pw = np.float_power if isinstance(tau, np.ndarray) else pow
-        p = pw(tau, 3) * (10.0 - 15.0 * tau + 6.0 * pw(tau, 2))
-        dp = 30.0 * pw(tau, 2) * pw(1.0 - tau, 2)
-        ddp = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau)
-        return p, dp, ddp
-    if kind == "linear":
-        return tau, (np.ones_like(tau) if isinstance(tau, np.ndarray) else 1.0), \
-            (np.zeros_like(tau) if isinstance(tau, np.ndarray) else 0.0)
-    raise ValueError(f"ramp must be one of {RAMPS}, got {kind!r}")
 
 
 @dataclass(frozen=True)
@@ -55,26 +40,23 @@ class Schedule:
             raise ValueError("schedule needs as many times as values, at least one knot")
         if np.any(np.diff(self.times) <= 0):
             raise ValueError(f"schedule knot times must increase strictly, got {self.times}")
-        _ramp(np.zeros(1), self.ramp)
+        if self.ramp not in RAMPS:
+            raise ValueError(f"ramp must be one of {RAMPS}, got {self.ramp!r}")
 
     @classmethod
     def from_knots(cls, knots: list[tuple[float, float]], ramp: RampKind = "quintic") -> Schedule:
         times, values = zip(*knots, strict=True) if knots else ((), ())
         return cls(tuple(map(float, times)), tuple(map(float, values)), ramp)
 
+    @cached_property
+    def compiled(self) -> tuple[np.ndarray, np.ndarray, bool]:
+        """(times, values, linear): the schedule as the compiled kernels take it."""
+        return np.asarray(self.times, dtype=float), np.asarray(self.values, dtype=float), self.ramp == "linear"
+
     def at(self, t: float) -> tuple[float, float, float]:
-        """(v, dv/dt, d²v/dt²) at one time t (s): the per-step path, in plain floats."""
-        times, values = self.times, self.values
-        if len(times) == 1 or t < times[0]:
-            return values[0], 0.0, 0.0
-        if t >= times[-1]:
-            return values[-1], 0.0, 0.0
-        k = bisect.bisect_right(times, t) - 1
-        width = times[k + 1] - times[k]
-        jump = values[k + 1] - values[k]
-        tau = (t - times[k]) / width
-        p, dp, ddp = _ramp(tau, self.ramp)
-        return values[k] + jump * p, jump * dp / width, jump * ddp / width**2
+        """(v, dv/dt, d²v/dt²) at one time t (s): the kernels' schedule (what the regions' states are
+        computed with)."""
+        return kernels._schedule(float(t), *self.compiled, 2.0, 3.0)
 
     def bounds(self) -> tuple[tuple[float, float], tuple[float, float], tuple[float, float]]:
         """(lo, hi) of v, dv/dt and d²v/dt² over all times (finite: the observation's Box bounds).

@@ -23,7 +23,7 @@ from swarm_region_env.metrics import _COL, STEP_KEYS, out_of_formation, outside_
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import observation_layout, observation_size
 from swarm_region_env.regions import Region
-from swarm_region_env.schedules import Schedule, _ramp
+from swarm_region_env.schedules import RAMPS, Schedule
 from swarm_region_env.snapshot import Snapshot
 
 # ----- rewards: region and spacing violations, the paper's reward ----------------------------
@@ -271,6 +271,22 @@ def flow_velocity_targets(a, xo_dot, C_inv, C_dot, rel, swarm, cos_th, sin_th):
 
 
 # ----- motion: K regions' states --------------------------------------------------------------
+
+def _ramp(tau, kind: str):
+    """The numpy reference of the kernels' ramp: shape p(τ) on τ ∈ [0, 1] with p' and p'' (derivatives
+    in τ), for floats or arrays. Powers go through ``float_power``, which rounds as Python's ``**`` and
+    the kernels' pow do (numpy's ``power`` does not), so that they agree bit for bit."""
+    if kind == "quintic":
+        pw = np.float_power if isinstance(tau, np.ndarray) else pow
+        p = pw(tau, 3) * (10.0 - 15.0 * tau + 6.0 * pw(tau, 2))
+        dp = 30.0 * pw(tau, 2) * pw(1.0 - tau, 2)
+        ddp = 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau)
+        return p, dp, ddp
+    if kind == "linear":
+        return tau, (np.ones_like(tau) if isinstance(tau, np.ndarray) else 1.0), \
+            (np.zeros_like(tau) if isinstance(tau, np.ndarray) else 0.0)
+    raise ValueError(f"ramp must be one of {RAMPS}, got {kind!r}")
+
 
 def schedule_at_times(self: Schedule, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(v, dv/dt, d²v/dt²) at times t (K,), s, each (K,): :meth:`Schedule.at` for many times at once,
