@@ -56,7 +56,7 @@ def floor_step(env, actions: np.ndarray | None = None):
         world._native_u[world._row_native] = u
         counts = [np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(K, np.int64), np.zeros(K, np.int64)]
         scratch = np.empty((2, n), np.int64)
-        kernels.semi_implicit_velocity(world._velocities(), world._native_u, world._native_beta, world._native_dt_m,
+        kernels.semi_implicit_velocity(world._records(_VEL, 2), world._native_u, world._native_beta, world._native_dt_m,
                                        world._velocity)
         pb.set_space_bodies(world.space, _VEL, world._velocity_buf)
         world.space.step(world.dt)

@@ -189,7 +189,8 @@ class World:
         """Move existing robots at ``rows`` to ``positions`` (their swarm's frame, m), at rest, with new
         masses and damping (a swarm's reset without new bodies)."""
         rows = np.asarray(rows, dtype=int)
-        x, v = self._read_native()
+        data = self._records(_POS_VEL, 4)
+        x, v = data[:, 0:2].copy(), data[:, 2:4].copy()
         native = self._row_native[rows]
         x[native] = positions + self.offsets[self.swarm[rows]]
         v[native] = 0.0
@@ -256,12 +257,13 @@ class World:
         """(R,) true damping coefficients β_i, N·s/m (evaluation only)."""
         return self._damping
 
-    def _read_native(self) -> tuple[np.ndarray, np.ndarray]:
+    def _records(self, fields, width: int) -> np.ndarray:
+        """(B, width) float64: ``fields`` of every body in pymunk's order (a view of the read buffer,
+        which the next read rewrites)."""
         buf = self._read_buf
         buf.clear()
-        pb.get_space_bodies(self.space, _POS_VEL, buf)
-        data = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 4)
-        return data[:, 0:2].copy(), data[:, 2:4].copy()
+        pb.get_space_bodies(self.space, fields, buf)
+        return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, width)
 
     def _write_native(self, x: np.ndarray, v: np.ndarray) -> None:
         self._placed = data = np.ascontiguousarray(np.hstack([x, v]))  # pymunk reads it through the buffer
@@ -271,10 +273,7 @@ class World:
     def native(self) -> np.ndarray:
         """(B, 4) position and velocity of every body in pymunk's own order (an array the next read
         rewrites: a view of the read buffer); :attr:`row_native` gives each row's record."""
-        buf = self._read_buf
-        buf.clear()
-        pb.get_space_bodies(self.space, _POS_VEL, buf)
-        return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 4)
+        return self._records(_POS_VEL, 4)
 
     @property
     def row_native(self) -> np.ndarray:
@@ -283,10 +282,7 @@ class World:
 
     def read(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions and velocities, each (R, 2), m and m/s, in row order and each swarm's frame."""
-        buf = self._read_buf
-        buf.clear()
-        pb.get_space_bodies(self.space, _POS_VEL, buf)
-        data = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 4)[self._row_native]
+        data = self._records(_POS_VEL, 4)[self._row_native]
         x = data[:, 0:2].copy()
         if self.num_swarms > 1:
             x -= self.offsets[self.swarm]
@@ -294,19 +290,10 @@ class World:
 
     def set_velocities(self, velocities: np.ndarray, rows: np.ndarray | None = None) -> None:
         """Set the velocities (n, 2), m/s, of ``rows`` (default: every robot, in row order)."""
-        buf = self._read_buf
-        buf.clear()
-        pb.get_space_bodies(self.space, _VEL, buf)
-        self._velocity[:] = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 2)
+        self._velocity[:] = self._records(_VEL, 2)
         native = self._row_native if rows is None else self._row_native[np.asarray(rows, dtype=int)]
         self._velocity[native] = velocities
         pb.set_space_bodies(self.space, _VEL, self._velocity_buf)
-
-    def _velocities(self) -> np.ndarray:
-        buf = self._read_buf
-        buf.clear()
-        pb.get_space_bodies(self.space, _VEL, buf)
-        return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 2)
 
     def step(self, command: np.ndarray | VelocityCommand, substeps: int) -> Contacts:
         """Advance ``substeps`` physics steps; return the contacts seen.
@@ -331,7 +318,7 @@ class World:
         scratch = np.empty((2, n), dtype=np.int64)
         buf, count, ids, rows, swarm = self._arb_buf, kernels.count_contacts, self._sorted_ids, self._sorted, self.swarm
         for _ in range(substeps):
-            v = self._velocities()
+            v = self._records(_VEL, 2)
             # v ← v + dt (u − β v) / M (u from the P loop of a velocity command), then pymunk moves x
             # with it and resolves contacts
             if track:
