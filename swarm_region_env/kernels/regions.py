@@ -78,10 +78,11 @@ def outside_distances(y: np.ndarray, f: np.ndarray, C_inv: np.ndarray, swarm: np
 
 @jit
 def _schedule(t, times, values, linear, two, three):
-    """(v, dv/dt, d²v/dt²) of a knot schedule at time t: :meth:`schedules.Schedule.at` (the same
-    operations, powers through pow as Python's ``**``, so the values agree bit for bit). The
-    exponents come in as arguments: compiled as constants, LLVM turns pow(x, 2) into x·x, which
-    rounds differently from Python's pow in about one case in a thousand."""
+    """(v, dv/dt, d²v/dt²) of a knot schedule at time t, the package's one schedule evaluation
+    (:meth:`schedules.Schedule.at` calls it): powers through pow, as Python's ``**`` and numpy's
+    ``float_power`` round (tests/oracles.py's reference agrees bit for bit). The exponents come in as
+    arguments: compiled as constants, LLVM turns pow(x, 2) into x·x, which rounds differently from
+    pow in about one case in a thousand."""
     n = times.shape[0]
     if n == 1 or t < times[0]:
         return values[0], 0.0, 0.0
