@@ -17,7 +17,9 @@ join events, lost robots and episode record; a swarm whose episode ended waits f
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
+import gymnasium
 import numpy as np
 
 from swarm_region_env import actions as act
@@ -25,6 +27,7 @@ from swarm_region_env.backend import make_backend
 from swarm_region_env.clock import Clocks
 from swarm_region_env.config import SwarmConfig
 from swarm_region_env.errors import NonFiniteStateError
+from swarm_region_env.global_state import global_state, state_bounds
 from swarm_region_env.interfaces import make_interface
 from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics
 from swarm_region_env.motion import RegionMotion, flow_velocity, to_world
@@ -97,6 +100,7 @@ class SwarmBatch:
         self.control_dt = cfg.control_dt  # s; read a few times a step (a property of the config)
         self._formation_d2 = (cfg.formation_spacing * cfg.spacing_radius) ** 2
         self.view = scenario_view(cfg)
+        self._state_bounds = state_bounds(cfg, self.slots, self.view)  # (S,) low, high: global_state clips into them
         band = self.view[3] - self.view[2] + _SWARM_GAP
         self.offsets = np.column_stack([np.zeros(K), band * np.arange(K)])
         self.world: World | None = None
@@ -413,6 +417,16 @@ class SwarmBatch:
 
             self._paper = PaperInterface(self.config, self.backend)
         return self._paper.observe(self.snapshot)
+
+    @cached_property
+    def state_space(self) -> gymnasium.spaces.Box:
+        """Box (S,) float32 holding each swarm's row of :meth:`global_state`."""
+        lo, hi = self._state_bounds
+        return gymnasium.spaces.Box(lo.astype(np.float32), hi.astype(np.float32), dtype=np.float32)
+
+    def global_state(self) -> np.ndarray:
+        """(K, S) float32: each swarm's global state (:mod:`swarm_region_env.global_state`), in :attr:`state_space`."""
+        return global_state(self.snapshot, self.slots, self._state_bounds).astype(np.float32)
 
     def metrics(self, k: int = 0) -> dict[str, float]:
         """Swarm k's metrics of the current state (see :mod:`swarm_region_env.metrics`)."""

@@ -20,7 +20,6 @@ from pettingzoo import ParallelEnv
 from swarm_region_env import actions as act
 from swarm_region_env.config import SwarmConfig, load_config
 from swarm_region_env.core import INFO_KEYS, SwarmBatch
-from swarm_region_env.global_state import global_state, state_bounds
 from swarm_region_env.metrics import EpisodeMetrics
 from swarm_region_env.motion import PUBLISHED_FIELDS, RegionState, to_world
 
@@ -149,8 +148,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         obs_space, act_space = self.interface.observation_space, act.space(cfg.action)
         self.observation_spaces = {a: obs_space for a in self.possible_agents}
         self.action_spaces = {a: act_space for a in self.possible_agents}
-        self._state_bounds = lo, hi = state_bounds(cfg, self.core.slots, self.core.view)
-        self.state_space = gymnasium.spaces.Box(lo.astype(np.float32), hi.astype(np.float32), dtype=np.float32)
+        self.state_space = self.core.state_space
         self.agents: list[str] = []
         self._row_of: dict[str, int] = {}
         self._renderer = None
@@ -244,8 +242,8 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         """Global state (S,) float32 for centralised critics, in :mod:`swarm_region_env.global_state`'s layout
         (P = len(possible_agents) slots: positions relative to x_o, velocities, mask, x_o, the 13 region
         values, C, Ċ, t); in :attr:`state_space`."""
-        snap = self._require_reset("state()")
-        return global_state(snap, len(self.possible_agents), self._state_bounds)[0].astype(np.float32)
+        self._require_reset("state()")
+        return self.core.global_state()[0]
 
     # ----- array path -----------------------------------------------------------------
 

@@ -39,7 +39,6 @@ from gymnasium.vector.utils import batch_space
 from swarm_region_env import actions as act
 from swarm_region_env.config import SwarmConfig, load_config
 from swarm_region_env.core import INFO_KEYS, SwarmBatch
-from swarm_region_env.global_state import global_state, state_bounds
 
 
 @dataclass
@@ -90,8 +89,6 @@ class SwarmVectorEnv(VectorEnv):
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.obs_dim = self.single_observation_space.shape[0]
-        self._state_bounds = lo, hi = state_bounds(config, self.slots, self.core.view)
-        self.state_space = gymnasium.spaces.Box(lo.astype(np.float32), hi.astype(np.float32), dtype=np.float32)
         self._active = np.zeros(self.num_rows, dtype=bool)
         self._all_active = False
         self._seed: int | None = None
@@ -143,13 +140,18 @@ class SwarmVectorEnv(VectorEnv):
         """(x_min, x_max, y_min, y_max), m: a box holding a swarm's region over the episode and the walls."""
         return self.core.view
 
+    @property
+    def state_space(self) -> gymnasium.spaces.Box:
+        """Box (S,) float32 holding each swarm's row of :meth:`state`."""
+        return self.core.state_space
+
     def state(self) -> np.ndarray:
         """(K, S) float32: each swarm's global state for centralised critics, in
         :mod:`swarm_region_env.global_state`'s layout (the PettingZoo env's ``state()`` per swarm); each row
         in :attr:`state_space`."""
         if self.core.snapshot is None:
             raise RuntimeError("state() before reset_arrays(): call reset_arrays() or reset() first")
-        return global_state(self.core.snapshot, self.slots, self._state_bounds).astype(np.float32)
+        return self.core.global_state()
 
     def step_arrays(self, actions: np.ndarray) -> VectorStep:
         """Act for one control period: actions (K·P, 2), rows of inactive slots ignored.
