@@ -142,11 +142,11 @@ class AnalyticController(Policy):
         self.last: ControlTerms | None = None
 
     def reset(self, env, seed: int | None = None) -> None:
-        if env.config.interface != "paper":
+        if env.config.interface.name != "paper":
             raise ConfigError("the analytic controller reads the paper interface's observation: run it on "
                               "baselines.evaluate.analytic_config(config) (paper interface, force actions, 2 ms), as "
                               "`swarm-region run` and evaluate's analytic row do (got interface "
-                              f"{env.config.interface!r}), or feed it env.core.paper_observations() yourself")
+                              f"{env.config.interface.name!r}), or feed it env.core.paper_observations() yourself")
         self.configure(env.config, len(env.possible_agents))
 
     def configure(self, cfg: SwarmConfig, num_agents: int) -> None:

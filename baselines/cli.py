@@ -71,7 +71,7 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
 def cmd_scenarios(args: argparse.Namespace) -> int:
     for name in list_scenarios():
         cfg = load_config(name)
-        print(f"{name:20s} {cfg.kind:6s} {cfg.interface:7s} {cfg.num_robots:4d} robots, {cfg.duration:g} s: "
+        print(f"{name:20s} {cfg.kind:6s} {cfg.interface.name:7s} {cfg.num_robots:4d} robots, {cfg.duration:g} s: "
               f"{cfg.description}")
     return 0
 
@@ -95,7 +95,7 @@ def run_config(scenario: str, policy: str, overrides: dict[str, Any]):
 
     cfg = load_config(scenario, **overrides)
     level = scenario in list_scenarios("level")
-    if policy != "analytic" or not (level or cfg.interface != "paper" or cfg.action.kind != "force"):
+    if policy != "analytic" or not (level or cfg.interface.name != "paper" or cfg.action.kind != "force"):
         return cfg, None
     period = None if {"physics_dt", "substeps"} & set(overrides) else PAPER_PERIOD
     cfg = analytic_config(cfg, period)

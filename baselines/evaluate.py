@@ -81,7 +81,7 @@ def episode_row(cfg: SwarmConfig, policy: str, seed: int, summary: dict[str, Any
     """One evaluation JSON row: what ran (scenario, policy, seed, size, period, interface, action) and
     the episode's summary."""
     return {"scenario": cfg.name, "policy": policy, "seed": seed, "num_robots": cfg.num_robots,
-            "control_dt": cfg.control_dt, "interface": cfg.interface, "action": cfg.action.kind, **summary}
+            "control_dt": cfg.control_dt, "interface": cfg.interface.name, "action": cfg.action.kind, **summary}
 
 
 def evaluate(models: list[str], policies: list[str], scenario: str | None, episodes: int, out: Path,

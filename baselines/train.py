@@ -140,20 +140,20 @@ class TrainConfig(BaseModel):
         return float(self.hyperparams.get("gamma", 0.99))
 
     def check_discount(self, task) -> None:
-        """Refuse a training discount above the learner interface's ``learner.reward.gamma`` when the lost
+        """Refuse a training discount above the learner interface's ``interface.reward.gamma`` when the lost
         penalty is its default: that penalty, bound / (1 − γ), only makes being lost never pay for
         discounts up to γ."""
-        learner = task.learner
-        if task.interface != "learner" or learner.lost_penalty is not None or self.gamma <= learner.reward.gamma:
+        learner = task.interface
+        if task.interface.name != "learner" or learner.lost_penalty is not None or self.gamma <= learner.reward.gamma:
             return
         from swarm_region_env.interfaces.learner import lost_penalty_bound
 
         need = lost_penalty_bound(learner.reward, self.gamma)
         raise ConfigError(
-            f"hyperparams.gamma: {self.gamma:g} exceeds the task's learner.reward.gamma ({learner.reward.gamma:g}), "
+            f"hyperparams.gamma: {self.gamma:g} exceeds the task's interface.reward.gamma ({learner.reward.gamma:g}), "
             f"for which the default lost penalty ({lost_penalty_bound(learner.reward, learner.reward.gamma):.4g}) "
-            f"is set: being lost would pay. Set env.learner.reward.gamma to {self.gamma:g} (penalty {need:.4g}) "
-            f"or env.learner.lost_penalty to at least {need:.4g}")
+            f"is set: being lost would pay. Set env.interface.reward.gamma to {self.gamma:g} (penalty {need:.4g}) "
+            f"or env.interface.lost_penalty to at least {need:.4g}")
 
     @property
     def norm_obs(self) -> bool:

@@ -91,7 +91,7 @@ def main(argv: list[str] | None = None) -> int:
         runs = [episode_seconds(e, policy, args.seed) for _ in range(args.repeats)]
         rows[name] = (statistics.median(r[0] for r in runs), statistics.median(r[1] for r in runs))
     print(f"{config.name}: {config.num_robots} robots, {env.max_cycles} steps of {config.control_dt * 1000:g} ms, "
-          f"{config.interface} interface, {config.action.kind} actions")
+          f"{config.interface.name} interface, {config.action.kind} actions")
     print("| policy | episode (s) | in policy.act (s) | share |\n|---|---|---|---|")
     for name, (total, inside) in rows.items():
         print(f"| {name} | {total:.2f} | {inside:.2f} | {inside / total:.0%} |")

@@ -19,6 +19,38 @@ def test_scenarios_listed():
         list_scenarios("papers")
 
 
+def test_interface_settings_are_a_union_tagged_by_name_over_the_layers(tmp_path):
+    """The selected interface's settings only: the bare name is its defaults; a layer without a name
+    merges into the interface below; a layer naming another interface replaces the settings; the older
+    ``learner:`` spelling gives the same config; a dump loads back equal."""
+    from swarm_region_env.config import LearnerConfig, PaperSettings
+
+    level = load_config("level3_door")
+    assert type(level.interface) is LearnerConfig and level.interface == LearnerConfig()
+    assert type(load_config("door_circle").interface) is PaperSettings
+    clipped = load_config("level3_door", **{"interface.clip": 4.0})
+    assert clipped.interface.clip == 4.0 and clipped.interface.velocity_scale == 1.0
+    assert load_config("level3_door", learner={"clip": 4.0}) == clipped  # the older spelling
+    assert load_config("level3_door", config={"interface": {"clip": 4.0}}, interface="learner") == clipped
+    # a later layer naming the learner again keeps the settings below it; naming the paper drops them
+    assert load_config("level3_door", config={"interface": {"clip": 4.0}}, interface={"name": "learner"}) == clipped
+    paper = load_config("level3_door", config={"interface": {"clip": 4.0}}, interface="paper")
+    assert paper.interface == PaperSettings() and "clip" not in paper.model_dump()["interface"]
+    # the learner's lengths scale with the geometry; the paper's interface has none to scale
+    big = load_config("level3_door", num_robots=40)
+    assert big.interface.lost_distance == pytest.approx(2.0) and big.interface.reward.region_scale == pytest.approx(0.2)
+    for cfg in (level, clipped, paper, big):
+        assert load_config(None, config=cfg.model_dump()) == cfg
+    yaml_file = tmp_path / "clip.yaml"
+    yaml_file.write_text("interface: {name: learner, clip: 3.0, reward: {shaping: 0.5}}\n")
+    from_yaml = load_config("door_circle", config=yaml_file)
+    assert (from_yaml.interface.clip, from_yaml.interface.reward.shaping) == (3.0, 0.5)
+    with pytest.raises(ConfigError, match=r"interface: name the interface: \{name: <interface>, ...\}"):
+        load_config("door_circle", interface={"clip": 4.0})  # the paper's default interface has no settings
+    with pytest.raises(ConfigError, match=r"interface.bogus: unknown key; allowed keys here: name, velocity_scale"):
+        load_config("level3_door", **{"interface.bogus": 1})
+
+
 @pytest.mark.parametrize(
     "kwargs,fragment",
     [

@@ -1,12 +1,16 @@
 """Plug-in contracts: an interface added from a test, through its registration line only."""
 
 import itertools
+import pickle
+from typing import Literal
 
 import gymnasium
 import numpy as np
 import pytest
+from pydantic import Field
 
 from swarm_region_env import make, swarm_region_v0
+from swarm_region_env.config import InterfaceSettings, load_config
 from swarm_region_env.interfaces import INTERFACES, Interface, LearnerInterface, PaperInterface, register_interface
 
 
@@ -46,9 +50,9 @@ def position_only():
 
 
 def test_the_shipped_interfaces_implement_the_protocol():
-    cfg = make("door_circle").config
     for cls in (PaperInterface, LearnerInterface):
-        assert isinstance(cls(cfg, make("door_circle").core.backend), Interface)
+        env = make("door_circle", interface=cls.name)
+        assert isinstance(cls(env.config, env.core.backend), Interface)
     with pytest.raises(TypeError, match="missing observe"):
         register_interface("broken", type("Broken", (), {"reward": lambda s: 0, "lost": lambda s: 0,
                                                           "potential": lambda s: 0}))
@@ -57,6 +61,8 @@ def test_the_shipped_interfaces_implement_the_protocol():
 
 def test_a_new_interface_is_one_class_and_its_registration(position_only):
     env = swarm_region_v0.parallel_env(scenario="door_circle", interface="position_only", num_robots=5, duration=0.1)
+    assert env.unwrapped.config.interface.model_dump() == {"name": "position_only"}  # no settings: just its name
+    assert pickle.loads(pickle.dumps(env.unwrapped.config)) == env.unwrapped.config
     obs, _ = env.reset(seed=3)
     assert env.observation_space("robot_0").shape == (2,)
     paper = swarm_region_v0.parallel_env(scenario="door_circle", num_robots=5, duration=0.1)
@@ -68,6 +74,50 @@ def test_a_new_interface_is_one_class_and_its_registration(position_only):
     for a in env.agents:
         assert rew[a] == pytest.approx(-infos[a]["outside_distance"])
         assert np.isfinite(infos[a]["paper_reward"])  # the paper's cost is still computed beside it
+
+
+class ScaledPosition(PositionOnly):
+    """PositionOnly with settings of its own: the position is multiplied by ``scale``."""
+
+    name = "scaled_position"
+
+    class Settings(InterfaceSettings):
+        name: Literal["scaled_position"] = "scaled_position"
+        scale: float = Field(1.0, gt=0, description="factor on the observed position")
+
+    def __init__(self, cfg, backend) -> None:
+        super().__init__(cfg, backend)
+        self.scale = cfg.interface.scale
+
+    def observe(self, snap):
+        return self.scale * snap.rel
+
+
+@pytest.fixture
+def scaled_position():
+    register_interface("scaled_position", ScaledPosition)
+    yield
+    del INTERFACES["scaled_position"]
+
+
+def test_a_new_interface_brings_its_settings_into_the_config_union(scaled_position):
+    from swarm_region_env.errors import ConfigError
+
+    env = make("door_circle", interface={"name": "scaled_position", "scale": 2.0}, num_robots=5, duration=0.1)
+    assert type(env.config.interface) is ScaledPosition.Settings and env.config.interface.scale == 2.0
+    one = make("door_circle", interface="scaled_position", num_robots=5, duration=0.1)
+    assert one.config.interface.scale == 1.0
+    np.testing.assert_array_equal(env.reset_arrays(seed=1), 2.0 * one.reset_arrays(seed=1))
+    # the config round-trips through its dump, the member kept
+    assert load_config(None, config=env.config.model_dump()) == env.config
+    assert pickle.loads(pickle.dumps(env.config)) == env.config  # as worker processes receive it
+    with pytest.raises(ConfigError, match=r"interface.scale: Input should be greater than 0"):
+        make("door_circle", interface={"name": "scaled_position", "scale": -1.0})
+    with pytest.raises(ConfigError, match=r"interface.clip: unknown key; allowed keys here: name, scale"):
+        make("door_circle", interface={"name": "scaled_position", "clip": 4.0})
+    with pytest.raises(TypeError, match="Settings must subclass InterfaceSettings"):
+        register_interface("other_name", ScaledPosition)
+    assert "other_name" not in INTERFACES
 
 
 def test_an_unregistered_interface_is_refused_with_the_allowed_names():
@@ -159,7 +209,7 @@ def test_a_new_level_is_one_yaml_and_its_training_yaml(tmp_path, monkeypatch):
     monkeypatch.setenv(SCENARIOS_ENV, str(levels))  # seen by worker processes and the command line too
     assert "level5_square" in list_scenarios("level")
     env = make("level5_square")
-    assert env.config.region.shape == "square" and env.config.interface == "learner"
+    assert env.config.region.shape == "square" and env.config.interface.name == "learner"
     assert env.config.region.half_side == pytest.approx(1.4 * np.sqrt(10 / 100))  # scaled as its base level
     model = train(TrainConfig.from_sources(tmp_path / "level5_square_ppo.yaml", seed=0), tmp_path / "run",
                   progress=False)

@@ -35,7 +35,7 @@ def test_the_lost_penalty_is_derived_from_the_learners_discount_and_training_ref
     from swarm_region_env.errors import ConfigError
 
     def penalty(**learner):
-        return make("level0_static", learner=learner).interface.lost_penalty
+        return make("level0_static", interface=learner).interface.lost_penalty
 
     bound = 1.0 + 1.0 + 0.5 + 0.4 + 0.1 + 1.0  # the default weights: one step costs at most this
     assert penalty() == pytest.approx(bound / (1 - 0.99))
@@ -49,7 +49,8 @@ def test_the_lost_penalty_is_derived_from_the_learners_discount_and_training_ref
 
     smoke = "configs/train/smoke.yaml"
     TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.99})
-    with pytest.raises(ConfigError, match=r"hyperparams.gamma: 0.995 exceeds .* learner.reward.gamma \(0.99\)"):
+    with pytest.raises(ConfigError, match=r"hyperparams.gamma: 0.995 exceeds .* interface.reward.gamma \(0.99\)"):
         TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995})
-    TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "learner.reward.gamma": 0.995})
+    TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "interface.reward.gamma": 0.995})
+    # the older spelling of the learner's settings, as saved runs have it
     TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "learner.lost_penalty": 800.0})

@@ -72,12 +72,12 @@ def test_formation_score_equals_brute_force_in_a_batch(backend):
 def test_the_learners_speeds_and_lengths_scale_with_the_geometry_and_stay_exactly_at_n10():
     ten, hundred = load_config("level3_door"), load_config("level3_door", num_robots=100)
     before = {"v_max": 1.0, "velocity_scale": 1.0, "lost_distance": 1.0, "region_scale": 0.1}
-    assert (ten.action.v_max, ten.learner.velocity_scale, ten.learner.lost_distance,
-            ten.learner.reward.region_scale) == tuple(before.values())  # bit for bit the levels before
+    assert (ten.action.v_max, ten.interface.velocity_scale, ten.interface.lost_distance,
+            ten.interface.reward.region_scale) == tuple(before.values())  # bit for bit the levels before
     q = np.sqrt(10.0)
-    assert hundred.action.v_max == pytest.approx(q) and hundred.learner.lost_distance == pytest.approx(q)
-    assert hundred.learner.velocity_scale == pytest.approx(q)
-    assert hundred.learner.reward.region_scale == pytest.approx(0.1 * q)
+    assert hundred.action.v_max == pytest.approx(q) and hundred.interface.lost_distance == pytest.approx(q)
+    assert hundred.interface.velocity_scale == pytest.approx(q)
+    assert hundred.interface.reward.region_scale == pytest.approx(0.1 * q)
     # the ratio of the learner's speed bound to the region's speed is the same at every N
     for cfg in (ten, hundred, load_config("level3_door", num_robots=37)):
         assert cfg.action.v_max / cfg.motion.velocity[0] == pytest.approx(np.sqrt(10.0))

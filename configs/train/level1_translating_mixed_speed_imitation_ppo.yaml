@@ -11,7 +11,7 @@ init_from: runs/scale/level1_translating_mixed_speed_imitation_half/seed{seed}/m
 init_log_std: -1.6
 total_timesteps: 2500000            # + 2.5 M of stage 1: the N = 100 budget of every learned family
 mixed_sizes: {10: 16, 20: 8, 50: 4, 100: 2}   # 720 robots per step
-env: {num_robots: 100, learner: {observe_speed: true}}
+env: {num_robots: 100, interface: {observe_speed: true}}
 train_env: {duration: 4.0, start_time: [0.0, 4.0]}
 normalize: true
 normalize_obs: false

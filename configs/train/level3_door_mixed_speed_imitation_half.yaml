@@ -12,5 +12,5 @@ policy_net: [64, 64]
 imitation: {rounds: 10, beta: 0.5, epochs: 2, batch_size: 2048, learning_rate: 0.001, max_updates: 4000}
 total_timesteps: 2500000            # the first half of imitation+ppo's 5 M
 mixed_sizes: {10: 16, 20: 8, 50: 4, 100: 2}   # 720 robots per step
-env: {num_robots: 100, learner: {observe_speed: true}}            # the size it is evaluated at unless num_robots is set
+env: {num_robots: 100, interface: {observe_speed: true}}            # the size it is evaluated at unless num_robots is set
 train_env: {duration: 4.0, start_time: [0.0, 12.0]}

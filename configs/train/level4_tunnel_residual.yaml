@@ -6,7 +6,7 @@ algo: ppo
 total_timesteps: 3000000
 num_swarms: 32
 env: {action: {kind: force}, physics_dt: 0.002, substeps: 1,
-      learner: {reward: {gamma: 0.995}}}   # the discount below: the lost penalty is bound / (1 − γ)
+      interface: {reward: {gamma: 0.995}}}   # the discount below: the lost penalty is bound / (1 − γ)
 train_env: {duration: 4.0, start_time: [0.0, 8.0]}
 residual: true
 residual_scale: 0.05              # ± 10 N on top of the controller

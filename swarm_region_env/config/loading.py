@@ -156,6 +156,28 @@ def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+def merge_layer(base: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
+    """:func:`deep_merge` of one config layer over the layers below it, with the ``interface`` union's
+    rules: the bare name ``interface: learner`` is ``{name: learner}``; a layer that names another
+    interface than ``base`` replaces its settings instead of merging with them; and ``learner:``, the older
+    spelling of the learner interface's settings (saved runs' configs use it), merges into ``interface``
+    where the layer selects the learner or no interface, and is dropped where it selects another (the
+    settings never applied there)."""
+    layer = deep_merge({}, layer)  # dotted keys as the mappings they name
+    iface = layer.get("interface")
+    iface = {"name": iface} if isinstance(iface, str) else iface
+    legacy = layer.pop("learner", None)
+    if legacy is not None and (iface is None or iface.get("name", "learner") == "learner"):
+        iface = deep_merge(legacy, iface or {})
+    if iface is None:
+        return deep_merge(base, layer)
+    layer["interface"] = iface
+    below = base.get("interface")
+    if isinstance(below, dict) and iface.get("name", below.get("name")) != below.get("name"):
+        base = {k: v for k, v in base.items() if k != "interface"}
+    return deep_merge(base, layer)
+
+
 def scenario_data(name: str, _seen: tuple[str, ...] = ()) -> dict[str, Any]:
     """A scenario's YAML as a dict, with ``extends: <scenario>`` resolved (its keys merged over the base's)."""
     if name in _seen:
@@ -165,9 +187,7 @@ def scenario_data(name: str, _seen: tuple[str, ...] = ()) -> dict[str, Any]:
         raise ConfigError(f"extends: unknown scenario {name!r}; allowed: {', '.join(sorted(files))}")
     data = _read_yaml(files[name])
     base = data.pop("extends", None)
-    if base is None:
-        return data
-    return deep_merge(scenario_data(str(base), (*_seen, name)), data)
+    return merge_layer({} if base is None else scenario_data(str(base), (*_seen, name)), data)
 
 
 def _read_yaml(path: Path) -> dict[str, Any]:
@@ -180,12 +200,12 @@ def _read_yaml(path: Path) -> dict[str, Any]:
     return data
 
 
-def _format_error(err: ValidationError) -> str:
+def _format_error(err: ValidationError, data: dict[str, Any] | None = None) -> str:
     lines = []
     for e in err.errors():
         loc = ".".join(str(x) for x in e["loc"]) or "config"
         if e["type"] == "extra_forbidden":
-            parent = _model_at(e["loc"][:-1])
+            parent = _model_at(e["loc"][:-1], data or {})
             allowed = ", ".join(parent.model_fields) if parent else "see SwarmConfig"
             lines.append(f"{loc}: unknown key; allowed keys here: {allowed}")
         elif e["type"] == "value_error":  # our own checks: the message says it all
@@ -196,14 +216,22 @@ def _format_error(err: ValidationError) -> str:
     return "invalid swarm config:\n  " + "\n  ".join(lines)
 
 
-def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
-    """The config model at a location such as ("robot",) or ("events", 0); None if there is none."""
+def _model_at(loc: tuple[Any, ...], data: dict[str, Any]) -> type[BaseModel] | None:
+    """The config model at a location such as ("robot",) or ("events", 0) of the config ``data``; None if
+    there is none."""
     model: type[BaseModel] | None = SwarmConfig
     for part in loc:
         if isinstance(part, int):  # an item of a list field: same model
             continue
         if model is None or part not in model.model_fields:
             return None
+        if model is SwarmConfig and part == "interface":  # the union's member is the one its name picks
+            from swarm_region_env.interfaces import INTERFACES
+
+            iface = data.get("interface")
+            name = iface.get("name") if isinstance(iface, dict) else iface
+            model = INTERFACES[name].Settings if name in INTERFACES else None
+            continue
         ann = model.model_fields[part].annotation
         model = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else _inner_model(ann)
     return model
@@ -235,18 +263,18 @@ def load_config(
     if scenario is not None:
         data = scenario_data(scenario_names(scenario)[0])
     if isinstance(config, SwarmConfig):
-        data = deep_merge(data, config.model_dump(exclude_unset=True))
+        data = merge_layer(data, config.model_dump(exclude_unset=True))
     elif isinstance(config, (str, Path)):
         path = Path(config)
         if not path.is_file():
             raise ConfigError(f"config: file {str(path)!r} not found")
-        data = deep_merge(data, _read_yaml(path))
+        data = merge_layer(data, _read_yaml(path))
     elif isinstance(config, dict):
-        data = deep_merge(data, config)
+        data = merge_layer(data, config)
     elif config is not None:
         raise ConfigError(f"config: expected a YAML path, a dict or a SwarmConfig, got {type(config).__name__}")
-    data = deep_merge(data, overrides)
+    data = merge_layer(data, overrides)
     try:
         return SwarmConfig.model_validate(data).with_scaled_geometry()
     except ValidationError as err:
-        raise ConfigError(_format_error(err)) from None
+        raise ConfigError(_format_error(err, data)) from None

@@ -273,9 +273,31 @@ class LearnerRewardConfig(_Strict):
                          "lost penalty is the per-step bound / (1 − γ); train with a discount ≤ this")
 
 
-class LearnerConfig(_Strict):
-    """The learner interface (``interface: learner``): observation scales, the reward, lost robots."""
+class InterfaceSettings(_Strict):
+    """What every interface's settings have: the interface's name, the tag of the config's ``interface``
+    union (see :data:`swarm_region_env.interfaces.INTERFACES`, where each interface registers its
+    settings model). A subclass adds its interface's own fields and names it with a ``Literal``."""
 
+    name: str
+
+    def scaled(self, q: float) -> dict[str, Any]:
+        """These settings' data with their lengths and speeds times q = √(num_robots /
+        learner_reference_robots) (see :meth:`SwarmConfig.with_scaled_geometry`); none here."""
+        return self.model_dump()
+
+
+class PaperSettings(InterfaceSettings):
+    """The paper interface (``interface: paper``) has no settings of its own: its reward weights are
+    ``reward:``, its clip ``observation_clip``, which the global state reads under every interface."""
+
+    name: Literal["paper"] = "paper"
+
+
+class LearnerConfig(InterfaceSettings):
+    """The learner interface's settings (``interface: {name: learner, ...}``): observation scales, the
+    reward, lost robots."""
+
+    name: Literal["learner"] = "learner"
     velocity_scale: float = Field(1.0, gt=0, description="velocities in the observation are divided by this, m/s")
     clip: float = Field(5.0, gt=0, description="every observation value is clipped to ±clip")
     lost_distance: float = Field(1.0, gt=0, description="a robot farther outside than this (m) is lost: terminated")
@@ -288,6 +310,13 @@ class LearnerConfig(_Strict):
         "with √N under learner_reference_robots, so this tells one policy over several sizes how far its action "
         "carries")
     reward: LearnerRewardConfig = LearnerRewardConfig()
+
+    def scaled(self, q: float) -> dict[str, Any]:
+        data = self.model_dump()
+        for key in ("velocity_scale", "lost_distance"):
+            data[key] *= q
+        data["reward"]["region_scale"] *= q
+        return data
 
 
 class ControllerConfig(_Strict):

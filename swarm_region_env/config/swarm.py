@@ -5,18 +5,19 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
-from typing import Literal
+from typing import Any, Literal
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import Field, SerializeAsAny, field_validator, model_validator
 
 from swarm_region_env import packing
 from swarm_region_env.config.sections import (
     ActionConfig,
     ControllerConfig,
     EventConfig,
-    LearnerConfig,
+    InterfaceSettings,
     MotionConfig,
     ObstacleConfig,
+    PaperSettings,
     PhysicsConfig,
     RegionConfig,
     RewardConfig,
@@ -45,10 +46,11 @@ class SwarmConfig(_Strict):
     start_time: float | tuple[float, float] = Field(
         0.0, description="the episode starts at this schedule time, s, or at one drawn from [lo, hi] by the "
         "seed each episode; it then lasts `duration`")
-    interface: str = Field(
-        "paper", description="what agents observe and are rewarded with: the paper's world-frame state and cost, "
-        "the learner's region-frame observation and bounded reward, or any name registered with "
-        "interfaces.register_interface")
+    interface: SerializeAsAny[InterfaceSettings] = Field(
+        PaperSettings(), description="what agents observe and are rewarded with, and that interface's settings: "
+        "{name: paper} (the paper's world-frame state and cost; no settings), {name: learner, ...} (the learner's "
+        "region-frame observation and bounded reward, with LearnerConfig's fields), or an interface registered "
+        "with interfaces.register_interface; the bare name stands for its defaults")
     observation_clip: float | None = Field(
         None, gt=0, description="paper interface: clip positions and velocities in the observation and state to "
         "±this (m, m/s) so that every Box bound is finite; None leaves them unbounded")
@@ -91,7 +93,6 @@ class SwarmConfig(_Strict):
     start: StartConfig = StartConfig()
     sensing: SensingConfig = SensingConfig()
     reward: RewardConfig = RewardConfig()
-    learner: LearnerConfig = LearnerConfig()
     controller: ControllerConfig = ControllerConfig()
     physics: PhysicsConfig = PhysicsConfig()
     events: tuple[EventConfig, ...] = ()
@@ -121,14 +122,22 @@ class SwarmConfig(_Strict):
             raise ValueError(str(err).removeprefix("kernels: ")) from None
         return v
 
-    @field_validator("interface")
+    @field_validator("interface", mode="before")
     @classmethod
-    def _known_interface(cls, v: str) -> str:
+    def _registered_interface(cls, v: Any) -> Any:
+        """The union's members are the registered interfaces' settings models, picked by ``name``."""
         from swarm_region_env.interfaces import INTERFACES  # the registry imports this module
 
-        if v not in INTERFACES:
-            raise ValueError(f"unknown interface {v!r}; allowed: {', '.join(sorted(INTERFACES))}")
-        return v
+        name = v if isinstance(v, str) else v.get("name") if isinstance(v, dict) else getattr(v, "name", None)
+        if name is None:
+            raise ValueError(f"name the interface: {{name: <interface>, ...}} or the bare name; allowed: "
+                             f"{', '.join(sorted(INTERFACES))}")
+        if name not in INTERFACES:
+            raise ValueError(f"unknown interface {name!r}; allowed: {', '.join(sorted(INTERFACES))}")
+        model = INTERFACES[name].Settings
+        if isinstance(v, model):
+            return v
+        return model.model_validate({"name": name} if isinstance(v, str) else v)
 
     @field_validator("start_time")
     @classmethod
@@ -205,9 +214,7 @@ class SwarmConfig(_Strict):
             # the learner's actuation and scales, given at learner_reference_robots (a factor of exactly 1 there)
             q = math.sqrt(self.num_robots / self.learner_reference_robots)
             data["action"]["v_max"] *= q
-            for key in ("velocity_scale", "lost_distance"):
-                data["learner"][key] *= q
-            data["learner"]["reward"]["region_scale"] *= q
+            data["interface"] = self.interface.scaled(q)
             if self.control_reference_robots is not None and self.num_robots > self.control_reference_robots:
                 # v_max·dt, the step's reach, is what a policy acting on r-relative neighbours is calibrated to
                 shrink = math.sqrt(self.control_reference_robots / self.num_robots)

@@ -1,20 +1,24 @@
 """What agents observe and are rewarded with, one module per interface; the config's ``interface`` picks one.
 
-An interface is a class implementing :class:`Interface` (its observation layout and space, and three
-functions of a :class:`~swarm_region_env.snapshot.Snapshot`: ``observe``, ``reward``, ``lost``),
-registered by name in :data:`INTERFACES` (:func:`register_interface`). The engine reads only the
-protocol: a new interface is a new module and its registration line; the engine does not change.
+An interface is a class implementing :class:`Interface` (its settings model, its observation layout
+and space, and functions of a :class:`~swarm_region_env.snapshot.Snapshot`: ``observe``, ``reward``,
+``potential``, ``lost``), registered by name in :data:`INTERFACES` (:func:`register_interface`). The
+config's ``interface`` is the union of the registered settings models, tagged by ``name``
+(``interface: {name: learner, clip: 4.0}``, or the bare name for the defaults): the registry is the
+union's one list. The engine reads only the protocol: a new interface, with settings or without, is a
+new module and its registration line; neither the engine nor the config changes.
 """
 
 from __future__ import annotations
 
-from typing import Protocol, runtime_checkable
+from typing import ClassVar, Literal, Protocol, runtime_checkable
 
 import gymnasium
 import numpy as np
+from pydantic import create_model
 
 from swarm_region_env.backend import Backend
-from swarm_region_env.config import SwarmConfig
+from swarm_region_env.config import InterfaceSettings, SwarmConfig
 from swarm_region_env.interfaces.learner import LearnerInterface
 from swarm_region_env.interfaces.paper import PaperInterface
 
@@ -24,6 +28,7 @@ class Interface(Protocol):
     """What the engine needs of an interface. ``R`` is the number of robot rows of a step, ``D`` ``size``."""
 
     name: str
+    Settings: ClassVar[type[InterfaceSettings]]  # its member of the config's interface union; cfg.interface is one
     layout: dict[str, tuple[slice, tuple[int, ...]]]  # field → (slice of the observation, its shape)
     size: int  # D
     observation_space: gymnasium.spaces.Box  # one robot's, (D,) float32
@@ -54,16 +59,29 @@ INTERFACES: dict[str, type[Interface]] = {"paper": PaperInterface, "learner": Le
 
 
 def register_interface(name: str, cls: type[Interface]) -> None:
-    """Make ``interface: <name>`` select ``cls`` (a class implementing :class:`Interface`)."""
+    """Make ``interface: <name>`` select ``cls`` (a class implementing :class:`Interface`).
+
+    ``cls.Settings``, a subclass of :class:`~swarm_region_env.config.InterfaceSettings` whose ``name``
+    is ``Literal[<name>]``, validates the interface's settings; a class without one gets a model with no
+    settings (its config is ``{name: <name>}``)."""
     missing = [a for a in ("observe", "reward", "lost", "potential") if not callable(getattr(cls, a, None))]
     if missing:
         raise TypeError(f"{cls.__name__} does not implement the Interface protocol: missing {', '.join(missing)}")
+    settings = getattr(cls, "Settings", None)
+    if settings is None:
+        cls.Settings = create_model("Settings", __base__=InterfaceSettings, __module__=cls.__module__,
+                                    name=(Literal[name], name))
+        cls.Settings.__qualname__ = f"{cls.__qualname__}.Settings"  # where pickle finds it
+    elif not (isinstance(settings, type) and issubclass(settings, InterfaceSettings)
+              and settings.model_fields["name"].default == name):
+        raise TypeError(f"{cls.__name__}.Settings must subclass InterfaceSettings with name: Literal[{name!r}] = "
+                        f"{name!r}")
     INTERFACES[name] = cls
 
 
 def make_interface(cfg: SwarmConfig, backend: Backend) -> Interface:
     """The interface the config names."""
-    return INTERFACES[cfg.interface](cfg, backend)
+    return INTERFACES[cfg.interface.name](cfg, backend)
 
 
 __all__ = ["INTERFACES", "Interface", "LearnerInterface", "PaperInterface", "make_interface", "register_interface"]

@@ -45,7 +45,7 @@ import numpy as np
 
 from swarm_region_env import kernels
 from swarm_region_env.backend import Backend
-from swarm_region_env.config import SwarmConfig
+from swarm_region_env.config import LearnerConfig, SwarmConfig
 from swarm_region_env.observations import field_starts, layout_from_sizes
 from swarm_region_env.snapshot import Snapshot
 
@@ -80,16 +80,17 @@ class LearnerInterface:
     """Region-frame observations, bounded reward, lost robots ended (see the module docstring)."""
 
     name = "learner"
+    Settings = LearnerConfig
     can_lose = True
     fused_observation = False
     reward_is_paper = False
 
     def __init__(self, cfg: SwarmConfig, backend: Backend) -> None:
         self.cfg, self.backend = cfg, backend
-        self.settings = cfg.learner
-        self.shaping = cfg.learner.reward.shaping
+        self.settings: LearnerConfig = cfg.interface
+        self.shaping = self.settings.reward.shaping
         k = cfg.sensing.k_neighbors
-        self.layout = learner_layout(k, cfg.learner.observe_speed)
+        self.layout = learner_layout(k, self.settings.observe_speed)
         # r / (10 v_max dt): the control periods, in tens, to cross one spacing at full speed (observe_speed)
         self.speed = cfg.spacing_radius / (10.0 * cfg.action.v_max * cfg.control_dt)
         self.size = max(sl.stop for sl, _ in self.layout.values())

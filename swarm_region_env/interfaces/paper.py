@@ -13,7 +13,7 @@ import gymnasium
 import numpy as np
 
 from swarm_region_env.backend import Backend
-from swarm_region_env.config import SwarmConfig
+from swarm_region_env.config import PaperSettings, SwarmConfig
 from swarm_region_env.observations import observation_layout, observation_size
 from swarm_region_env.snapshot import Snapshot
 
@@ -37,6 +37,7 @@ class PaperInterface:
     """The paper's observation, reward and no lost robots (see the module docstring)."""
 
     name = "paper"
+    Settings = PaperSettings
 
     def __init__(self, cfg: SwarmConfig, backend: Backend) -> None:
         self.cfg, self.backend = cfg, backend
