@@ -204,21 +204,21 @@ def _square_curve(c: float, n: int = 2048) -> np.ndarray:
     )
 
 
-def circle(radius: float) -> Region:
+def circle(radius: float = 1.5) -> Region:
     return Region("circle", (Constraint(radius, radius),), (_ellipse_curve(radius, radius),))
 
 
-def ellipse(a: float, b: float) -> Region:
+def ellipse(a: float = 1.0, b: float = 2.25) -> Region:
     return Region("ellipse", (Constraint(a, b),), (_ellipse_curve(a, b),))
 
 
-def square(half_side: float) -> Region:
+def square(half_side: float = 1.4) -> Region:
     """Two slabs f1 = y1² − c², f2 = y2² − c² (the paper's square, side 2c)."""
     inf = float("inf")
     return Region("square", (Constraint(half_side, inf), Constraint(inf, half_side)), (_square_curve(half_side),))
 
 
-def ring(a: float, b: float, c: float, d: float) -> Region:
+def ring(a: float = 1.0, b: float = 2.25, c: float = 0.5, d: float = 2.0) -> Region:
     """Outer ellipse (a, b) minus inner ellipse (c, d): f1 = y1²/a² + y2²/b² − 1, f2 = 1 − y1²/c² − y2²/d²."""
     if c >= a or d >= b:
         raise ValueError(f"ring: the hole (c={c}, d={d}) must lie inside the outer ellipse (a={a}, b={b})")
@@ -229,7 +229,7 @@ def ring(a: float, b: float, c: float, d: float) -> Region:
     )
 
 
-def superellipse(a: float, b: float, p: int) -> Region:
+def superellipse(a: float = 1.0, b: float = 2.25, p: int = 4) -> Region:
     """f = (y1/a)^p + (y2/b)^p − 1, p even ≥ 2 (p = 2 is the ellipse; large p tends to a rectangle)."""
     if p < 2 or p % 2:
         raise ValueError(f"superellipse exponent p must be an even integer ≥ 2, got {p}")
@@ -240,9 +240,9 @@ def superellipse(a: float, b: float, p: int) -> Region:
 class Shape:
     """A registered region shape: its constructor and which of its parameters are lengths.
 
-    ``build``'s parameter names are the config keys of the shape (``region.<name>``, or
-    ``region.params.<name>`` for names that are not fields of the region config); the parameters in
-    ``lengths`` are in m and scale with ``scale_geometry``, the others (an exponent) do not.
+    ``build``'s parameters are the shape's config keys (``region: {shape: <name>, <parameter>: value}``;
+    its defaults are theirs, its annotations their types); the parameters in ``lengths`` are in m, must be
+    above zero and scale with ``scale_geometry``, the others (an exponent) do not.
     """
 
     build: Callable[..., Region]

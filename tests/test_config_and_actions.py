@@ -45,7 +45,7 @@ def test_interface_settings_are_a_union_tagged_by_name_over_the_layers(tmp_path)
     yaml_file.write_text("interface: {name: learner, clip: 3.0, reward: {shaping: 0.5}}\n")
     from_yaml = load_config("door_circle", config=yaml_file)
     assert (from_yaml.interface.clip, from_yaml.interface.reward.shaping) == (3.0, 0.5)
-    with pytest.raises(ConfigError, match=r"interface: name the interface: \{name: <interface>, ...\}"):
+    with pytest.raises(ConfigError, match=r"interface.clip: unknown key; allowed keys here: name$"):
         load_config("door_circle", interface={"clip": 4.0})  # the paper's default interface has no settings
     with pytest.raises(ConfigError, match=r"interface.bogus: unknown key; allowed keys here: name, velocity_scale"):
         load_config("level3_door", **{"interface.bogus": 1})
@@ -63,6 +63,8 @@ def test_interface_settings_are_a_union_tagged_by_name_over_the_layers(tmp_path)
         ({"robot": {"size": 1}}, "robot.size: unknown key; allowed keys here: radius, mass, damping"),
         ({"region": {"shape": "hexagon"}}, "unknown shape 'hexagon'; allowed: circle, ellipse, square, ring"),
         ({"region": {"shape": "ring", "c": 2.0}}, "the hole (c=2.0, d=2.0) must lie inside"),
+        ({"region": {"shape": "circle", "half_side": 2.0}}, "region.half_side: unknown key; allowed keys here: shape, "
+         "radius"),
         ({"obstacle": {"kind": "moat"}}, "obstacle.kind: Input should be 'none', 'door' or 'tunnel'"),
         ({"action": {"scale": "raw"}}, "action.scale: Input should be 'normalized' or 'physical'"),
         ({"action": {"kind": "torque"}}, "action.kind: Input should be 'force', 'velocity' or 'flow_velocity'"),

@@ -148,7 +148,7 @@ def rectangle_shape():
     del regions.SHAPES["rectangle"]
 
 
-RECTANGLE = {"shape": "rectangle", "params": {"half_width": 2.0, "half_height": 1.0}}
+RECTANGLE = {"shape": "rectangle", "half_width": 2.0, "half_height": 1.0}
 
 
 def test_a_new_region_shape_is_one_constructor_and_its_registration(rectangle_shape):
@@ -164,17 +164,28 @@ def test_a_new_region_shape_is_one_constructor_and_its_registration(rectangle_sh
     summary = run_episode(env, AnalyticController(), seed=0).summary  # the paper's controller, unchanged
     assert summary["final_fraction_inside"] == 1.0 and summary["collisions"] == 0
     scaled = make("door_circle", region=RECTANGLE, num_robots=400, scale_geometry=True, obstacle={"kind": "none"})
-    assert scaled.config.region.shape_params == {"half_width": 4.0, "half_height": 2.0}  # lengths scale with √(N/100)
+    region = scaled.config.region  # lengths scale with √(N/100)
+    assert (region.half_width, region.half_height) == (pytest.approx(4.0), pytest.approx(2.0))
+    # the older spelling of a registered shape's parameters gives the same config
+    older = make("door_circle", region={"shape": "rectangle", "params": {"half_width": 2.0, "half_height": 1.0}},
+                 num_robots=30, obstacle={"kind": "none"}, duration=0.5)
+    assert older.config == env.config
 
 
 def test_a_shape_missing_or_mistyping_its_parameters_is_refused(rectangle_shape):
     from swarm_region_env.errors import ConfigError
 
-    with pytest.raises(ConfigError, match="shape 'rectangle' needs params: half_height"):
-        make("door_circle", region={"shape": "rectangle", "params": {"half_width": 2.0}})
-    with pytest.raises(ConfigError, match=r"params \['height'\] are not parameters of shape 'rectangle'"):
-        make("door_circle", region={"shape": "rectangle", "params": {"half_width": 2.0, "half_height": 1.0,
-                                                                      "height": 1.0}})
+    with pytest.raises(ConfigError, match=r"region\.half_height: Field required"):
+        make("door_circle", region={"shape": "rectangle", "half_width": 2.0})
+    with pytest.raises(ConfigError, match=r"region\.height: unknown key; allowed keys here: shape, half_width, "
+                                          "half_height"):
+        make("door_circle", region={**RECTANGLE, "height": 1.0})
+    with pytest.raises(ConfigError, match=r"region\.half_width: Input should be greater than 0"):
+        make("door_circle", region={**RECTANGLE, "half_width": -1.0})  # a length
+    with pytest.raises(ConfigError, match=r"region\.radius: unknown key; allowed keys here: shape, half_width"):
+        make("door_circle", region={"shape": "rectangle", "radius": 1.0, "half_width": 2.0, "half_height": 1.0})
+    # a layer naming another shape replaces the region below it: door_square's half_side does not follow
+    assert make("door_square", region=RECTANGLE, num_robots=30).config.region.model_dump() == RECTANGLE
 
 
 LEVEL5 = """# a level that is not shipped: level 3 with the paper's square region

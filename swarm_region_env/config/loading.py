@@ -13,7 +13,8 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from swarm_region_env.config.sections import RegionConfig  # noqa: F401 (annotations)
+from swarm_region_env import regions
+from swarm_region_env.config.sections import region_model
 from swarm_region_env.config.swarm import SwarmConfig
 from swarm_region_env.errors import ConfigError
 
@@ -156,25 +157,30 @@ def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+# The config's unions: field → (its tag, the member a mapping without the tag is)
+UNIONS = {"interface": ("name", "paper"), "region": ("shape", "circle")}
+
+
 def merge_layer(base: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
-    """:func:`deep_merge` of one config layer over the layers below it, with the ``interface`` union's
-    rules: the bare name ``interface: learner`` is ``{name: learner}``; a layer that names another
-    interface than ``base`` replaces its settings instead of merging with them; and ``learner:``, the older
-    spelling of the learner interface's settings (saved runs' configs use it), merges into ``interface``
-    where the layer selects the learner or no interface, and is dropped where it selects another (the
-    settings never applied there)."""
+    """:func:`deep_merge` of one config layer over the layers below it, with the rules of the config's
+    unions (:data:`UNIONS`): a layer that names another member than ``base`` (``region: {shape:
+    square}`` over a circle, ``interface: paper`` over a level's learner) replaces the section instead of
+    merging with it; the bare name ``interface: learner`` is ``{name: learner}``; and ``learner:``, the
+    older spelling of the learner interface's settings (saved runs' configs use it), merges into
+    ``interface`` where the layer selects the learner or no interface, and is dropped where it selects
+    another (the settings never applied there)."""
     layer = deep_merge({}, layer)  # dotted keys as the mappings they name
-    iface = layer.get("interface")
-    iface = {"name": iface} if isinstance(iface, str) else iface
-    legacy = layer.pop("learner", None)
-    if legacy is not None and (iface is None or iface.get("name", "learner") == "learner"):
-        iface = deep_merge(legacy, iface or {})
-    if iface is None:
-        return deep_merge(base, layer)
-    layer["interface"] = iface
-    below = base.get("interface")
-    if isinstance(below, dict) and iface.get("name", below.get("name")) != below.get("name"):
-        base = {k: v for k, v in base.items() if k != "interface"}
+    if isinstance(layer.get("interface"), str):
+        layer["interface"] = {"name": layer["interface"]}
+    iface = layer.get("interface", {})
+    if isinstance(layer.get("learner"), dict) and isinstance(iface, dict):
+        legacy = layer.pop("learner")
+        if iface.get("name", "learner") == "learner":
+            layer["interface"] = deep_merge(legacy, iface)
+    for key, (tag, default) in UNIONS.items():
+        new, below = layer.get(key), base.get(key)
+        if isinstance(new, dict) and tag in new and isinstance(below, dict) and new[tag] != below.get(tag, default):
+            base = {k: v for k, v in base.items() if k != key}
     return deep_merge(base, layer)
 
 
@@ -225,16 +231,25 @@ def _model_at(loc: tuple[Any, ...], data: dict[str, Any]) -> type[BaseModel] | N
             continue
         if model is None or part not in model.model_fields:
             return None
-        if model is SwarmConfig and part == "interface":  # the union's member is the one its name picks
-            from swarm_region_env.interfaces import INTERFACES
-
-            iface = data.get("interface")
-            name = iface.get("name") if isinstance(iface, dict) else iface
-            model = INTERFACES[name].Settings if name in INTERFACES else None
+        if model is SwarmConfig and part in UNIONS:  # the union's member is the one its tag picks
+            model = _member(part, data.get(part))
             continue
         ann = model.model_fields[part].annotation
         model = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else _inner_model(ann)
     return model
+
+
+def _member(field: str, value: Any) -> type[BaseModel] | None:
+    """The member of the union ``field`` that the config value picks; None for an unknown tag."""
+    from swarm_region_env.interfaces import INTERFACES
+
+    tag, default = UNIONS[field]
+    name = value if isinstance(value, str) else value.get(tag, default) if isinstance(value, dict) else default
+    if not isinstance(name, str):
+        return None
+    if field == "interface":
+        return INTERFACES[name].Settings if name in INTERFACES else None
+    return region_model(name) if name in regions.SHAPES else None
 
 
 def _inner_model(annotation: Any) -> type[BaseModel] | None:

@@ -5,9 +5,10 @@ from __future__ import annotations
 
 import inspect
 import itertools
+import typing
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, create_model, field_validator, model_validator
 
 from swarm_region_env import regions
 from swarm_region_env.schedules import RampKind, Schedule
@@ -50,61 +51,16 @@ class RobotConfig(_Strict):
 
 
 class RegionConfig(_Strict):
-    """Region shape in its own frame y; sizes in m. Which sizes apply depends on ``shape``: the
-    parameters of its constructor in :data:`regions.SHAPES` (``regions.register_shape`` adds one)."""
+    """Region shape in its own frame y; sizes in m. A union tagged by ``shape``: each shape of
+    :data:`regions.SHAPES` is one member (:func:`region_model`), whose fields are its constructor's
+    parameters (``region: {shape: ring, a: 1.0, b: 2.25, c: 0.5, d: 2.0}``); ``regions.register_shape``
+    adds one. A key the shape does not have is an error naming the ones it has."""
 
-    shape: str = Field("circle", description="a shape of regions.SHAPES: circle, ellipse, square, ring, "
-                       "superellipse, or one registered with regions.register_shape")
-    radius: float = Field(1.5, gt=0, description="circle radius")
-    a: float = Field(1.0, gt=0, description="ellipse/ring/superellipse semi-axis along y1")
-    b: float = Field(2.25, gt=0, description="ellipse/ring/superellipse semi-axis along y2")
-    c: float = Field(0.5, gt=0, description="ring hole semi-axis along y1")
-    d: float = Field(2.0, gt=0, description="ring hole semi-axis along y2")
-    half_side: float = Field(1.4, gt=0, description="square half side (side 2.8 m)")
-    p: int = Field(4, ge=2, description="superellipse exponent, even")
-    # (name, value) pairs, sorted, so that the config stays hashable; written as a mapping in YAML
-    params: tuple[tuple[str, float], ...] = Field(
-        (), description="a registered shape's parameters that are not fields above: {name: value}")
-
-    @field_validator("params", mode="before")
-    @classmethod
-    def _params_from_mapping(cls, v: Any) -> Any:
-        return tuple(sorted(v.items())) if isinstance(v, dict) else v
-
-    @property
-    def shape_params(self) -> dict[str, float]:
-        """``params`` as a dict."""
-        return dict(self.params)
-
-    def _arguments(self) -> dict[str, Any]:
-        shape = regions.SHAPES[self.shape]
-        fields = type(self).model_fields
-        args, missing = {}, []
-        for name, param in shape.parameters.items():
-            if name in fields and name != "params":
-                args[name] = getattr(self, name)
-            elif name in self.shape_params:
-                args[name] = self.shape_params[name]
-            elif param.default is inspect.Parameter.empty:
-                missing.append(name)
-        if missing:
-            raise ValueError(f"shape {self.shape!r} needs params: {', '.join(missing)}")
-        unused = sorted(set(self.shape_params) - set(shape.parameters))
-        if unused:
-            raise ValueError(f"params {unused} are not parameters of shape {self.shape!r}; "
-                             f"its parameters: {', '.join(shape.parameters)}")
-        return args
+    shape: str
 
     def build(self) -> regions.Region:
         """The region objects with analytic gradients and Hessians."""
-        return regions.SHAPES[self.shape].build(**self._arguments())
-
-    @field_validator("shape")
-    @classmethod
-    def _known_shape(cls, v: str) -> str:
-        if v not in regions.SHAPES:
-            raise ValueError(f"unknown shape {v!r}; allowed: {', '.join(regions.SHAPES)}")
-        return v
+        return regions.SHAPES[self.shape].build(**self.model_dump(exclude={"shape"}))
 
     @model_validator(mode="after")
     def _check_shape(self) -> RegionConfig:
@@ -117,11 +73,48 @@ class RegionConfig(_Strict):
     def scaled(self, c: float) -> dict[str, Any]:
         """This region's config data with every length (m) times c."""
         data = self.model_dump()
-        for key in ("radius", "a", "b", "c", "d", "half_side"):
+        for key in regions.SHAPES[self.shape].lengths:
             data[key] *= c
-        lengths = regions.SHAPES[self.shape].lengths
-        data["params"] = {k: v * c if k in lengths else v for k, v in self.params}
         return data
+
+    def __reduce__(self):  # pickled as its data: the members are made at run time, not importable by name
+        return region_member, (self.model_dump(),)
+
+
+_REGION_MODELS: dict[tuple[str, regions.Shape], type[RegionConfig]] = {}
+
+
+def region_model(shape: str) -> type[RegionConfig]:
+    """The union's member for a shape of :data:`regions.SHAPES`: ``shape: Literal[<shape>]`` and one
+    field per parameter of its constructor (its annotation, its default; a length above zero)."""
+    entry = regions.SHAPES[shape]
+    key = (shape, entry)
+    if key not in _REGION_MODELS:
+        hints = typing.get_type_hints(entry.build)
+        fields: dict[str, Any] = {"shape": (Literal[shape], shape)}
+        for name, param in entry.parameters.items():
+            default = ... if param.default is inspect.Parameter.empty else param.default
+            length = name in entry.lengths
+            fields[name] = (hints.get(name, float), Field(default, gt=0 if length else None,
+                                                          description="m" if length else None))
+        model = create_model(f"{shape.title().replace('_', '')}Region", __base__=RegionConfig, **fields)
+        model.__doc__ = f"The {shape} region: the parameters of {entry.build.__name__}."
+        _REGION_MODELS[key] = model
+    return _REGION_MODELS[key]
+
+
+def region_member(v: Any) -> Any:
+    """The region config ``v`` (a mapping, or a member already) as its shape's member; no ``shape`` is the
+    circle, and ``params: {...}``, the older spelling of a registered shape's parameters, is read."""
+    if isinstance(v, RegionConfig):
+        return v
+    if not isinstance(v, dict):
+        return v  # pydantic names the type it wanted
+    shape = v.get("shape", "circle")
+    if not isinstance(shape, str) or shape not in regions.SHAPES:
+        raise ValueError(f"unknown shape {shape!r}; allowed: {', '.join(regions.SHAPES)}")
+    data = {**(v.get("params") or {}), **{k: x for k, x in v.items() if k != "params"}, "shape": shape}
+    return region_model(shape).model_validate(data)
 
 
 class ScheduleConfig(_Strict):

@@ -26,6 +26,7 @@ from swarm_region_env.config.sections import (
     StartConfig,
     _Strict,
     _value_or_range,
+    region_member,
 )
 
 
@@ -87,7 +88,9 @@ class SwarmConfig(_Strict):
         "numpy references as numpy)")
     action: ActionConfig = ActionConfig()
     robot: RobotConfig = RobotConfig()
-    region: RegionConfig = RegionConfig()
+    region: SerializeAsAny[RegionConfig] = Field(
+        default_factory=lambda: region_member({}), description="the region's shape and its parameters, "
+        "{shape: circle, radius: 1.5} by default (see RegionConfig)")
     motion: MotionConfig = MotionConfig()
     obstacle: ObstacleConfig = ObstacleConfig()
     start: StartConfig = StartConfig()
@@ -125,19 +128,22 @@ class SwarmConfig(_Strict):
     @field_validator("interface", mode="before")
     @classmethod
     def _registered_interface(cls, v: Any) -> Any:
-        """The union's members are the registered interfaces' settings models, picked by ``name``."""
+        """The union's members are the registered interfaces' settings models, picked by ``name`` (none: the
+        paper's)."""
         from swarm_region_env.interfaces import INTERFACES  # the registry imports this module
 
-        name = v if isinstance(v, str) else v.get("name") if isinstance(v, dict) else getattr(v, "name", None)
-        if name is None:
-            raise ValueError(f"name the interface: {{name: <interface>, ...}} or the bare name; allowed: "
-                             f"{', '.join(sorted(INTERFACES))}")
-        if name not in INTERFACES:
+        name = v if isinstance(v, str) else v.get("name", "paper") if isinstance(v, dict) else getattr(v, "name", None)
+        if not isinstance(name, str) or name not in INTERFACES:
             raise ValueError(f"unknown interface {name!r}; allowed: {', '.join(sorted(INTERFACES))}")
         model = INTERFACES[name].Settings
         if isinstance(v, model):
             return v
         return model.model_validate({"name": name} if isinstance(v, str) else v)
+
+    @field_validator("region", mode="before")
+    @classmethod
+    def _registered_shape(cls, v: Any) -> Any:
+        return region_member(v)
 
     @field_validator("start_time")
     @classmethod
