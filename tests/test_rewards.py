@@ -54,3 +54,24 @@ def test_the_lost_penalty_is_derived_from_the_learners_discount_and_training_ref
     TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "interface.reward.gamma": 0.995})
     # the older spelling of the learner's settings, as saved runs have it
     TrainConfig.from_sources(smoke, overrides={"hyperparams.gamma": 0.995, "learner.lost_penalty": 800.0})
+
+
+def test_learner_rewards_stay_in_the_interfaces_reward_range_and_sum_to_the_episode_returns():
+    """Random actions on level 3 with shaping: every step's reward of a robot that is not lost lies in
+    ``reward_range``, the range is not wider than its terms make it, and ``episode_returns`` is the sum."""
+    env = make("level3_door", interface={"reward": {"shaping": 0.5}}, duration=2.0)
+    low, high = env.core.interface.reward_range
+    w = env.config.interface.reward
+    assert (low, high) == (-(1.0 + 1.0 + 0.5 + 0.4 + 0.1 + 1.0) - 0.5 * (1 + w.gamma), 0.5 * (1 + w.gamma))
+    env.reset_arrays(seed=4)
+    rng = np.random.default_rng(1)
+    total = np.zeros(len(env.possible_agents))
+    seen_low = np.inf
+    while env.agents:
+        res = env.step_arrays(rng.uniform(-1, 1, (len(env.agents), 2)))
+        total[res.indices] += res.rewards
+        kept = ~res.terminated  # a lost robot also pays the lost penalty
+        assert (res.rewards[kept] >= low).all() and (res.rewards[kept] <= high).all()
+        seen_low = min(seen_low, res.rewards[kept].min(initial=np.inf))
+    assert seen_low < -2.0  # the test reached the reward's lower terms, not only its edge near zero
+    np.testing.assert_allclose(env.episode_returns(), total, rtol=1e-12)
