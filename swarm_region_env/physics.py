@@ -221,7 +221,7 @@ class World:
         native_ids = np.frombuffer(buf.int_buf(), dtype=np.int64).copy()
         self._sorted = np.argsort(self._ids, kind="stable")
         self._sorted_ids = self._ids[self._sorted]
-        native_rows = self._rows_of(native_ids)  # −1 for the static body
+        native_rows = kernels.rows_of(native_ids, self._sorted_ids, self._sorted)  # −1 for the static body
         self._native_robot = native_rows >= 0
         self._robot_native = native_rows[self._native_robot]  # row of each robot record, in native order
         self._row_native = np.empty(self.num_robots, dtype=np.int64)
@@ -336,14 +336,6 @@ class World:
         else:
             mean = np.asarray(command, dtype=float)
         return Contacts(robot, wall, new_pairs, new_walls, mean)
-
-    def _rows_of(self, ids: np.ndarray) -> np.ndarray:
-        if len(self._sorted_ids) == 0:
-            return np.full(len(ids), -1, dtype=int)
-        pos = np.searchsorted(self._sorted_ids, ids)
-        pos = np.clip(pos, 0, len(self._sorted_ids) - 1)
-        found = self._sorted_ids[pos] == ids
-        return np.where(found, self._sorted[pos], -1)
 
     # ----- walls --------------------------------------------------------------------------
 

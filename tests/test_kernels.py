@@ -414,3 +414,16 @@ def test_step_floor_makes_the_steps_compiled_calls():
         obs, reward = floor()
         np.testing.assert_array_equal(obs, res.observations)
         np.testing.assert_array_equal(reward, res.rewards)
+
+
+def test_rows_of_finds_each_body_id_and_marks_the_others():
+    """kernels.rows_of, the world's id → row lookup (its contact counting's too), against a dict."""
+    rng = np.random.default_rng(5)
+    for n in (0, 1, 7, 300):
+        ids = rng.choice(10_000, size=n, replace=False).astype(np.int64)
+        order = np.argsort(ids, kind="stable")
+        queries = np.concatenate([ids, rng.integers(10_000, 20_000, 5), [-1, 0]]).astype(np.int64)
+        rng.shuffle(queries)
+        row = {int(i): r for r, i in enumerate(ids)}
+        expected = [row.get(int(q), -1) for q in queries]
+        np.testing.assert_array_equal(kernels.rows_of(queries, ids[order], order), expected)

@@ -50,6 +50,7 @@ from swarm_region_env.kernels.physics import (  # noqa: F401 (the kernels' one n
     count_contacts,
     flow_velocity_targets,
     force_command,
+    rows_of,
     semi_implicit_velocity,
     track_velocity,
 )

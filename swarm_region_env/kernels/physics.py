@@ -86,6 +86,15 @@ def _row_of(body_id, sorted_ids, sorted_rows):
 
 
 @jit
+def rows_of(body_ids, sorted_ids, sorted_rows):
+    """The row of each body id (B,) through ``sorted_ids`` (ascending) and ``sorted_rows`` (−1: not a robot)."""
+    out = np.empty(body_ids.shape[0], np.int64)
+    for i in range(body_ids.shape[0]):
+        out[i] = _row_of(body_ids[i], sorted_ids, sorted_rows)
+    return out
+
+
+@jit
 def count_contacts(ints, sorted_ids, sorted_rows, swarm, robot, wall, new_pairs, new_walls, step_robot, step_wall):
     """One physics step's arbiters into the env step's contact counts, in place.
 
