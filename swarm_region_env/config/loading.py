@@ -14,7 +14,7 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from swarm_region_env import regions
-from swarm_region_env.config.sections import region_model
+from swarm_region_env.config.sections import UNIONS, region_model
 from swarm_region_env.config.swarm import SwarmConfig
 from swarm_region_env.errors import ConfigError
 
@@ -155,10 +155,6 @@ def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
         else:
             out[key] = copy.deepcopy(value)
     return out
-
-
-# The config's unions: field → (its tag, the member a mapping without the tag is)
-UNIONS = {"interface": ("name", "paper"), "region": ("shape", "circle")}
 
 
 def merge_layer(base: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:

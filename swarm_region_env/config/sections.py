@@ -50,6 +50,10 @@ class RobotConfig(_Strict):
         return _value_or_range(v, strict=False)
 
 
+# The config's unions: field → (its tag, the member a mapping without the tag is)
+UNIONS = {"interface": ("name", "paper"), "region": ("shape", "circle")}
+
+
 class RegionConfig(_Strict):
     """Region shape in its own frame y; sizes in m. A union tagged by ``shape``: each shape of
     :data:`regions.SHAPES` is one member (:func:`region_model`), whose fields are its constructor's
@@ -110,7 +114,7 @@ def region_member(v: Any) -> Any:
         return v
     if not isinstance(v, dict):
         return v  # pydantic names the type it wanted
-    shape = v.get("shape", "circle")
+    shape = v.get(*UNIONS["region"])
     if not isinstance(shape, str) or shape not in regions.SHAPES:
         raise ValueError(f"unknown shape {shape!r}; allowed: {', '.join(regions.SHAPES)}")
     data = {**(v.get("params") or {}), **{k: x for k, x in v.items() if k != "params"}, "shape": shape}

@@ -11,6 +11,7 @@ from pydantic import Field, SerializeAsAny, field_validator, model_validator
 
 from swarm_region_env import packing
 from swarm_region_env.config.sections import (
+    UNIONS,
     ActionConfig,
     ControllerConfig,
     EventConfig,
@@ -132,7 +133,8 @@ class SwarmConfig(_Strict):
         paper's)."""
         from swarm_region_env.interfaces import INTERFACES  # the registry imports this module
 
-        name = v if isinstance(v, str) else v.get("name", "paper") if isinstance(v, dict) else getattr(v, "name", None)
+        tag, default = UNIONS["interface"]
+        name = v if isinstance(v, str) else v.get(tag, default) if isinstance(v, dict) else getattr(v, tag, None)
         if not isinstance(name, str) or name not in INTERFACES:
             raise ValueError(f"unknown interface {name!r}; allowed: {', '.join(sorted(INTERFACES))}")
         model = INTERFACES[name].Settings
