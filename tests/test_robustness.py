@@ -19,19 +19,21 @@ from tests.conftest import SMALL
 VALUES = st.one_of(
     st.none(), st.booleans(), st.integers(-5, 500), st.floats(allow_nan=True, allow_infinity=True),
     st.text(max_size=8), st.lists(st.floats(-3, 3), max_size=3),
-    st.dictionaries(st.sampled_from(["shape", "radius", "kind", "knots", "mass", "a", "foo"]),
+    st.dictionaries(st.sampled_from(["shape", "radius", "kind", "knots", "mass", "a", "foo", "name", "clip",
+                                     "half_side", "reward"]),
                     st.one_of(st.floats(-2, 5), st.text(max_size=6), st.integers(-1, 3)), max_size=3),
 )
 KEYS = st.sampled_from(["num_robots", "duration", "physics_dt", "substeps", "action", "start_time", "interface",
                         "region", "robot", "obstacle", "motion", "start", "sensing", "reward", "events", "bogus",
-                        "robot.radius", "region.shape", "max_cycles", "spacing_radius", "inside_tolerance"])
+                        "robot.radius", "region.shape", "max_cycles", "spacing_radius", "inside_tolerance",
+                        "interface.name", "interface.clip", "learner", "region.half_side", "region.params"])
 
 
-@settings(max_examples=150, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
-@given(st.dictionaries(KEYS, VALUES, max_size=4))
-def test_any_config_validates_or_is_rejected_clearly(overrides):
+@settings(max_examples=300, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(["door_circle", "level3_door"]), st.dictionaries(KEYS, VALUES, max_size=4))
+def test_any_config_validates_or_is_rejected_clearly(scenario, overrides):
     try:
-        cfg = load_config("door_circle", **overrides)
+        cfg = load_config(scenario, **overrides)
     except ConfigError as err:
         text = str(err)
         assert text.startswith("invalid swarm config") or "scenario" in text or "mapping" in text

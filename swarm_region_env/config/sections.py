@@ -117,7 +117,10 @@ def region_member(v: Any) -> Any:
     shape = v.get(*UNIONS["region"])
     if not isinstance(shape, str) or shape not in regions.SHAPES:
         raise ValueError(f"unknown shape {shape!r}; allowed: {', '.join(regions.SHAPES)}")
-    data = {**(v.get("params") or {}), **{k: x for k, x in v.items() if k != "params"}, "shape": shape}
+    params = v.get("params")
+    if isinstance(params, dict):
+        v = {**params, **{k: x for k, x in v.items() if k != "params"}}
+    data = {**v, "shape": shape}
     return region_model(shape).model_validate(data)
 
 
