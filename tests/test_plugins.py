@@ -238,3 +238,21 @@ def test_a_scenario_folder_may_not_shadow_a_shipped_scenario(tmp_path):
         add_scenario_dir(tmp_path)
     with pytest.raises(ConfigError, match="not found"):
         add_scenario_dir(tmp_path / "nowhere")
+
+
+def test_a_scenario_folder_added_and_removed(tmp_path):
+    """add_scenario_dir makes a folder's YAMLs scenarios by name; remove_scenario_dir forgets them again."""
+    from swarm_region_env import add_scenario_dir, list_scenarios
+    from swarm_region_env.config import remove_scenario_dir
+    from swarm_region_env.errors import ConfigError
+
+    (tmp_path / "my_square.yaml").write_text("extends: door_square\nname: my_square\nnum_robots: 20\n")
+    add_scenario_dir(tmp_path)
+    try:
+        assert "my_square" in list_scenarios() and make("my_square").config.region.shape == "square"
+        add_scenario_dir(tmp_path)  # a second time: nothing changes
+    finally:
+        remove_scenario_dir(tmp_path)
+    assert "my_square" not in list_scenarios()
+    with pytest.raises(ConfigError, match="unknown scenario 'my_square'"):
+        make("my_square")
