@@ -120,6 +120,34 @@ def test_a_new_interface_brings_its_settings_into_the_config_union(scaled_positi
     assert "other_name" not in INTERFACES
 
 
+class LearnerVariant(LearnerInterface):
+    """The learner's interface with its reward doubled: a subclass that defines no settings of its own."""
+
+    name = "learner_variant"
+
+    def reward(self, snap, prev_potential, forces):
+        return 2.0 * super().reward(snap, prev_potential, forces)
+
+
+def test_a_subclass_of_the_learner_interface_takes_the_learners_settings_under_its_own_name():
+    register_interface("learner_variant", LearnerVariant)
+    try:
+        variant = make("level3_door", interface={"name": "learner_variant", "clip": 3.0})
+        learner = make("level3_door", interface={"clip": 3.0})
+        assert variant.config.interface.name == "learner_variant" and variant.config.interface.clip == 3.0
+        assert variant.config.interface.model_dump(exclude={"name"}) == learner.config.interface.model_dump(
+            exclude={"name"})
+        assert pickle.loads(pickle.dumps(variant.config)) == variant.config
+        np.testing.assert_array_equal(variant.reset_arrays(seed=2), learner.reset_arrays(seed=2))
+        zeros = np.zeros((len(learner.agents), 2))
+        np.testing.assert_array_equal(variant.step_arrays(zeros).rewards, 2.0 * learner.step_arrays(zeros).rewards)
+        with pytest.raises(TypeError, match="Settings must subclass InterfaceSettings"):
+            register_interface("another_name", LearnerVariant)  # its settings are named learner_variant now
+    finally:
+        INTERFACES.pop("learner_variant", None)
+    assert LearnerInterface.Settings.model_fields["name"].default == "learner"  # the parent's are untouched
+
+
 def test_an_unregistered_interface_is_refused_with_the_allowed_names():
     from swarm_region_env.errors import ConfigError
 

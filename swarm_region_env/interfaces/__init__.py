@@ -62,20 +62,22 @@ def register_interface(name: str, cls: type[Interface]) -> None:
     """Make ``interface: <name>`` select ``cls`` (a class implementing :class:`Interface`).
 
     ``cls.Settings``, a subclass of :class:`~swarm_region_env.config.InterfaceSettings` whose ``name``
-    is ``Literal[<name>]``, validates the interface's settings; a class without one gets a model with no
-    settings (its config is ``{name: <name>}``)."""
+    is ``Literal[<name>]``, validates the interface's settings. A class that does not define one gets
+    its parent's settings under its own name (a subclass of :class:`LearnerInterface` takes the
+    learner's), or none (its config is ``{name: <name>}``)."""
     missing = [a for a in ("observe", "reward", "lost", "potential") if not callable(getattr(cls, a, None))]
     if missing:
         raise TypeError(f"{cls.__name__} does not implement the Interface protocol: missing {', '.join(missing)}")
-    settings = getattr(cls, "Settings", None)
-    if settings is None:
-        cls.Settings = create_model("Settings", __base__=InterfaceSettings, __module__=cls.__module__,
-                                    name=(Literal[name], name))
-        cls.Settings.__qualname__ = f"{cls.__qualname__}.Settings"  # where pickle finds it
-    elif not (isinstance(settings, type) and issubclass(settings, InterfaceSettings)
-              and settings.model_fields["name"].default == name):
+    settings = cls.__dict__.get("Settings")
+    base = getattr(cls, "Settings", InterfaceSettings)
+    if settings is None and isinstance(base, type) and issubclass(base, InterfaceSettings):
+        settings = create_model("Settings", __base__=base, __module__=cls.__module__, name=(Literal[name], name))
+        settings.__qualname__ = f"{cls.__qualname__}.Settings"  # where pickle finds it
+    if not (isinstance(settings, type) and issubclass(settings, InterfaceSettings)
+            and settings.model_fields["name"].default == name):
         raise TypeError(f"{cls.__name__}.Settings must subclass InterfaceSettings with name: Literal[{name!r}] = "
                         f"{name!r}")
+    cls.Settings = settings
     INTERFACES[name] = cls
 
 
