@@ -25,3 +25,16 @@ def test_readme_example_runs_as_its_comments_say():
     assert len(env.possible_agents) == 101 and env.agents == []
     assert obs.shape == (6400, 73) and np.all(np.isfinite(obs))
     assert venv.num_envs == 6400
+
+
+def test_the_physics_page_lists_each_shipped_shapes_keys_and_defaults():
+    """docs/physics.md's table of region shapes against the registry (the config union's members)."""
+    import inspect
+
+    from swarm_region_env import regions
+
+    rows = dict(re.findall(r"^\| (\w+) \| (.+) \|$", (ROOT / "docs" / "physics.md").read_text(), re.M))
+    for name, shape in regions.SHAPES.items():
+        listed = re.findall(r"(\w+) \(([\d.]+)", rows[name])
+        params = [(k, p.default) for k, p in shape.parameters.items() if p.default is not inspect.Parameter.empty]
+        assert [(k, float(v)) for k, v in listed] == [(k, float(v)) for k, v in params], name
