@@ -13,8 +13,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from swarm_region_env import regions
-from swarm_region_env.config.sections import UNIONS, region_model
+from swarm_region_env.config.sections import UNIONS, union_member, union_tag
 from swarm_region_env.config.swarm import SwarmConfig
 from swarm_region_env.errors import ConfigError
 
@@ -228,24 +227,11 @@ def _model_at(loc: tuple[Any, ...], data: dict[str, Any]) -> type[BaseModel] | N
         if model is None or part not in model.model_fields:
             return None
         if model is SwarmConfig and part in UNIONS:  # the union's member is the one its tag picks
-            model = _member(part, data.get(part))
+            model = union_member(part, union_tag(part, data.get(part)))
             continue
         ann = model.model_fields[part].annotation
         model = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else _inner_model(ann)
     return model
-
-
-def _member(field: str, value: Any) -> type[BaseModel] | None:
-    """The member of the union ``field`` that the config value picks; None for an unknown tag."""
-    from swarm_region_env.interfaces import INTERFACES
-
-    tag, default = UNIONS[field]
-    name = value if isinstance(value, str) else value.get(tag, default) if isinstance(value, dict) else default
-    if not isinstance(name, str):
-        return None
-    if field == "interface":
-        return INTERFACES[name].Settings if name in INTERFACES else None
-    return region_model(name) if name in regions.SHAPES else None
 
 
 def _inner_model(annotation: Any) -> type[BaseModel] | None:

@@ -107,6 +107,27 @@ def region_model(shape: str) -> type[RegionConfig]:
     return _REGION_MODELS[key]
 
 
+def union_tag(field: str, value: Any) -> Any:
+    """The tag (:data:`UNIONS`) that a config value of the union ``field`` gives: a bare name, a mapping's
+    tag or the default member's, a member's own; None for anything else."""
+    tag, default = UNIONS[field]
+    if isinstance(value, str):
+        return value
+    return value.get(tag, default) if isinstance(value, dict) else getattr(value, tag, None)
+
+
+def union_member(field: str, name: Any) -> type[BaseModel] | None:
+    """The member of the union ``field`` (``interface``: a registered interface's ``Settings``;
+    ``region``: :func:`region_model`) that the tag ``name`` picks; None for a tag that is not registered."""
+    if not isinstance(name, str):
+        return None
+    if field == "interface":
+        from swarm_region_env.interfaces import INTERFACES  # the registry imports the config
+
+        return INTERFACES[name].Settings if name in INTERFACES else None
+    return region_model(name) if name in regions.SHAPES else None
+
+
 def region_member(v: Any) -> Any:
     """The region config ``v`` (a mapping, or a member already) as its shape's member; no ``shape`` is the
     circle, and ``params: {...}``, the older spelling of a registered shape's parameters, is read."""
@@ -114,14 +135,14 @@ def region_member(v: Any) -> Any:
         return v
     if not isinstance(v, dict):
         return v  # pydantic names the type it wanted
-    shape = v.get(*UNIONS["region"])
-    if not isinstance(shape, str) or shape not in regions.SHAPES:
+    shape = union_tag("region", v)
+    model = union_member("region", shape)
+    if model is None:
         raise ValueError(f"unknown shape {shape!r}; allowed: {', '.join(regions.SHAPES)}")
     params = v.get("params")
     if isinstance(params, dict):
         v = {**params, **{k: x for k, x in v.items() if k != "params"}}
-    data = {**v, "shape": shape}
-    return region_model(shape).model_validate(data)
+    return model.model_validate({**v, "shape": shape})
 
 
 class ScheduleConfig(_Strict):

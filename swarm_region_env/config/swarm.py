@@ -11,7 +11,6 @@ from pydantic import Field, SerializeAsAny, field_validator, model_validator
 
 from swarm_region_env import packing
 from swarm_region_env.config.sections import (
-    UNIONS,
     ActionConfig,
     ControllerConfig,
     EventConfig,
@@ -28,6 +27,8 @@ from swarm_region_env.config.sections import (
     _Strict,
     _value_or_range,
     region_member,
+    union_member,
+    union_tag,
 )
 
 
@@ -131,13 +132,12 @@ class SwarmConfig(_Strict):
     def _registered_interface(cls, v: Any) -> Any:
         """The union's members are the registered interfaces' settings models, picked by ``name`` (none: the
         paper's)."""
-        from swarm_region_env.interfaces import INTERFACES  # the registry imports this module
+        name = union_tag("interface", v)
+        model = union_member("interface", name)
+        if model is None:
+            from swarm_region_env.interfaces import INTERFACES  # the registry imports this module
 
-        tag, default = UNIONS["interface"]
-        name = v if isinstance(v, str) else v.get(tag, default) if isinstance(v, dict) else getattr(v, tag, None)
-        if not isinstance(name, str) or name not in INTERFACES:
             raise ValueError(f"unknown interface {name!r}; allowed: {', '.join(sorted(INTERFACES))}")
-        model = INTERFACES[name].Settings
         if isinstance(v, model):
             return v
         return model.model_validate({"name": name} if isinstance(v, str) else v)
