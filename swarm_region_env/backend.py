@@ -102,26 +102,32 @@ class Backend:
         return kernels.account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot,
                                contacts_wall, outside, float(tolerance))
 
-    def fused_pass(self, cfg, region: Region, motion: RegionMotion, paper_observation: bool = False):
-        """``pass(time, world) → (states, kernels.PassArrays, whether the spacing pairs came from the
-        sensed ones, the paper observation or an empty array)``: the regions' states and the
-        observation pass in one compiled call (:func:`kernels._take`) from the world's body records,
-        the scenario's constants (:class:`kernels.PassConstants`) bound once; with ``paper_observation``
-        the call also builds the paper interface's observation."""
+    @staticmethod
+    def pass_constants(cfg, region: Region, motion: RegionMotion, paper_observation: bool = False
+                       ) -> kernels.PassConstants:
+        """The scenario's constants of the fused pass (:class:`kernels.PassConstants`); with
+        ``paper_observation`` the pass also builds the paper interface's observation."""
         closed = region.closed_form
         th, s1, s2 = motion.compiled_schedules
-        constants = kernels.PassConstants(
+        return kernels.PassConstants(
             motion.start, motion.velocity, *th, *s1, *s2, *region.parameters, float(cfg.k_region),
             float(cfg.sensing.radius), int(cfg.sensing.k_neighbors), float(cfg.spacing_radius), float(cfg.k_spacing),
             region.closed_form_kind, 0.0 if closed is None else float(closed[1]), float(cfg.sensing.wall_range),
             layout_offsets(cfg.sensing.k_neighbors) if paper_observation else np.empty(0, np.int64),
             observation_size(cfg.sensing.k_neighbors))
+
+    def fused_pass(self, cfg, region: Region, motion: RegionMotion, paper_observation: bool = False):
+        """``pass(time, world) → (states, kernels.PassArrays, whether the spacing pairs came from the
+        sensed ones, the paper observation or an empty array)``: the regions' states and the
+        observation pass in one compiled call (:func:`kernels._take`) from the world's body records,
+        with :meth:`pass_constants` bound once."""
+        constants = self.pass_constants(cfg, region, motion, paper_observation)
         kernel, from_block = kernels._take, RegionStates.from_block
 
         def fused(time, world):
             t = np.asarray(time, dtype=float)
             lo, hi = world.wall_boxes
-            res = kernel(t, world.native(), world.row_native, world.offsets, world.swarm, lo, hi, *constants)
+            res = kernel(t, world.native(), world.row_native, world.offsets, world.swarm, lo, hi, constants)
             return from_block(t, res.block), res.arrays, res.in_sensed, res.observation
         return fused
 

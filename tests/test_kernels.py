@@ -355,14 +355,21 @@ def test_clocks_are_replaced_not_edited():
     assert last.clock.ended(last.time_up).done.all() and not last.clock.done[1]
 
 
-def test_fused_pass_constants_are_the_kernels_parameters_by_name():
-    """The backend passes PassConstants positionally (*constants): its fields must be _take's parameters
-    after the per-step ones, in the same order, or a value would land in another's place."""
-    import inspect
+def test_fused_pass_constants_are_one_named_structure_typed_without_their_values():
+    """_take reads the scenario's constants by name from one PassConstants. Two scenarios that differ only
+    in values share its numba type (so one compiled _take serves both); a wrong count of values is
+    refused with the fields' names."""
+    import numba
 
-    params = list(inspect.signature(kernels._take.py_func).parameters)
-    assert params[:7] == ["t", "native", "robot_native", "offsets", "swarm", "lo", "hi"]
-    assert tuple(params[7:]) == kernels.PassConstants._fields
+    def constants(**overrides):
+        core = make("door_circle", num_robots=12, **overrides).core
+        return numba.typeof(Backend.pass_constants(core.config, core.region, core.motion, paper_observation=True))
+
+    first = constants()
+    assert first == constants(**{"region.radius": 2.0, "sensing.radius": 0.7, "k_spacing": 3.0})
+    assert list(first.field_dict)[:3] == ["start", "velocity", "th_t"]
+    with pytest.raises(TypeError, match=r"takes 25 values \(start, velocity, "):
+        kernels.PassConstants(1.0, 2.0)
 
 
 def test_contact_counts_kernel_is_the_reference():

@@ -7,6 +7,8 @@ import math
 from collections import namedtuple
 
 import numpy as np
+from numba.core import types
+from numba.experimental import structref
 
 from swarm_region_env.kernels._jit import jit
 from swarm_region_env.kernels.neighbors import _sense, _spacing
@@ -19,18 +21,50 @@ from swarm_region_env.kernels.regions import (
     _region_terms,
 )
 
-# namedtuples, not dataclasses: numba builds and returns them in compiled code, read by field name there and
-# in Python. PassConstants reaches _take as its fields (*constants), which costs numba no type lookup per call.
-PassConstants = namedtuple("PassConstants", [
+_CONSTANT_FIELDS = (
     "start", "velocity",  # the path: x_o(t) = start + velocity t
     "th_t", "th_v", "th_lin", "s1_t", "s1_v", "s1_lin", "s2_t", "s2_v", "s2_lin",  # the schedules' knots
     "a", "b", "p", "factor", "k_region",  # the region's constraints (Region.parameters) and gain
     "radius", "k", "spacing_r", "k_spacing",  # sensing radius and neighbour slots; spacing radius and gain
     "outside_kind", "outside_size",  # the closed-form outside distance (−1: the caller's polyline path)
-    "wall_range", "obs_offsets", "obs_size"])  # wall sensing; the paper observation's field starts and size
-"""The scenario's constants of the fused pass, bound once (:meth:`backend.Backend.fused_pass`): the
-parameters of :func:`_take` after its per-step ones, by name and in order."""
+    "wall_range", "obs_offsets", "obs_size")  # wall sensing; the paper observation's field starts and size
 
+
+@structref.register
+class PassConstantsType(types.StructRef):
+    """numba's type of a :class:`PassConstants`: its fields' types, never their values (one compiled
+    :func:`_take` per scenario layout, not one per value)."""
+
+    def preprocess_fields(self, fields):
+        return tuple((name, types.unliteral(t)) for name, t in fields)
+
+
+class PassConstants(structref.StructRefProxy):
+    """The scenario's constants of the fused pass, bound once (:meth:`backend.Backend.fused_pass`) and
+    read by name in :func:`_take`; built positionally, in the order of the comments on
+    ``_CONSTANT_FIELDS``. A structref, not a namedtuple: numba reads a namedtuple argument's type
+    field by field on every call, a structref's at once."""
+
+    __slots__ = ()
+
+    def __new__(cls, *values):
+        if len(values) != len(_CONSTANT_FIELDS):
+            raise TypeError(f"PassConstants takes {len(_CONSTANT_FIELDS)} values ({', '.join(_CONSTANT_FIELDS)}), "
+                            f"got {len(values)}")
+        return _new_constants(*values)
+
+
+structref.define_proxy(PassConstants, PassConstantsType, _CONSTANT_FIELDS)
+
+
+@jit
+def _new_constants(*values):
+    """A :class:`PassConstants` built in compiled code (cached on disk, unlike structref's own constructor)."""
+    return PassConstants(*values)
+
+
+# namedtuples, not dataclasses: numba builds and returns them in compiled code, read by field name there and
+# in Python.
 PassArrays = namedtuple("PassArrays", [
     "x", "v", "rel", "y", "f", "region_penalty", "neighbors", "neighbor_distance", "spacing_pairs", "spacing_d2",
     "spacing_penalty", "outside", "wall_vector", "wall_distance", "sensed", "status"])
@@ -113,29 +147,25 @@ def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv
 
 
 @jit
-def _take(t, native, robot_native, offsets, swarm, lo, hi, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin,
-          s2_t, s2_v, s2_lin, a, b, p, factor, k_region, radius, k, spacing_r, k_spacing, outside_kind, outside_size,
-          wall_range, obs_offsets, obs_size):
+def _take(t, native, robot_native, offsets, swarm, lo, hi, c):
     """The regions' states at times t (K,) (:func:`region_states`) and then the observation pass
-    (:func:`_observe_pass`), in one call; returns a :class:`FusedPass`, whose paper observation
-    (R, obs_size) is built by :func:`_observations` with field starts ``obs_offsets``, or is (0, 0)
-    when those are empty or the pass did not finish its neighbour table.
-
-    The parameters after ``hi`` are :class:`PassConstants`' fields in its order (the caller passes
-    ``*constants``; a test holds the two to the same names): a namedtuple argument would cost numba a
-    type lookup per call that positional ones do not."""
-    block, xo, s, C, C_inv = _region_block(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v,
-                                           s2_lin)
+    (:func:`_observe_pass`), with the scenario's :class:`PassConstants` ``c``, in one call; returns a
+    :class:`FusedPass`, whose paper observation (R, c.obs_size) is built by :func:`_observations`
+    with field starts ``c.obs_offsets``, or is (0, 0) when those are empty or the pass did not
+    finish its neighbour table."""
+    block, xo, s, C, C_inv = _region_block(t, c.start, c.velocity, c.th_t, c.th_v, c.th_lin, c.s1_t, c.s1_v,
+                                           c.s1_lin, c.s2_t, c.s2_v, c.s2_lin)
     s_max = -np.inf
     for i in range(s.shape[0]):
         s_max = max(s_max, s[i, 0], s[i, 1])
     # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair
-    in_sensed = spacing_r * s_max < radius
-    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, a, b, p, factor, k_region,
-                        radius, k, spacing_r, k_spacing, in_sensed, outside_kind, outside_size, lo, hi, wall_range)
-    if obs_offsets.shape[0] == 0 or out.status != -1:
+    in_sensed = c.spacing_r * s_max < c.radius
+    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, c.a, c.b, c.p, c.factor,
+                        c.k_region, c.radius, c.k, c.spacing_r, c.k_spacing, in_sensed, c.outside_kind,
+                        c.outside_size, lo, hi, c.wall_range)
+    if c.obs_offsets.shape[0] == 0 or out.status != -1:
         return FusedPass(block, out, in_sensed, np.empty((0, 0)))
-    obs = np.empty((robot_native.shape[0], obs_size))
+    obs = np.empty((robot_native.shape[0], c.obs_size))
     _observations(out.rel, out.v, block[:, PUBLISHED_FIRST:PUBLISHED_END], swarm, out.neighbors, out.wall_vector,
-                  out.wall_distance, obs_offsets, obs)
+                  out.wall_distance, c.obs_offsets, obs)
     return FusedPass(block, out, in_sensed, obs)
