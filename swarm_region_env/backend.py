@@ -108,9 +108,8 @@ class Backend:
         """The scenario's constants of the fused pass (:class:`kernels.PassConstants`); with
         ``paper_observation`` the pass also builds the paper interface's observation."""
         closed = region.closed_form
-        th, s1, s2 = motion.compiled_schedules
         return kernels.PassConstants(
-            motion.start, motion.velocity, *th, *s1, *s2, *region.parameters, float(cfg.k_region),
+            motion.start, motion.velocity, *motion.compiled_schedules, *region.parameters, float(cfg.k_region),
             float(cfg.sensing.radius), int(cfg.sensing.k_neighbors), float(cfg.spacing_radius), float(cfg.k_spacing),
             region.closed_form_kind, 0.0 if closed is None else float(closed[1]), float(cfg.sensing.wall_range),
             layout_offsets(cfg.sensing.k_neighbors) if paper_observation else np.empty(0, np.int64),

@@ -367,8 +367,8 @@ def test_fused_pass_constants_are_one_named_structure_typed_without_their_values
 
     first = constants()
     assert first == constants(**{"region.radius": 2.0, "sensing.radius": 0.7, "k_spacing": 3.0})
-    assert list(first.field_dict)[:3] == ["start", "velocity", "th_t"]
-    with pytest.raises(TypeError, match=r"takes 25 values \(start, velocity, "):
+    assert list(first.field_dict)[:3] == ["start", "velocity", "theta"]
+    with pytest.raises(TypeError, match=r"takes 19 values \(start, velocity, "):
         kernels.PassConstants(1.0, 2.0)
 
 

@@ -23,7 +23,7 @@ from swarm_region_env.kernels.regions import (
 
 _CONSTANT_FIELDS = (
     "start", "velocity",  # the path: x_o(t) = start + velocity t
-    "th_t", "th_v", "th_lin", "s1_t", "s1_v", "s1_lin", "s2_t", "s2_v", "s2_lin",  # the schedules' knots
+    "theta", "s1", "s2",  # the schedules, each (times, values, linear)
     "a", "b", "p", "factor", "k_region",  # the region's constraints (Region.parameters) and gain
     "radius", "k", "spacing_r", "k_spacing",  # sensing radius and neighbour slots; spacing radius and gain
     "outside_kind", "outside_size",  # the closed-form outside distance (−1: the caller's polyline path)
@@ -77,16 +77,14 @@ pairs are within the sensed ones, and the paper observation ((0, 0) where none w
 
 
 @jit
-def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv, a, b, p, factor, k_region,
-                  radius, k, spacing_r, k_spacing, spacing_from_sensed, outside_kind, outside_size, lo, hi,
-                  wall_range):
+def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv, spacing_from_sensed, lo, hi, c):
     """The whole observation pass of :meth:`snapshot.Observer.take` in one call, from pymunk's body records.
 
     ``native`` (B, 4): position and velocity of every body in pymunk's order; ``robot_native`` (R,)
     the record of each row; ``offsets`` (K, 2) each swarm's place in the space (subtracted when
-    K > 1, as :meth:`physics.World.read`). The pieces are the kernels above, in the same order.
-    ``spacing_from_sensed`` False leaves the spacing pairs to the caller (they need a wider
-    search than sensing); ``outside_kind`` −1 leaves the outside distances to the caller (a
+    K > 1, as :meth:`physics.World.read`); ``c`` the :class:`PassConstants`. The pieces are the kernels
+    above, in the same order. ``spacing_from_sensed`` False leaves the spacing pairs to the caller (they
+    need a wider search than sensing); ``c.outside_kind`` −1 leaves the outside distances to the caller (a
     region without a closed form). Returns the snapshot's arrays, then a status: −1, or the
     first row whose state is not finite (nothing else is then filled), or −2 when the grid was
     too sparse and the caller must sense (the rest is filled).
@@ -94,9 +92,9 @@ def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv
     n = robot_native.shape[0]
     x, v = np.empty((n, 2)), np.empty((n, 2))
     rel, y = np.empty((n, 2)), np.empty((n, 2))
-    m = a.shape[0]
+    m = c.a.shape[0]
     f, region_pen = np.empty((n, m)), np.empty(n)
-    index, distance = np.empty((n, k), np.int64), np.empty((n, k))
+    index, distance = np.empty((n, c.k), np.int64), np.empty((n, c.k))
     outside, wall_vec, wall_dist = np.empty(n), np.empty((n, 2)), np.empty(n)
     spacing_pen = np.zeros(n)
     status = -1
@@ -122,26 +120,26 @@ def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv
         # y = C (x − x_o), summed in the order of numpy's einsum (no fused multiply-add)
         y[i, 0] = C[sw, 0, 0] * r0 + C[sw, 0, 1] * r1
         y[i, 1] = C[sw, 1, 0] * r0 + C[sw, 1, 1] * r1
-    _region_terms(y, a, b, p, factor, k_region, f, region_pen)
+    _region_terms(y, c.a, c.b, c.p, c.factor, c.k_region, f, region_pen)
     count = 0
     if n < 2:
         index.fill(-1)
         distance.fill(np.inf)
     else:
-        count = _sense(x, swarm, num_swarms, radius, index, distance, pairs)
+        count = _sense(x, swarm, num_swarms, c.radius, index, distance, pairs)
         if count > pairs.shape[0]:
             pairs = np.empty((count, 2), np.int64)
-            _sense(x, swarm, num_swarms, radius, index, distance, pairs)
+            _sense(x, swarm, num_swarms, c.radius, index, distance, pairs)
         if count < 0:
             status, count = -2, 0
     sensed = pairs[:count]
     close, d2 = np.empty((count, 2), np.int64), np.empty(count)
     kept = 0
     if spacing_from_sensed and status == -1:
-        kept = _spacing(sensed, y, spacing_r, k_spacing, close, d2, spacing_pen)
-    if outside_kind >= 0:
-        _outside_distances(y, f, C_inv, swarm, outside_kind, outside_size, outside)
-    _wall_vectors(x, lo, hi, wall_range, wall_vec, wall_dist)
+        kept = _spacing(sensed, y, c.spacing_r, c.k_spacing, close, d2, spacing_pen)
+    if c.outside_kind >= 0:
+        _outside_distances(y, f, C_inv, swarm, c.outside_kind, c.outside_size, outside)
+    _wall_vectors(x, lo, hi, c.wall_range, wall_vec, wall_dist)
     return PassArrays(x, v, rel, y, f, region_pen, index, distance, close[:kept], d2[:kept], spacing_pen, outside,
                       wall_vec, wall_dist, sensed, status)
 
@@ -153,16 +151,13 @@ def _take(t, native, robot_native, offsets, swarm, lo, hi, c):
     :class:`FusedPass`, whose paper observation (R, c.obs_size) is built by :func:`_observations`
     with field starts ``c.obs_offsets``, or is (0, 0) when those are empty or the pass did not
     finish its neighbour table."""
-    block, xo, s, C, C_inv = _region_block(t, c.start, c.velocity, c.th_t, c.th_v, c.th_lin, c.s1_t, c.s1_v,
-                                           c.s1_lin, c.s2_t, c.s2_v, c.s2_lin)
+    block, xo, s, C, C_inv = _region_block(t, c.start, c.velocity, c.theta, c.s1, c.s2)
     s_max = -np.inf
     for i in range(s.shape[0]):
         s_max = max(s_max, s[i, 0], s[i, 1])
     # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair
     in_sensed = c.spacing_r * s_max < c.radius
-    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, c.a, c.b, c.p, c.factor,
-                        c.k_region, c.radius, c.k, c.spacing_r, c.k_spacing, in_sensed, c.outside_kind,
-                        c.outside_size, lo, hi, c.wall_range)
+    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, in_sensed, lo, hi, c)
     if c.obs_offsets.shape[0] == 0 or out.status != -1:
         return FusedPass(block, out, in_sensed, np.empty((0, 0)))
     obs = np.empty((robot_native.shape[0], c.obs_size))

@@ -77,12 +77,13 @@ def outside_distances(y: np.ndarray, f: np.ndarray, C_inv: np.ndarray, swarm: np
 
 
 @jit
-def _schedule(t, times, values, linear, two, three):
-    """(v, dv/dt, d²v/dt²) of a knot schedule at time t, the package's one schedule evaluation
+def _schedule(t, schedule, two, three):
+    """(v, dv/dt, d²v/dt²) at time t of a knot schedule (times, values, linear), the package's one schedule evaluation
     (:meth:`schedules.Schedule.at` calls it): powers through pow, as Python's ``**`` and numpy's
     ``float_power`` round (tests/oracles.py's reference agrees bit for bit). The exponents come in as
     arguments: compiled as constants, LLVM turns pow(x, 2) into x·x, which rounds differently from
     pow in about one case in a thousand."""
+    times, values, linear = schedule
     n = times.shape[0]
     if n == 1 or t < times[0]:
         return values[0], 0.0, 0.0
@@ -135,17 +136,17 @@ def frame(theta, theta_dot, theta_ddot, s, s_dot, s_ddot, two, three):
 
 
 @jit
-def _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin,
-                   xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, two, three):
+def _region_states(t, start, velocity, theta, s1, s2, xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, two,
+                   three):
     for i in range(t.shape[0]):
         ti = t[i]
         for d in range(2):
             xo[i, d] = start[d] + velocity[d] * ti
             xo_dot[i, d] = velocity[d]
-        th, wd, wdd = _schedule(ti, th_t, th_v, th_lin, two, three)
+        th, wd, wdd = _schedule(ti, theta, two, three)
         ang[i, 0], ang[i, 1], ang[i, 2] = th, wd, wdd
-        a = _schedule(ti, s1_t, s1_v, s1_lin, two, three)
-        b = _schedule(ti, s2_t, s2_v, s2_lin, two, three)
+        a = _schedule(ti, s1, two, three)
+        b = _schedule(ti, s2, two, three)
         s[i, 0], s_dot[i, 0], s_ddot[i, 0] = a[0], a[1], a[2]
         s[i, 1], s_dot[i, 1], s_ddot[i, 1] = b[0], b[1], b[2]
         _frame(th, wd, wdd, s[i], s_dot[i], s_ddot[i], C[i], C_dot[i], C_ddot[i], two, three)
@@ -162,14 +163,15 @@ PUBLISHED_FIRST, PUBLISHED_END = 2, 15  # the published values' columns (motion.
 
 
 @jit
-def _region_block(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin):
-    """The K regions at times t in one (K, 31) block (see REGION_BLOCK), and xo, s, C, C⁻¹ on their own."""
+def _region_block(t, start, velocity, theta, s1, s2):
+    """The K regions at times t in one (K, 31) block (see REGION_BLOCK), and xo, s, C, C⁻¹ on their own;
+    ``theta``, ``s1``, ``s2``: (times, values, linear) of each schedule."""
     K = t.shape[0]
     xo, xo_dot, ang = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 3))
     s, s_dot, s_ddot = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 2))
     C, C_dot, C_ddot, C_inv = np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2))
-    _region_states(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2_t, s2_v, s2_lin, xo, xo_dot, ang,
-                   s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, 2.0, 3.0)
+    _region_states(t, start, velocity, theta, s1, s2, xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv,
+                   2.0, 3.0)
     block = np.empty((K, REGION_BLOCK))
     for i in range(K):
         block[i, 0], block[i, 1], block[i, 2], block[i, 3], block[i, 4], block[i, 5] = (
@@ -187,5 +189,4 @@ def _region_block(t, start, velocity, th_t, th_v, th_lin, s1_t, s1_v, s1_lin, s2
 def region_states(t: np.ndarray, start: np.ndarray, velocity: np.ndarray, schedules: tuple) -> np.ndarray:
     """As :meth:`motion.RegionMotion.states`, in one pass: the (K, 31) block of REGION_BLOCK;
     ``schedules`` = ((times, values, linear) of θ, s1, s2)."""
-    (a, b, c), (d, e, f), (g, h, i) = schedules
-    return _region_block(t, start, velocity, a, b, c, d, e, f, g, h, i)[0]
+    return _region_block(t, start, velocity, *schedules)[0]
