@@ -108,12 +108,16 @@ class Backend:
         """The scenario's constants of the fused pass (:class:`kernels.PassConstants`); with
         ``paper_observation`` the pass also builds the paper interface's observation."""
         closed = region.closed_form
+        theta, s1, s2 = motion.compiled_schedules
+        a, b, p, factor = region.parameters
+        k = cfg.sensing.k_neighbors
         return kernels.PassConstants(
-            motion.start, motion.velocity, *motion.compiled_schedules, *region.parameters, float(cfg.k_region),
-            float(cfg.sensing.radius), int(cfg.sensing.k_neighbors), float(cfg.spacing_radius), float(cfg.k_spacing),
-            region.closed_form_kind, 0.0 if closed is None else float(closed[1]), float(cfg.sensing.wall_range),
-            layout_offsets(cfg.sensing.k_neighbors) if paper_observation else np.empty(0, np.int64),
-            observation_size(cfg.sensing.k_neighbors))
+            start=motion.start, velocity=motion.velocity, theta=theta, s1=s1, s2=s2, a=a, b=b, p=p, factor=factor,
+            k_region=float(cfg.k_region), radius=float(cfg.sensing.radius), k=int(k),
+            spacing_r=float(cfg.spacing_radius), k_spacing=float(cfg.k_spacing), outside_kind=region.closed_form_kind,
+            outside_size=0.0 if closed is None else float(closed[1]), wall_range=float(cfg.sensing.wall_range),
+            obs_offsets=layout_offsets(k) if paper_observation else np.empty(0, np.int64),
+            obs_size=observation_size(k))
 
     def fused_pass(self, cfg, region: Region, motion: RegionMotion, paper_observation: bool = False):
         """``pass(time, world) → (states, kernels.PassArrays, whether the spacing pairs came from the

@@ -357,7 +357,7 @@ def test_clocks_are_replaced_not_edited():
 
 def test_fused_pass_constants_are_one_named_structure_typed_without_their_values():
     """_take reads the scenario's constants by name from one PassConstants. Two scenarios that differ only
-    in values share its numba type (so one compiled _take serves both); a wrong count of values is
+    in values share its numba type (so one compiled _take serves both); a missing or unknown field is
     refused with the fields' names."""
     import numba
 
@@ -368,8 +368,8 @@ def test_fused_pass_constants_are_one_named_structure_typed_without_their_values
     first = constants()
     assert first == constants(**{"region.radius": 2.0, "sensing.radius": 0.7, "k_spacing": 3.0})
     assert list(first.field_dict)[:3] == ["start", "velocity", "theta"]
-    with pytest.raises(TypeError, match=r"takes 19 values \(start, velocity, "):
-        kernels.PassConstants(1.0, 2.0)
+    with pytest.raises(TypeError, match=r"missing fields \['velocity', .*unknown fields \['speed'\]"):
+        kernels.PassConstants(start=np.zeros(2), speed=np.zeros(2))
 
 
 def test_contact_counts_kernel_is_the_reference():

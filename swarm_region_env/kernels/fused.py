@@ -40,18 +40,20 @@ class PassConstantsType(types.StructRef):
 
 
 class PassConstants(structref.StructRefProxy):
-    """The scenario's constants of the fused pass, bound once (:meth:`backend.Backend.fused_pass`) and
-    read by name in :func:`_take`; built positionally, in the order of the comments on
-    ``_CONSTANT_FIELDS``. A structref, not a namedtuple: numba reads a namedtuple argument's type
-    field by field on every call, a structref's at once."""
+    """The scenario's constants of the fused pass, bound once (:meth:`backend.Backend.pass_constants`) and
+    read by name in :func:`_take`; built by keyword, one per field of ``_CONSTANT_FIELDS`` (what each is:
+    the comments there). A structref, not a namedtuple: numba reads a namedtuple argument's type field
+    by field on every call, a structref's at once."""
 
     __slots__ = ()
 
-    def __new__(cls, *values):
-        if len(values) != len(_CONSTANT_FIELDS):
-            raise TypeError(f"PassConstants takes {len(_CONSTANT_FIELDS)} values ({', '.join(_CONSTANT_FIELDS)}), "
-                            f"got {len(values)}")
-        return _new_constants(*values)
+    def __new__(cls, **fields):
+        missing = [name for name in _CONSTANT_FIELDS if name not in fields]
+        unknown = sorted(set(fields) - set(_CONSTANT_FIELDS))
+        if missing or unknown:
+            raise TypeError(f"PassConstants: missing fields {missing}, unknown fields {unknown}; "
+                            f"it takes {', '.join(_CONSTANT_FIELDS)}")
+        return _new_constants(*(fields[name] for name in _CONSTANT_FIELDS))
 
 
 structref.define_proxy(PassConstants, PassConstantsType, _CONSTANT_FIELDS)
@@ -59,7 +61,8 @@ structref.define_proxy(PassConstants, PassConstantsType, _CONSTANT_FIELDS)
 
 @jit
 def _new_constants(*values):
-    """A :class:`PassConstants` built in compiled code (cached on disk, unlike structref's own constructor)."""
+    """A :class:`PassConstants` from its fields' values in order, built in compiled code (cached on disk,
+    unlike structref's own constructor)."""
     return PassConstants(*values)
 
 
