@@ -43,8 +43,8 @@ def _filled(method):
 
 class LazyInfos(dict):
     """PettingZoo's ``infos``: a real dict, agent → info dict, whose per-agent dicts are built from
-    the step's columns when a value is first read (a hundred dicts of seven floats cost more than
-    the physics step, and most training loops never read them). Keys, ``len`` and ``in`` need no
+    the step's columns when a value is first read (building a hundred small dicts each step is a large share of it,
+    and most training loops never read them). Keys, ``len`` and ``in`` need no
     building; every read of a value, every write and every copy builds them all first, after which
     it is an ordinary dict. It pickles as a plain dict."""
 
@@ -192,7 +192,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             raise KeyError(f"actions: missing actions for live agents {missing[:5]} ({len(missing)} in all)")
         try:
             rows = list(actions.values()) if in_order else [actions[a] for a in self.agents]
-            array = np.asarray(rows)  # float64 and checked by step_arrays (float32 rows convert faster as one array)
+            array = np.asarray(rows)  # one conversion of all the rows; float64 and checked by step_arrays
         except (TypeError, ValueError) as err:
             raise ValueError(f"actions: each action must be a numeric array of shape (2,): {err}") from None
         res = self.step_arrays(array)
@@ -214,7 +214,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
 
     def _blank_dicts(self, names: list[str]) -> tuple[dict, dict]:
         """Agent → False and agent → None for these names, made once while the agents stay the same
-        (copying a dict costs a tenth of building one from a hundred keys)."""
+        (copying a dict is much cheaper than building one from a hundred keys)."""
         if self._blank is None or self._blank[0] != names:
             self._blank = (list(names), dict.fromkeys(names, False), dict.fromkeys(names))
         return self._blank[1], self._blank[2]

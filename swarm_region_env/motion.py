@@ -66,7 +66,7 @@ class RegionState:
 
 
 def inverse2(m: np.ndarray) -> np.ndarray:
-    """Inverse of a 2×2 matrix in closed form (np.linalg.inv costs ten times more at this size)."""
+    """Inverse of a 2×2 matrix in closed form (np.linalg.inv's LAPACK call is mostly overhead at this size)."""
     a, b, c, d = m[0, 0], m[0, 1], m[1, 0], m[1, 1]
     det = a * d - b * c
     return np.array([[d, -b], [-c, a]]) / det

@@ -2,8 +2,8 @@
 
 The step senses with the kernels' cell grid (:mod:`kernels`, numba: both in one pass); this is the
 path it gives way to when a swarm is spread too thin for the grid, and the spacing search wider than
-sensing. ``query_pairs`` at the sensing radius (several times cheaper than a k-nearest query), then
-the K nearest picked from the pairs by one sort, with the grid's result.
+sensing. ``query_pairs`` at the sensing radius, then the K nearest picked from the pairs by one
+sort, with the grid's result.
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ def nearest_from_pairs(points: np.ndarray, pairs: np.ndarray, k: int) -> tuple[n
     src = np.concatenate([pairs[:, 0], pairs[:, 1]])
     dst = np.concatenate([pairs[:, 1], pairs[:, 0]])
     offset = points[dst] - points[src]
-    # sqrt of the sum, not hypot: the compiled kernels compute it the same way, and faster
+    # sqrt of the sum, not hypot: the compiled kernels compute it the same way (so the two agree bit for bit)
     dist = np.sqrt(offset[:, 0] * offset[:, 0] + offset[:, 1] * offset[:, 1])
     # One float key, robot then distance: one argsort instead of a two-key lexsort.
     key = src + dist * (0.999 / (dist.max() + 1e-300))

@@ -59,7 +59,7 @@ class VectorStep:
     @cached_property
     def final_observations(self) -> np.ndarray:
         """(K·P, D): the last observation of the rows done in this step, zeros elsewhere (built when read:
-        most steps end nothing, and at K·P = 640 rows the zeros alone cost a fifth of a step)."""
+        most steps end nothing, and zeroing every row each step would be a large share of the step)."""
         out = np.zeros_like(self.observations)
         out[self.done_rows] = self.done_observations
         return out
