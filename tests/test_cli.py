@@ -167,11 +167,12 @@ def test_a_fault_inside_the_package_exits_1_with_its_traceback(error, tmp_path):
 
 
 def test_a_missing_extra_is_one_line_naming_the_module_but_a_broken_import_is_a_fault(tmp_path):
-    missing = ("import sys; sys.modules['stable_baselines3'] = None\n"
+    # both of the rl extra's modules blocked, so that the message is the same with or without the extra installed
+    missing = ("import sys; sys.modules['torch'] = sys.modules['stable_baselines3'] = None\n"
                "from baselines.cli import main; sys.exit(main(['train', '--timesteps', '10', '--quiet']))")
     res = subprocess.run([sys.executable, "-c", missing], capture_output=True, text=True, cwd=tmp_path)
     assert res.returncode == 2 and res.stderr.count("\n") == 1, res.stderr
-    assert "'stable_baselines3' is not installed" in res.stderr and "swarm-region-env[rl]" in res.stderr
+    assert "'torch' is not installed" in res.stderr and "swarm-region-env[rl]" in res.stderr
     broken = ("import sys; sys.modules['baselines.show'] = None\n"
               "from baselines.cli import main; sys.exit(main(['show', '--scenario', 'level0_static']))")
     res = subprocess.run([sys.executable, "-c", broken], capture_output=True, text=True, cwd=tmp_path)
