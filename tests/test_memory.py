@@ -6,6 +6,7 @@ import gc
 import json
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,7 @@ import pymunk
 import pymunk.batch as pb
 import pytest
 
+from swarm_region_env import make, pymunk_native
 from swarm_region_env.pymunk_native import Buffer
 
 STATM = Path("/proc/self/statm")
@@ -68,3 +70,42 @@ def test_buffers_free_their_arrays_and_never_a_callers_memory():
     cycle(5000)  # pymunk's own Buffer: 5,000 × 6.4 kB and two headers, never freed: over 32 MB
     # in this (test worker's) process, whose RSS moves by a few MB with what other tests loaded
     assert rss() - before < 8_000_000
+
+
+class _NoFree:
+    """pymunk's ``lib`` without its free functions (a pymunk whose layout :class:`Buffer` does not know)."""
+
+    def __getattr__(self, name):
+        if name.endswith("ArrayFree"):
+            raise AttributeError(name)
+        return getattr(pymunk_native.lib, name)
+
+
+@pytest.mark.parametrize("change", ["no free function", "no cffi module", "another array type"])
+def test_a_pymunk_layout_it_does_not_know_warns_and_uses_pymunks_own_buffers(monkeypatch, change):
+    if change == "no free function":
+        monkeypatch.setattr(pymunk_native, "lib", _NoFree())
+    elif change == "no cffi module":
+        monkeypatch.setattr(pymunk_native, "ffi", None)
+    else:
+        monkeypatch.setattr(pymunk_native, "_ARRAYS", (("_float_arr", "pmIntArray", "pmIntArrayFree"),))
+    monkeypatch.setattr(pymunk_native, "_warned", [])
+    with pytest.warns(RuntimeWarning, match="buffer layout is not the one"):
+        buf = Buffer()
+    assert not buf._owns and pymunk_native.layout_problem(buf) is not None
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        Buffer()  # once per difference, not per buffer
+        env = make("door_circle", num_robots=10, duration=0.1)  # a world's five buffers
+        env.reset_arrays(seed=0)
+        x0 = env.core.world.read()[0]
+        env.step_arrays(np.ones((10, 2)))
+        assert np.all(np.isfinite(env.core.world.read()[0])) and not np.array_equal(env.core.world.read()[0], x0)
+    data = np.arange(8.0)
+    buf.set_float_buf(data)
+    assert np.array_equal(np.frombuffer(buf.float_buf(), dtype=np.float64), data)
+
+
+def test_the_installed_pymunk_has_the_layout_buffers_free():
+    # what CI installs: if pymunk changes it, this fails rather than the memory tests passing on a warning
+    assert pymunk_native.layout_problem(pb.Buffer()) is None and Buffer()._owns
