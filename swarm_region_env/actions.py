@@ -53,6 +53,20 @@ def check_shape(actions: np.ndarray, n: int) -> np.ndarray:
     return a.astype(float, copy=False)
 
 
+def agent_action_error(names: list[str], rows: list) -> ValueError:
+    """The error for the first of ``rows`` (one action per agent of ``names``) that is not a numeric
+    array of shape (2,), naming that agent and what it got."""
+    for agent, row in zip(names, rows, strict=True):
+        try:
+            a = np.asarray(row)
+        except (TypeError, ValueError) as err:
+            return ValueError(f"actions[{agent!r}]: expected a numeric array of shape (2,), got {row!r} ({err})")
+        if a.dtype.kind not in "fiu" or a.shape != (2,):
+            return ValueError(f"actions[{agent!r}]: expected a numeric array of shape (2,), got shape {a.shape} "
+                              f"of dtype {a.dtype}")
+    return ValueError("actions: expected a numeric array of shape (2,) for each live agent")
+
+
 def non_finite(row: int, name: Callable[[int], str]) -> ValueError:
     return ValueError(f"actions: non-finite value (NaN or inf) for {name(row)}; actions must be finite")
 

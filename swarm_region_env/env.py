@@ -190,11 +190,13 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         if not in_order and not self._row_of.keys() <= actions.keys():
             missing = [a for a in self.agents if a not in actions]
             raise KeyError(f"actions: missing actions for live agents {missing[:5]} ({len(missing)} in all)")
+        rows = list(actions.values()) if in_order else [actions[a] for a in self.agents]
         try:
-            rows = list(actions.values()) if in_order else [actions[a] for a in self.agents]
             array = np.asarray(rows)  # one conversion of all the rows; float64 and checked by step_arrays
-        except (TypeError, ValueError) as err:
-            raise ValueError(f"actions: each action must be a numeric array of shape (2,): {err}") from None
+        except (TypeError, ValueError):
+            array = None
+        if array is None or array.dtype.kind not in "fiu" or array.shape != (len(rows), 2):
+            raise act.agent_action_error(self.agents, rows)
         res = self.step_arrays(array)
         obs32 = res.observations.astype(np.float32)
         names = res.agents

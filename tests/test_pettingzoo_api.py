@@ -197,6 +197,20 @@ def test_dict_actions_must_be_numeric():
     env.step({a: [0, 1] for a in env.agents})  # integers are numbers
 
 
+@pytest.mark.parametrize("bad,got", [(np.zeros(3), r"shape \(3,\) of dtype float64"), (1.0, r"shape \(\)"),
+                                     (None, "dtype object"), (["a", "b"], "dtype <U1"),
+                                     ([[0.0], [1.0]], r"shape \(2, 1\)")])
+def test_a_malformed_dict_action_names_its_agent_and_what_it_got(bad, got):
+    env = make(**SMALL)
+    env.reset(seed=0)
+    for actions in ({a: bad if a == "robot_3" else np.zeros(2) for a in env.agents},
+                    dict(reversed({a: bad if a == "robot_3" else np.zeros(2) for a in env.agents}.items()))):
+        with pytest.raises(ValueError, match=r"actions\['robot_3'\]: expected a numeric array of shape \(2,\), "
+                                             rf"got .*{got}"):
+            env.step(actions)
+    assert env.time == 0.0
+
+
 def test_infos_are_built_when_read_and_are_an_ordinary_dict():
     """``infos`` holds its per-agent dicts unbuilt until a value is read; every way of reading
     (index, get, items, values, dict(), **, json, pickle, copy) sees the built dicts, a write made
