@@ -60,6 +60,35 @@ class CoreStep:
     any_truncated: bool = False  # truncated.any()
 
 
+def checked_seed(seed, field: str = "seed") -> int | None:
+    """``seed`` as an int ≥ 0, or None (Gymnasium's rule for a reset's seed).
+
+    Raises:
+        ValueError: naming ``field``, for anything else.
+    """
+    if seed is None or (isinstance(seed, (int, np.integer)) and seed >= 0):
+        return None if seed is None else int(seed)
+    raise ValueError(f"{field}: expected a non-negative int or None, got {seed!r}")
+
+
+def checked_positions(positions, n: int, field: str = "options['positions']") -> np.ndarray:
+    """Start positions as a finite (n, 2) float array, m.
+
+    Raises:
+        ValueError: naming ``field``, for anything else.
+    """
+    try:
+        x = np.asarray(positions, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"{field}: expected a finite array of shape ({n}, 2), got {type(positions).__name__} "
+                         f"({err})") from None
+    if x.shape != (n, 2):
+        raise ValueError(f"{field}: expected a finite array of shape ({n}, 2), got shape {x.shape}")
+    if not np.all(np.isfinite(x)):
+        raise ValueError(f"{field}: expected a finite array of shape ({n}, 2), got NaN or inf")
+    return x
+
+
 def scenario_view(cfg: SwarmConfig) -> tuple[float, float, float, float]:
     """(x_min, x_max, y_min, y_max), m: a box holding the region over the whole episode and the walls."""
     from swarm_region_env.render import view_box
@@ -133,31 +162,49 @@ class SwarmBatch:
             positions: per swarm, (N, 2) start positions (m) instead of the packing, or None.
         """
         cfg = self.config
+        seeds, positions = self._checked_starts(seeds, positions)  # before anything changes
         self.world = World(cfg.robot.radius, self.walls, cfg.physics_dt, cfg.physics.iterations,
                            cfg.physics.collision_slop, cfg.physics.spatial_hash, cfg.physics.overlap_correction,
                            self.offsets, self.backend.velocity_update, self.backend.track_velocity)
         self.slot = np.empty(0, dtype=np.int64)
         for k in range(self.num_swarms):
-            self._populate(k, None if seeds is None else seeds[k], None if positions is None else positions[k])
+            self._populate(k, seeds[k], positions[k])
         self.record.restart(np.arange(self.num_swarms))
         self.last_forces = np.zeros((self.world.num_robots, 2))
         self._contacts = self._no_contacts(self.world.num_robots)
         self._observe()
         return self.interface.observe(self.snapshot)
 
+    def _checked_starts(self, seeds, positions, count: int | None = None) -> tuple[list, list]:
+        """Per-swarm seeds and start positions (``count`` of each, default K; None where not given), checked
+        before a reset touches anything (:func:`checked_seed`, :func:`checked_positions`)."""
+        count = self.num_swarms if count is None else count
+        out = []
+        for name, given in (("seeds", seeds), ("positions", positions)):
+            if given is not None and len(given) != count:
+                raise ValueError(f"{name}: expected one per swarm reset ({count}), got {len(given)}")
+            out.append([None] * count if given is None else list(given))
+        one = self.num_swarms == 1
+        seeds = [checked_seed(s, "seed" if one else f"seeds[{i}]") for i, s in enumerate(out[0])]
+        n = self.config.num_robots
+        positions = [None if p is None else checked_positions(p, n, "options['positions']" if one else
+                                                              f"positions[{i}]") for i, p in enumerate(out[1])]
+        return seeds, positions
+
     def reset_swarms(self, swarms: np.ndarray, seeds: list[int | None] | None = None) -> None:
         """Start new episodes for these swarms in place (their robots re-placed, their clocks reset)."""
         swarms = np.asarray(swarms, dtype=int)
+        seeds, _ = self._checked_starts(seeds, None, len(swarms))
         world = self.world
         for i, k in enumerate(swarms):
             rows = np.flatnonzero(world.swarm == k)
             if len(rows) == self.config.num_robots and not self.joins:
-                self._populate(int(k), None if seeds is None else seeds[i], None, rows)
+                self._populate(int(k), seeds[i], None, rows)
             else:
                 world.remove(rows)
                 self.slot = np.delete(self.slot, rows)
                 self.last_forces = np.delete(self.last_forces, rows, axis=0)
-                self._populate(int(k), None if seeds is None else seeds[i], None)
+                self._populate(int(k), seeds[i], None)
         self.record.restart(swarms)
         self._contacts = self._no_contacts(world.num_robots)
         self._observe()
@@ -193,9 +240,7 @@ class SwarmBatch:
                              min_spacing=2.0 * cfg.robot.radius / float(np.min(state.s)) * 1.02,
                              target=cfg.capacity_spacing * cfg.spacing_radius, clear=self._clear_of_walls)
         if positions is not None:
-            x0 = np.asarray(positions, dtype=float)
-            if x0.shape != (n, 2) or not np.all(np.isfinite(x0)):
-                raise ValueError(f"options['positions']: expected a finite array of shape ({n}, 2), got {x0.shape}")
+            x0 = positions  # checked by reset
         self._join_params[k] = [(self._draw(rng, cfg.robot.mass, 1)[0], self._draw(rng, cfg.robot.damping, 1)[0])
                                 for _ in self.joins]
         world = self.world

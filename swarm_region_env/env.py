@@ -8,6 +8,7 @@ and ``step`` are a thin dict layer over it (observations cast to the float32 Box
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar
@@ -257,7 +258,9 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
                 continues the generator of the last seeded reset (Gymnasium's rule).
             options: ``{"positions": (N, 2) array}`` places the robots there (m) instead.
         """
-        positions = (options or {}).get("positions")
+        if options is not None and not isinstance(options, Mapping):
+            raise TypeError(f"options: expected a dict or None, got {type(options).__name__}")
+        positions = (options or {}).get("positions")  # other keys are ignored (PettingZoo's api_test sends one)
         obs = self.core.reset([seed], None if positions is None else [positions])
         self._sync_agents()
         self._drawn_at = -np.inf

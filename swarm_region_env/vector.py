@@ -38,7 +38,7 @@ from gymnasium.vector.utils import batch_space
 
 from swarm_region_env import actions as act
 from swarm_region_env.config import SwarmConfig, load_config
-from swarm_region_env.core import INFO_KEYS, SwarmBatch
+from swarm_region_env.core import INFO_KEYS, SwarmBatch, checked_seed
 
 
 @dataclass
@@ -102,14 +102,24 @@ class SwarmVectorEnv(VectorEnv):
         out[rows] = values
         return out
 
-    def reset_arrays(self, seed: int | None = None, options: dict | None = None) -> np.ndarray:
+    def reset_arrays(self, seed: int | list[int | None] | None = None, options: dict | None = None) -> np.ndarray:
         """Every swarm at the start of an episode; observations (K·P, D) float64.
 
         Args:
-            seed: swarm k is seeded with ``seed + k·P`` (the index of its first row); None continues
-                each swarm's generator.
+            seed: an int: swarm k is seeded with ``seed + k·P`` (the index of its first row); one seed per
+                slot (K·P, Gymnasium's one per sub-environment): swarm k takes its first slot's,
+                ``seed[k·P]``; None continues each swarm's generator.
+
+        Raises:
+            ValueError: a seed that is not an int ≥ 0 or None, or a list of the wrong length (nothing is reset).
         """
-        seeds = None if seed is None else [seed + k * self.slots for k in range(self.num_swarms)]
+        if isinstance(seed, (list, tuple)):
+            if len(seed) != self.num_rows:
+                raise ValueError(f"seed: expected one seed per sub-environment ({self.num_rows}), got {len(seed)}")
+            seeds = [checked_seed(seed[k * self.slots], f"seed[{k * self.slots}]") for k in range(self.num_swarms)]
+        else:
+            seed = checked_seed(seed)
+            seeds = None if seed is None else [seed + k * self.slots for k in range(self.num_swarms)]
         obs = self.core.reset(seeds)
         rows = self._rows()
         self._set_active(self._scatter(np.ones(len(rows), dtype=bool), rows))
@@ -209,9 +219,8 @@ class SwarmVectorEnv(VectorEnv):
     def reset(self, *, seed: int | list[int] | None = None, options: dict | None = None
               ) -> tuple[np.ndarray, dict[str, Any]]:
         """Gymnasium's reset: every swarm at the start; observations (K·P, D) float32 and an empty info.
-        ``seed`` an int seeds swarm k with seed + k·P, as :meth:`reset_arrays`."""
-        if isinstance(seed, (list, tuple)):  # one seed per sub-environment: each swarm takes its first slot's
-            seed = None if seed[0] is None else int(seed[0])
+        ``seed`` as :meth:`reset_arrays`: an int seeds swarm k with seed + k·P, a list gives each swarm
+        its first slot's."""
         obs = self.reset_arrays(seed=seed, options=options)
         self._gym_active = self._active.copy()
         return obs.astype(self.single_observation_space.dtype), {}

@@ -158,3 +158,32 @@ def test_console_script_runs_an_episode_with_a_gif(tmp_path):
     assert {"final_fraction_inside", "collisions", "final_max_s", "policy", "seed"} <= set(metrics["episodes"][0])
     assert len(metrics["per_step"]["time"]) == 100
     assert (tmp_path / "r" / "episode.gif").stat().st_size > 0
+
+
+@pytest.mark.parametrize("bad,error,message", [
+    ({"seed": "abc"}, ValueError, r"seed: expected a non-negative int or None, got 'abc'"),
+    ({"seed": -1}, ValueError, r"seed: .* got -1"),
+    ({"seed": 1.5}, ValueError, r"seed: .* got 1.5"),
+    ({"options": {"positions": np.zeros((11, 2))}}, ValueError, r"options\['positions'\]: .* got shape \(11, 2\)"),
+    ({"options": {"positions": np.full((12, 2), np.nan)}}, ValueError, r"options\['positions'\]: .* NaN or inf"),
+    ({"options": {"positions": "far"}}, ValueError, r"options\['positions'\]: .* got str"),
+    ({"options": [1]}, TypeError, r"options: expected a dict or None, got list"),
+])
+def test_a_bad_reset_is_refused_and_leaves_the_episode_running(bad, error, message):
+    env, twin = make(**SMALL), make(**SMALL)
+    for e in (env, twin):
+        e.reset(seed=3)
+        e.step({a: np.full(2, 0.3) for a in e.agents})
+    with pytest.raises(error, match=message):
+        env.reset(**bad)
+    assert env.agents == twin.agents and env.time == twin.time
+    actions = {a: np.full(2, -0.2) for a in env.agents}
+    obs, twin_obs = env.step(actions)[0], twin.step(actions)[0]
+    assert all(np.array_equal(obs[a], twin_obs[a]) for a in twin_obs)  # as if the bad reset had not been asked
+
+
+def test_a_reset_ignores_option_keys_it_does_not_have():
+    # PettingZoo's api_test resets with options={"options": 1}; an env ignores what it does not know
+    env, twin = make(**SMALL), make(**SMALL)
+    obs, twin_obs = env.reset(seed=0, options={"options": 1})[0], twin.reset(seed=0)[0]
+    assert all(np.array_equal(obs[a], twin_obs[a]) for a in twin_obs)

@@ -227,3 +227,25 @@ def test_state_is_each_swarms_pettingzoo_state():
     np.testing.assert_array_equal(state[0], envs[0].state())
     np.testing.assert_allclose(state[1], envs[1].state(), rtol=0, atol=1e-5)
     assert not np.allclose(state[0], state[1])
+
+
+def test_a_list_of_seeds_gives_each_swarm_its_first_slots_seed_and_bad_seeds_reset_nothing():
+    venv = make_vector("level0_static", num_swarms=3, num_robots=4, duration=0.5)
+    P = venv.slots
+    seeds = [1000 + i for i in range(venv.num_envs)]
+    seeds[P], seeds[2 * P] = 77, 5  # swarm 1 takes 77, swarm 2 takes 5; the other entries are not read
+    obs, _ = venv.reset(seed=seeds)
+    for k, s in enumerate((1000, 77, 5)):
+        single, _ = make_vector("level0_static", num_swarms=1, num_robots=4, duration=0.5).reset(seed=s)
+        np.testing.assert_array_equal(obs[k * P:(k + 1) * P], single)
+    listed, _ = venv.reset(seed=list(range(9, 9 + venv.num_envs)))
+    np.testing.assert_array_equal(listed, venv.reset(seed=9)[0])  # seed + k·P either way
+    venv.step(np.full((venv.num_envs, 2), 0.5))
+    before = venv.state()
+    n = venv.num_envs
+    for bad, message in ((seeds[:-1], rf"one seed per sub-environment \({n}\), got {n - 1}"),
+                         ("x", "seed: expected a non-negative int or None, got 'x'"), (-2, "got -2"),
+                         ([None] * P + ["y"] + [0] * (2 * P - 1), rf"seed\[{P}\]: .* got 'y'")):
+        with pytest.raises(ValueError, match=message):
+            venv.reset(seed=bad)
+        np.testing.assert_array_equal(venv.state(), before)
