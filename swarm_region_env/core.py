@@ -111,8 +111,8 @@ class SwarmBatch:
     """
 
     def __init__(self, config: SwarmConfig, num_swarms: int = 1) -> None:
-        if num_swarms < 1:
-            raise ValueError(f"num_swarms: expected at least 1 swarm, got {num_swarms}")
+        if not isinstance(num_swarms, (int, np.integer)) or isinstance(num_swarms, bool) or num_swarms < 1:
+            raise ValueError(f"num_swarms: expected an int of at least 1 swarm, got {num_swarms!r}")
         cfg = self.config = config
         self.num_swarms = K = int(num_swarms)
         self.backend = make_backend(cfg.kernels)

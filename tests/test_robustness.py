@@ -3,6 +3,7 @@
 import gc
 import json
 import pickle
+import re
 import subprocess
 import sys
 import tracemalloc
@@ -187,3 +188,21 @@ def test_a_reset_ignores_option_keys_it_does_not_have():
     env, twin = make(**SMALL), make(**SMALL)
     obs, twin_obs = env.reset(seed=0, options={"options": 1})[0], twin.reset(seed=0)[0]
     assert all(np.array_equal(obs[a], twin_obs[a]) for a in twin_obs)
+
+
+@pytest.mark.parametrize("overrides,field", [
+    ({"physics_dt": float("nan")}, "physics_dt"), ({"motion": {"velocity": [np.inf, 0.0]}}, "motion.velocity.0"),
+    ({"region": {"radius": np.inf}}, "region.radius"), ({"reward": {"w_effort": -np.inf}}, "reward.w_effort"),
+    ({"interface": {"name": "learner", "lost_penalty": np.inf}}, "interface.lost_penalty"),
+])
+def test_a_nan_or_inf_setting_is_refused_naming_its_field(overrides, field):
+    with pytest.raises(ConfigError, match=rf"{re.escape(field)}: Input should be a finite number"):
+        load_config("door_circle", **overrides)
+
+
+@pytest.mark.parametrize("num_swarms", [0, -2, 1.5, "2", True])
+def test_num_swarms_must_be_a_positive_int(num_swarms):
+    from swarm_region_env import make_vector
+
+    with pytest.raises(ValueError, match=rf"num_swarms: expected an int of at least 1 swarm, got {num_swarms!r}"):
+        make_vector("level0_static", num_swarms=num_swarms, num_robots=4)

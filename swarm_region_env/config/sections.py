@@ -25,7 +25,7 @@ def _value_or_range(v: float | tuple[float, float], strict: bool) -> float | tup
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)  # a NaN or inf is never a setting
 
 
 class RobotConfig(_Strict):
