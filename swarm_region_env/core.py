@@ -194,6 +194,8 @@ class SwarmBatch:
     def reset_swarms(self, swarms: np.ndarray, seeds: list[int | None] | None = None) -> None:
         """Start new episodes for these swarms in place (their robots re-placed, their clocks reset)."""
         swarms = np.asarray(swarms, dtype=int)
+        if swarms.ndim != 1 or np.any((swarms < 0) | (swarms >= self.num_swarms)):
+            raise ValueError(f"swarms: expected indices of swarms in [0, {self.num_swarms}), got {swarms.tolist()}")
         seeds, _ = self._checked_starts(seeds, None, len(swarms))
         world = self.world
         for i, k in enumerate(swarms):

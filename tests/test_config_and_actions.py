@@ -243,3 +243,26 @@ def test_use_before_reset_is_one_clear_error():
         assert str(err.value).startswith(name)
     with pytest.raises(RuntimeError, match="reset"):
         env.step_arrays(np.zeros((12, 2)))
+
+
+@pytest.mark.parametrize("events,message", [
+    ([{"time": 1.0, "kind": "leave", "robot": 12}], r"events\[0\].robot = 12 does not exist"),
+    ([{"time": 1.0, "kind": "leave", "robot": 3}, {"time": 2.0, "kind": "leave", "robot": 3}],
+     r"events\[1\].robot = 3 already leaves in events\[0\]"),
+    ([{"time": 1.0, "kind": "join", "position": [8.5, 3.0]}], r"events\[0\].position = \[8.5, 3.0\] is within a robot "
+     r"radius \(0.05 m\) of the door's wall x1 ∈ \[8, 9\], x2 ∈ \[1, 5\]"),
+    ([{"time": 1.0, "kind": "join", "position": [7.96, 2.0]}], r"events\[0\].position = \[7.96, 2.0\] is within"),
+])
+def test_events_that_cannot_happen_are_refused_naming_the_event(events, message):
+    with pytest.raises(ConfigError, match=message):
+        load_config("door_circle", num_robots=12, events=events)
+
+
+def test_a_join_clear_of_the_walls_is_accepted_also_once_the_geometry_is_scaled():
+    for position in ([7.94, 2.0], [8.5, 0.9], [2.0, 0.0]):
+        load_config("door_circle", num_robots=12, events=[{"time": 1.0, "kind": "join", "position": position}])
+    # scaled by √(400/100) = 2, the wall spans x1 ∈ [16, 18]: (8.5, 3) is clear of it, (17, 6) is not
+    scaled = {"num_robots": 400, "scale_geometry": True}
+    load_config("door_circle", **scaled, events=[{"time": 1.0, "kind": "join", "position": [4.25, 1.5]}])
+    with pytest.raises(ConfigError, match=r"events\[0\].position = \[17.0, 6.0\] is within"):
+        load_config("door_circle", **scaled, events=[{"time": 1.0, "kind": "join", "position": [8.5, 3.0]}])

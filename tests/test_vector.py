@@ -249,3 +249,14 @@ def test_a_list_of_seeds_gives_each_swarm_its_first_slots_seed_and_bad_seeds_res
         with pytest.raises(ValueError, match=message):
             venv.reset(seed=bad)
         np.testing.assert_array_equal(venv.state(), before)
+
+
+def test_reset_swarms_refuses_swarms_it_does_not_have_and_resets_nothing():
+    venv = make_vector("level0_static", num_swarms=2, num_robots=4, auto_reset=False, duration=0.5)
+    venv.reset_arrays(seed=0)
+    venv.step_arrays(np.full((venv.num_rows, 2), 0.5))
+    before = venv.state()
+    for swarms in ([2], [-1], [[0, 1]]):
+        with pytest.raises(ValueError, match=r"swarms: expected indices of swarms in \[0, 2\)"):
+            venv.reset_swarms(swarms)
+        np.testing.assert_array_equal(venv.state(), before)

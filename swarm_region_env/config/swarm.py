@@ -167,9 +167,23 @@ class SwarmConfig(_Strict):
 
     @model_validator(mode="after")
     def _check_events(self) -> SwarmConfig:
+        leaves: dict[int, int] = {}
         for i, ev in enumerate(self.events):
             if ev.kind == "leave" and ev.robot >= self.num_robots + sum(e.kind == "join" for e in self.events):
                 raise ValueError(f"events[{i}].robot = {ev.robot} does not exist (num_robots = {self.num_robots})")
+            if ev.kind == "leave" and ev.robot in leaves:
+                raise ValueError(f"events[{i}].robot = {ev.robot} already leaves in events[{leaves[ev.robot]}]; "
+                                 "a robot leaves once")
+            if ev.kind == "leave":
+                leaves[ev.robot] = i
+            if ev.kind == "join" and not self.scale_geometry:  # else checked on the scaled walls
+                x, y = ev.position
+                for x0, x1, y0, y1 in self.obstacle.boxes():
+                    if math.hypot(max(x0 - x, 0.0, x - x1), max(y0 - y, 0.0, y - y1)) <= self.robot.radius:
+                        raise ValueError(
+                            f"events[{i}].position = {list(ev.position)} is within a robot radius "
+                            f"({self.robot.radius:g} m) of the {self.obstacle.kind}'s wall x1 ∈ [{x0:g}, {x1:g}], "
+                            f"x2 ∈ [{y0:g}, {y1:g}]; a robot joins clear of the walls")
         return self
 
     @model_validator(mode="after")
