@@ -266,3 +266,14 @@ def test_a_join_clear_of_the_walls_is_accepted_also_once_the_geometry_is_scaled(
     load_config("door_circle", **scaled, events=[{"time": 1.0, "kind": "join", "position": [4.25, 1.5]}])
     with pytest.raises(ConfigError, match=r"events\[0\].position = \[17.0, 6.0\] is within"):
         load_config("door_circle", **scaled, events=[{"time": 1.0, "kind": "join", "position": [8.5, 3.0]}])
+
+
+def test_extends_outside_a_scenario_file_is_refused_with_what_to_do_instead(tmp_path):
+    path = tmp_path / "mine.yaml"
+    path.write_text("extends: level3_door\nnum_robots: 20\n")
+    for source in ({"config": path}, {"config": {"extends": "level3_door"}}, {"extends": "level3_door"}):
+        with pytest.raises(ConfigError, match=r"extends: 'level3_door' is read only in scenario files found by name; "
+                                              r"pass the base as the scenario"):
+            load_config("door_circle", **source)
+    path.write_text("num_robots: 20\n")  # what the message says to do
+    assert load_config("level3_door", config=path) == load_config("level3_door", num_robots=20)

@@ -271,6 +271,10 @@ def load_config(
     elif config is not None:
         raise ConfigError(f"config: expected a YAML path, a dict or a SwarmConfig, got {type(config).__name__}")
     data = merge_layer(data, overrides)
+    if "extends" in data:  # scenario_data resolved (and removed) every extends of the scenario's files
+        raise ConfigError(f"extends: {data['extends']!r} is read only in scenario files found by name; pass the "
+                          "base as the scenario (scenario=..., --scenario) with this config over it, or put the file "
+                          "in a folder given to add_scenario_dir (or SWARM_REGION_SCENARIOS) and load it by name")
     try:
         return SwarmConfig.model_validate(data).with_scaled_geometry()
     except ValidationError as err:
