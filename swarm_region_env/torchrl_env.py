@@ -24,6 +24,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
+from swarm_region_env.core import checked_seed
 from swarm_region_env.global_state import state_size
 from swarm_region_env.vector import SwarmVectorEnv, make_vector
 
@@ -102,7 +103,11 @@ class SwarmTorchEnv(EnvBase):
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         K, P = self.K, self.P
-        actions = tensordict.get((GROUP, "action")).detach().cpu().numpy().reshape(K * P, 2)
+        action = tensordict.get((GROUP, "action"))
+        if tuple(action.shape) != (K, P, 2):
+            raise ValueError(f"({GROUP!r}, 'action'): expected shape ({K}, {P}, 2), one action per robot slot of each "
+                             f"swarm, got {tuple(action.shape)}")
+        actions = action.detach().cpu().numpy().reshape(K * P, 2)
         out = self.vector.step_arrays(actions.astype(np.float64))
         term, trunc = out.terminated.reshape(K, P, 1), out.truncated.reshape(K, P, 1)
         done_swarm = self.vector.done.reshape(K, 1)  # a copy: torch.as_tensor would share a live array
@@ -120,5 +125,5 @@ class SwarmTorchEnv(EnvBase):
         return TensorDict(data, batch_size=self.batch_size, device=self.device)
 
     def _set_seed(self, seed: int | None):
-        self._seed_value = seed
+        self._seed_value = checked_seed(seed)  # refused here, not at the next reset
         return seed

@@ -105,6 +105,24 @@ def test_torchrl_env_over_make_vector():
     assert partial["robots", "observation"].shape == (3, 10, env.vector.obs_dim)
 
 
+def test_torchrl_env_refuses_a_wrong_action_shape_and_a_bad_seed():
+    pytest.importorskip("torchrl", reason="TorchRL is in the 'torchrl' extra")
+    import torch
+
+    from swarm_region_env.torchrl_env import SwarmTorchEnv
+
+    env = SwarmTorchEnv("level0_static", num_swarms=2, num_robots=4, max_cycles=6)
+    td = env.reset()
+    before = env.vector.state()
+    td.set(("robots", "action"), torch.zeros(2, 4, 3))
+    with pytest.raises(ValueError, match=r"\('robots', 'action'\): expected shape \(2, 4, 2\).* got \(2, 4, 3\)"):
+        env.step(td)
+    np.testing.assert_array_equal(env.vector.state(), before)
+    for seed in ("x", -3, 2.5):
+        with pytest.raises(ValueError, match="seed: expected a non-negative int or None"):
+            env.set_seed(seed)
+
+
 def test_human_rendering_shows_simulated_time():
     """At the 2 ms control period one frame in 17 is drawn, so 1 s simulated is about 1 s shown at 30 fps."""
     env = make(**SMALL, render_mode="human")
