@@ -23,12 +23,14 @@ class AllAgentsWrapper(BaseParallelWrapper):
     """Every possible agent in every step's dicts while the episode runs (see the module docstring).
 
     Infos: a present agent's own dict with ``"active": True``; an absent one's ``{"active": False}``.
-    Actions: one per possible agent may be sent; those of absent agents are dropped.
+    Actions: one per possible agent may be sent; those of absent agents are dropped, a name that is not
+    a possible agent is a KeyError.
     """
 
     def __init__(self, env) -> None:
         super().__init__(env)
         self._blank = {a: self._zero_observation(a) for a in self.env.possible_agents}
+        self._possible = frozenset(self.env.possible_agents)
 
     def _zero_observation(self, agent: str) -> np.ndarray:
         space = self.env.observation_space(agent)
@@ -51,6 +53,9 @@ class AllAgentsWrapper(BaseParallelWrapper):
         return self._fill(obs, infos)
 
     def step(self, actions: dict[str, Any]):
+        unknown = [a for a in actions if a not in self._possible]
+        if unknown:  # an absent agent's action is dropped; a name that is no agent is an error, as in the env
+            raise KeyError(f"actions: unknown agents {unknown[:5]}; agents are robot_k in possible_agents")
         live = self.env.agents
         obs, rewards, terminated, truncated, infos = self.env.step({a: actions[a] for a in live if a in actions})
         over = not self.env.agents

@@ -168,6 +168,8 @@ def test_all_agents_gives_every_possible_agent_finite_values_through_a_departure
     with pytest.raises(KeyError, match="missing actions for live agents"):
         env.reset(seed=1)
         env.step({"robot_0": np.zeros(2)})
+    with pytest.raises(KeyError, match=r"unknown agents \['robot_77'\]"):
+        env.step({**{a: np.zeros(2) for a in possible}, "robot_77": np.zeros(2)})
 
 
 def test_env_state_and_torchrl_state_are_one_layout():
