@@ -26,6 +26,7 @@ EXAMPLES = """examples:
   swarm-region evaluate --model runs/smoke/model.zip --episodes 20 --seed 1000 --out runs/smoke/eval
   swarm-region leaderboard --runs runs/leaderboard --out runs/leaderboard/board
   swarm-region bench --sizes 10 100 --out runs/bench
+  SWARM_REGION_SCENARIOS=my_scenarios swarm-region run --scenario mine   # my_scenarios/mine.yaml
 """
 
 

@@ -117,7 +117,8 @@ def scenario_names(name: str, allow_all: bool = False) -> list[str]:
         return list_scenarios("paper")
     if name not in names:
         allowed = (["all"] if allow_all else []) + names
-        raise ConfigError(f"scenario: unknown scenario {name!r}; allowed: {', '.join(allowed)}")
+        raise ConfigError(f"scenario: unknown scenario {name!r}; allowed: {', '.join(allowed)} (a folder of "
+                          f"your own YAMLs joins them through add_scenario_dir or {SCENARIOS_ENV})")
     return [name]
 
 
