@@ -179,16 +179,17 @@ class SwarmBatch:
         """Per-swarm seeds and start positions (``count`` of each, default K; None where not given), checked
         before a reset touches anything (:func:`checked_seed`, :func:`checked_positions`)."""
         count = self.num_swarms if count is None else count
-        out = []
-        for name, given in (("seeds", seeds), ("positions", positions)):
+
+        def each(name: str, given) -> list:
             if given is not None and len(given) != count:
                 raise ValueError(f"{name}: expected one per swarm reset ({count}), got {len(given)}")
-            out.append([None] * count if given is None else list(given))
-        one = self.num_swarms == 1
-        seeds = [checked_seed(s, "seed" if one else f"seeds[{i}]") for i, s in enumerate(out[0])]
-        n = self.config.num_robots
-        positions = [None if p is None else checked_positions(p, n, "options['positions']" if one else
-                                                              f"positions[{i}]") for i, p in enumerate(out[1])]
+            return [None] * count if given is None else list(given)
+
+        one, n = self.num_swarms == 1, self.config.num_robots
+        seeds = [checked_seed(s, "seed" if one else f"seeds[{i}]") for i, s in enumerate(each("seeds", seeds))]
+        positions = [None if p is None else
+                     checked_positions(p, n, "options['positions']" if one else f"positions[{i}]")
+                     for i, p in enumerate(each("positions", positions))]
         return seeds, positions
 
     def reset_swarms(self, swarms: np.ndarray, seeds: list[int | None] | None = None) -> None:
