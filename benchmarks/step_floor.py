@@ -69,11 +69,11 @@ def floor_step(env, actions: np.ndarray | None = None):
         states, a, _, obs = fused(t, world)
         reward = kernels.paper_reward(a.region_penalty, a.spacing_penalty, u, counts[0], counts[1], w.w_region,
                                       w.w_spacing, w.w_effort, w.w_collision, dt)
-        kernels.account(reward, reward.copy(), world.swarm, core.slot, core.returns, core.paper_returns, up,
-                        counts[0], counts[1], a.outside, cfg.inside_tolerance)
+        kernels.account(reward, reward.copy(), world.swarm, core.slot, core.episodes.returns,
+                        core.episodes.paper_returns, up, counts[0], counts[1], a.outside, cfg.inside_tolerance)
         kernels._step_metrics(world.swarm, a.outside, a.f, a.neighbor_distance, a.spacing_pairs, a.spacing_d2,
                               a.wall_distance, a.x, states.xo, u, t, dt, cfg.spacing_radius, cfg.inside_tolerance,
-                              True, core.wall_far_side, counts[2], counts[3], core.lost, counts[0], 0.0,
+                              True, core.wall_far_side, counts[2], counts[3], core.episodes.lost, counts[0], 0.0,
                               np.empty((K, len(STEP_KEYS))))
         return obs, reward
     return step

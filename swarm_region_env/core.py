@@ -26,6 +26,7 @@ from swarm_region_env import actions as act
 from swarm_region_env.backend import make_backend
 from swarm_region_env.clock import Clocks
 from swarm_region_env.config import SwarmConfig
+from swarm_region_env.episodes import Episodes
 from swarm_region_env.errors import NonFiniteStateError
 from swarm_region_env.global_state import global_state, state_bounds
 from swarm_region_env.interfaces import make_interface
@@ -138,16 +139,9 @@ class SwarmBatch:
         self._rngs = [np.random.default_rng() for _ in range(K)]
         self.record = EpisodeRecord(K)
         self.clock = Clocks.stopped(K, self.control_dt, self.max_steps)
-        self.lost = np.zeros(K)
-        self.returns = np.zeros((K, self.slots))
-        self.paper_returns = np.zeros((K, self.slots))
-        self.final: list[dict[str, float] | None] = [None] * K
+        self.episodes = Episodes.empty(K, self.slots)
         self.last_forces = np.zeros((0, 2))
-        self._pending: list[list] = [[] for _ in range(K)]
-        self._next_event = np.full(K, np.inf)  # each swarm's earliest pending event time, s
         self._shaping = bool(getattr(self.interface, "shaping", 0.0))
-        self._join_params: list[list[tuple[float, float]]] = [[] for _ in range(K)]
-        self._joined = np.zeros(K, dtype=np.int64)
         self._contacts = self._no_contacts(0)
         self._paper = None
 
@@ -244,8 +238,8 @@ class SwarmBatch:
                              target=cfg.capacity_spacing * cfg.spacing_radius, clear=self._clear_of_walls)
         if positions is not None:
             x0 = positions  # checked by reset
-        self._join_params[k] = [(self._draw(rng, cfg.robot.mass, 1)[0], self._draw(rng, cfg.robot.damping, 1)[0])
-                                for _ in self.joins]
+        join_params = [(self._draw(rng, cfg.robot.mass, 1)[0], self._draw(rng, cfg.robot.damping, 1)[0])
+                       for _ in self.joins]
         world = self.world
         if rows is None:
             world.add_swarm(k, x0, masses, damping)
@@ -258,13 +252,7 @@ class SwarmBatch:
             self.last_forces[rows] = 0.0
         if cfg.start.velocity == "flow":
             world.set_velocities(flow_velocity(state, x0), rows)
-        self._pending[k] = sorted(cfg.events, key=lambda e: e.time)
-        self._next_event[k] = self._pending[k][0].time if self._pending[k] else np.inf
-        self._joined[k] = 0
-        self.lost[k] = 0.0
-        self.returns[k] = 0.0
-        self.paper_returns[k] = 0.0
-        self.final[k] = None
+        self.episodes.start(k, cfg.events, join_params)
         self.clock = self.clock.started(k, t0)
 
     # ----- stepping ---------------------------------------------------------------------
@@ -318,7 +306,7 @@ class SwarmBatch:
         acted = None
         events = None
         if self._has_events:
-            events = ~self.done & (time + 1e-9 >= self._next_event)  # swarms with a leave or join due now
+            events = ~self.done & (time + 1e-9 >= self.episodes.next_event)  # swarms with a leave or join due now
             if not events.any():
                 events = None
         if self.joins and events is not None:
@@ -349,13 +337,13 @@ class SwarmBatch:
         if any_lost:
             rewards[lost] -= interface.lost_penalty
             leaving = leaving | lost
-            self.lost += np.bincount(swarm[lost], minlength=self.num_swarms)
+            self.episodes.lost += np.bincount(swarm[lost], minlength=self.num_swarms)
         truncated, contacts_all, inside = self.backend.account(
-            rewards, paper, swarm, slot, self.returns, self.paper_returns, time_up, snap.contacts_robot,
-            snap.contacts_wall, snap.outside, cfg.inside_tolerance)
+            rewards, paper, swarm, slot, self.episodes.returns, self.episodes.paper_returns, time_up,
+            snap.contacts_robot, snap.contacts_wall, snap.outside, cfg.inside_tolerance)
         row = self.backend.step_metrics(snap, forces, self.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
                                         bool(self.walls), self.wall_far_side, contacts.new_robot_pairs,
-                                        contacts.new_wall_hits, self.lost, self._formation_d2)
+                                        contacts.new_wall_hits, self.episodes.lost, self._formation_d2)
         self.record.add(row)
         any_leaving = any_lost or (events is not None and leaving.any())
         if any_leaving:
@@ -368,7 +356,8 @@ class SwarmBatch:
         any_truncated = bool(any_up and truncated.any())
         if any_ended:
             for k in np.flatnonzero(ended):
-                self.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance, self.lost[k],
+                self.episodes.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance,
+                                                      self.episodes.lost[k],
                                              self._formation_d2)
             self.clock = self.clock.ended(ended)
         obs = interface.observe(snap)
@@ -388,30 +377,21 @@ class SwarmBatch:
             f"non-finite state of {self.name(row)} at step {self.steps[k]} (t = {self.time[k]:.4f} s); "
             "lower physics_dt or action.u_max, or start the robots inside the region")
 
-    def _due(self, k: int, kind: str) -> list:
-        t = self.time[k] + 1e-9
-        due = [e for e in self._pending[k] if e.kind == kind and e.time <= t]
-        if due:
-            self._pending[k] = [e for e in self._pending[k] if e not in due]
-            self._next_event[k] = min((e.time for e in self._pending[k]), default=np.inf)
-        return due
-
     def _apply_joins(self, swarms: np.ndarray) -> int:
         joined = 0
         for k in swarms:
-            for ev in self._due(int(k), "join"):
-                mass, beta = self._join_params[k][self._joined[k]]
+            for ev in self.episodes.due(int(k), "join", self.time[k]):
+                j, mass, beta = self.episodes.next_join(int(k))
                 self.world.add(int(k), np.asarray(ev.position), mass, beta)
                 at = int(np.searchsorted(self.world.swarm, k, side="right")) - 1
-                self.slot = np.insert(self.slot, at, self.config.num_robots + self._joined[k])
-                self._joined[k] += 1
+                self.slot = np.insert(self.slot, at, self.config.num_robots + j)
                 joined += 1
         return joined
 
     def _due_leaves(self, swarms: np.ndarray, swarm: np.ndarray, slot: np.ndarray) -> np.ndarray:
         leaving = np.zeros(len(swarm), dtype=bool)
         for k in swarms:
-            robots = [e.robot for e in self._due(int(k), "leave")]
+            robots = [e.robot for e in self.episodes.due(int(k), "leave", self.time[k])]
             if robots:
                 leaving |= (swarm == k) & np.isin(slot, robots)
         return leaving
@@ -444,15 +424,16 @@ class SwarmBatch:
 
     def episode(self, k: int) -> EpisodeMetrics:
         """Swarm k's episode so far (its final full metrics once it ended)."""
-        return self.record.episode(k, self.final[k])
+        return self.record.episode(k, self.episodes.final[k])
 
     def summary(self, k: int) -> dict:
         """Swarm k's episode summary (:meth:`EpisodeMetrics.summary`) with its returns per robot (own and
         the paper's) and collisions per robot, per robot that took part."""
         out = self.episode(k).summary()
-        took_part = self.config.num_robots + int(self._joined[k])
-        out["return_per_robot"] = float(self.returns[k].sum() / took_part)
-        out["paper_return_per_robot"] = float(self.paper_returns[k].sum() / took_part)
+        episodes = self.episodes
+        took_part = episodes.took_part(k, self.config.num_robots)
+        out["return_per_robot"] = float(episodes.returns[k].sum() / took_part)
+        out["paper_return_per_robot"] = float(episodes.paper_returns[k].sum() / took_part)
         out["collisions_per_robot"] = out.get("collisions", 0) / took_part
         out["lost_per_robot"] = out.get("lost", 0) / took_part
         return out
@@ -479,7 +460,8 @@ class SwarmBatch:
     def metrics(self, k: int = 0) -> dict[str, float]:
         """Swarm k's metrics of the current state (see :mod:`swarm_region_env.metrics`)."""
         cfg = self.config
-        m = full_metrics(self.snapshot, k, cfg.spacing_radius, cfg.inside_tolerance, self.lost[k], self._formation_d2)
+        m = full_metrics(self.snapshot, k, cfg.spacing_radius, cfg.inside_tolerance, self.episodes.lost[k],
+                         self._formation_d2)
         rows = self.snapshot.rows_of(k)
         x = self.snapshot.x[rows]
         m["time"] = float(self.time[k])

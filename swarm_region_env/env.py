@@ -373,12 +373,12 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
 
     def episode_returns(self) -> np.ndarray:
         """Sum of rewards of each robot that took part in the episode so far, (P,) by agent index."""
-        return self.core.returns[0].copy()
+        return self.core.episodes.returns[0].copy()
 
     def paper_returns(self) -> np.ndarray:
         """The paper's return of each robot so far, (P,) by agent index (equal to the returns with the
         paper interface)."""
-        return self.core.paper_returns[0].copy()
+        return self.core.episodes.paper_returns[0].copy()
 
     def current_penalties(self) -> tuple[np.ndarray, np.ndarray]:
         """Per-robot Σ_l k_l f_l⁺² and Σ_j k_ij g_ij⁺² (N,) at the current state."""

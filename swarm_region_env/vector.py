@@ -264,7 +264,7 @@ class SwarmVectorEnv(VectorEnv):
 
     def episode_returns(self) -> np.ndarray:
         """(K·P,) each row's return in its swarm's current episode."""
-        return self.core.returns.ravel().copy()
+        return self.core.episodes.returns.ravel().copy()
 
     def close(self) -> None:
         """Nothing to release (no renderer)."""

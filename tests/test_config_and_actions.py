@@ -277,3 +277,21 @@ def test_extends_outside_a_scenario_file_is_refused_with_what_to_do_instead(tmp_
             load_config("door_circle", **source)
     path.write_text("num_robots: 20\n")  # what the message says to do
     assert load_config("level3_door", config=path) == load_config("level3_door", num_robots=20)
+
+
+def test_episodes_hand_out_each_due_event_once_and_count_the_joins():
+    from swarm_region_env.config import EventConfig
+    from swarm_region_env.episodes import Episodes
+
+    events = [EventConfig(time=0.2, kind="join", position=(0.0, 0.0)), EventConfig(time=0.1, kind="leave", robot=1),
+              EventConfig(time=0.1, kind="join", position=(1.0, 0.0))]
+    ep = Episodes.empty(2, 12)
+    ep.returns[1] = 3.0
+    ep.start(1, events, [(1.0, 0.5), (2.0, 0.6)])
+    assert ep.next_event.tolist() == [np.inf, 0.1] and not ep.returns.any() and ep.final == [None, None]
+    assert ep.due(1, "join", 0.05) == [] and [e.position for e in ep.due(1, "join", 0.1)] == [(1.0, 0.0)]
+    assert ep.due(1, "join", 0.1) == [] and ep.next_event[1] == 0.1  # the leave is still pending
+    assert [e.robot for e in ep.due(1, "leave", 0.1 - 5e-10)] == [1] and ep.next_event[1] == 0.2
+    assert ep.next_join(1) == (0, 1.0, 0.5) and ep.next_join(1) == (1, 2.0, 0.6) and ep.took_part(1, 10) == 12
+    ep.start(1, events, [(1.0, 0.5), (2.0, 0.6)])
+    assert ep.took_part(1, 10) == 10 and len(ep.pending[1]) == 3 and ep.pending[0] == []

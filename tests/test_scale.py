@@ -66,7 +66,7 @@ def test_formation_score_equals_brute_force_in_a_batch(backend):
         d = np.linalg.norm(y[:, None] - y[None], axis=2) + np.eye(len(idx)) * 1e9
         ok = ((snap.outside[idx] <= cfg.inside_tolerance) & (snap.contacts_robot[idx] == 0)
               & (d.min(axis=1) >= cfg.formation_spacing * cfg.spacing_radius))
-        assert row[k] == pytest.approx(ok.sum() / (len(idx) + core.lost[k]), abs=1e-15)
+        assert row[k] == pytest.approx(ok.sum() / (len(idx) + core.episodes.lost[k]), abs=1e-15)
 
 
 def test_the_learners_speeds_and_lengths_scale_with_the_geometry_and_stay_exactly_at_n10():
