@@ -32,6 +32,7 @@ from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper, Ve
 
 from baselines.analytic import AnalyticController, residual_action
 from swarm_region_env import SwarmRegionEnv, SwarmVectorEnv, make_vector
+from swarm_region_env.core import checked_swarms
 
 EnvFn = Callable[[], SwarmVectorEnv | SwarmRegionEnv]
 
@@ -274,7 +275,8 @@ class VectorFactory:
 def make_sb3_env(scenario: str, num_swarms: int, workers: int = 1, residual: bool = False,
                  residual_scale: float = 0.25, **overrides: Any) -> SwarmVecEnv:
     """``num_swarms`` swarms of a scenario as one SB3 VecEnv, split over ``workers`` processes (1: in process)."""
-    if workers < 1 or num_swarms < workers:
+    num_swarms = checked_swarms(num_swarms)
+    if not isinstance(workers, int) or workers < 1 or num_swarms < workers:
         raise ValueError(f"workers: expected 1 ≤ workers ≤ num_swarms ({num_swarms}), got {workers}")
     sizes = [num_swarms // workers + (i < num_swarms % workers) for i in range(workers)]
     fns = [VectorFactory(scenario, k, overrides) for k in sizes]

@@ -72,6 +72,17 @@ def checked_seed(seed, field: str = "seed") -> int | None:
     raise ValueError(f"{field}: expected a non-negative int or None, got {seed!r}")
 
 
+def checked_swarms(num_swarms) -> int:
+    """``num_swarms`` as an int ≥ 1.
+
+    Raises:
+        ValueError: naming ``num_swarms``, for anything else.
+    """
+    if not isinstance(num_swarms, (int, np.integer)) or isinstance(num_swarms, bool) or num_swarms < 1:
+        raise ValueError(f"num_swarms: expected an int of at least 1 swarm, got {num_swarms!r}")
+    return int(num_swarms)
+
+
 def checked_positions(positions, n: int, field: str = "options['positions']") -> np.ndarray:
     """Start positions as a finite (n, 2) float array, m.
 
@@ -112,10 +123,8 @@ class SwarmBatch:
     """
 
     def __init__(self, config: SwarmConfig, num_swarms: int = 1) -> None:
-        if not isinstance(num_swarms, (int, np.integer)) or isinstance(num_swarms, bool) or num_swarms < 1:
-            raise ValueError(f"num_swarms: expected an int of at least 1 swarm, got {num_swarms!r}")
         cfg = self.config = config
-        self.num_swarms = K = int(num_swarms)
+        self.num_swarms = K = checked_swarms(num_swarms)
         self.backend = make_backend(cfg.kernels)
         self.region = cfg.region.build()
         self.motion = RegionMotion(cfg.motion)

@@ -214,3 +214,16 @@ def test_off_policy_algorithms_train_save_and_load(tmp_path, algo):
     policy.reset(env)
     a = policy.act(obs, env.agent_indices)
     assert a.shape == (6, 2) and np.all(np.abs(a) <= 1.0)
+
+
+@pytest.mark.parametrize("kwargs,message", [
+    ({"num_swarms": 0}, "num_swarms: expected an int of at least 1 swarm, got 0"),
+    ({"num_swarms": 2.5}, "num_swarms: expected an int of at least 1 swarm, got 2.5"),
+    ({"num_swarms": 2, "workers": 3}, r"workers: expected 1 ≤ workers ≤ num_swarms \(2\), got 3"),
+    ({"num_swarms": 2, "workers": 1.5}, r"workers: .* got 1.5"),
+])
+def test_make_sb3_env_names_a_bad_count(kwargs, message):
+    from baselines.sb3_vec_env import make_sb3_env
+
+    with pytest.raises(ValueError, match=message):
+        make_sb3_env("level0_static", num_robots=4, **kwargs)
