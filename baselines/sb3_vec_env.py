@@ -32,7 +32,7 @@ from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper, Ve
 
 from baselines.analytic import AnalyticController, residual_action
 from swarm_region_env import SwarmRegionEnv, SwarmVectorEnv, make_vector
-from swarm_region_env.core import checked_swarms
+from swarm_region_env.arguments import checked_swarms
 
 EnvFn = Callable[[], SwarmVectorEnv | SwarmRegionEnv]
 

@@ -23,6 +23,7 @@ import gymnasium
 import numpy as np
 
 from swarm_region_env import actions as act
+from swarm_region_env.arguments import checked_starts, checked_swarms
 from swarm_region_env.backend import make_backend
 from swarm_region_env.clock import Clocks
 from swarm_region_env.config import SwarmConfig
@@ -59,46 +60,6 @@ class CoreStep:
     any_left: bool = False  # terminated.any()
     any_ended: bool = False  # ended.any()
     any_truncated: bool = False  # truncated.any()
-
-
-def checked_seed(seed, field: str = "seed") -> int | None:
-    """``seed`` as an int ≥ 0, or None (Gymnasium's rule for a reset's seed).
-
-    Raises:
-        ValueError: naming ``field``, for anything else.
-    """
-    if seed is None or (isinstance(seed, (int, np.integer)) and seed >= 0):
-        return None if seed is None else int(seed)
-    raise ValueError(f"{field}: expected a non-negative int or None, got {seed!r}")
-
-
-def checked_swarms(num_swarms) -> int:
-    """``num_swarms`` as an int ≥ 1.
-
-    Raises:
-        ValueError: naming ``num_swarms``, for anything else.
-    """
-    if not isinstance(num_swarms, (int, np.integer)) or isinstance(num_swarms, bool) or num_swarms < 1:
-        raise ValueError(f"num_swarms: expected an int of at least 1 swarm, got {num_swarms!r}")
-    return int(num_swarms)
-
-
-def checked_positions(positions, n: int, field: str = "options['positions']") -> np.ndarray:
-    """Start positions as a finite (n, 2) float array, m.
-
-    Raises:
-        ValueError: naming ``field``, for anything else.
-    """
-    try:
-        x = np.asarray(positions, dtype=float)
-    except (TypeError, ValueError) as err:
-        raise ValueError(f"{field}: expected a finite array of shape ({n}, 2), got {type(positions).__name__} "
-                         f"({err})") from None
-    if x.shape != (n, 2):
-        raise ValueError(f"{field}: expected a finite array of shape ({n}, 2), got shape {x.shape}")
-    if not np.all(np.isfinite(x)):
-        raise ValueError(f"{field}: expected a finite array of shape ({n}, 2), got NaN or inf")
-    return x
 
 
 def scenario_view(cfg: SwarmConfig) -> tuple[float, float, float, float]:
@@ -165,7 +126,8 @@ class SwarmBatch:
             positions: per swarm, (N, 2) start positions (m) instead of the packing, or None.
         """
         cfg = self.config
-        seeds, positions = self._checked_starts(seeds, positions)  # before anything changes
+        K = self.num_swarms
+        seeds, positions = checked_starts(seeds, positions, K, K, cfg.num_robots)  # before anything changes
         self.world = World(cfg.robot.radius, self.walls, cfg.physics_dt, cfg.physics.iterations,
                            cfg.physics.collision_slop, cfg.physics.spatial_hash, cfg.physics.overlap_correction,
                            self.offsets, self.backend.velocity_update, self.backend.track_velocity)
@@ -178,29 +140,12 @@ class SwarmBatch:
         self._observe()
         return self.interface.observe(self.snapshot)
 
-    def _checked_starts(self, seeds, positions, count: int | None = None) -> tuple[list, list]:
-        """Per-swarm seeds and start positions (``count`` of each, default K; None where not given), checked
-        before a reset touches anything (:func:`checked_seed`, :func:`checked_positions`)."""
-        count = self.num_swarms if count is None else count
-
-        def each(name: str, given) -> list:
-            if given is not None and len(given) != count:
-                raise ValueError(f"{name}: expected one per swarm reset ({count}), got {len(given)}")
-            return [None] * count if given is None else list(given)
-
-        one, n = self.num_swarms == 1, self.config.num_robots
-        seeds = [checked_seed(s, "seed" if one else f"seeds[{i}]") for i, s in enumerate(each("seeds", seeds))]
-        positions = [None if p is None else
-                     checked_positions(p, n, "options['positions']" if one else f"positions[{i}]")
-                     for i, p in enumerate(each("positions", positions))]
-        return seeds, positions
-
     def reset_swarms(self, swarms: np.ndarray, seeds: list[int | None] | None = None) -> None:
         """Start new episodes for these swarms in place (their robots re-placed, their clocks reset)."""
         swarms = np.asarray(swarms, dtype=int)
         if swarms.ndim != 1 or np.any((swarms < 0) | (swarms >= self.num_swarms)):
             raise ValueError(f"swarms: expected indices of swarms in [0, {self.num_swarms}), got {swarms.tolist()}")
-        seeds, _ = self._checked_starts(seeds, None, len(swarms))
+        seeds, _ = checked_starts(seeds, None, len(swarms), self.num_swarms, self.config.num_robots)
         world = self.world
         for i, k in enumerate(swarms):
             rows = np.flatnonzero(world.swarm == k)

@@ -24,7 +24,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-from swarm_region_env.core import checked_seed
+from swarm_region_env.arguments import checked_seed
 from swarm_region_env.global_state import state_size
 from swarm_region_env.vector import SwarmVectorEnv, make_vector
 

@@ -37,8 +37,9 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from swarm_region_env import actions as act
+from swarm_region_env.arguments import checked_seed
 from swarm_region_env.config import SwarmConfig, load_config
-from swarm_region_env.core import INFO_KEYS, SwarmBatch, checked_seed
+from swarm_region_env.core import INFO_KEYS, SwarmBatch
 
 
 @dataclass
