@@ -41,7 +41,7 @@ def main() -> None:
             env.reset_arrays(seed=0)
         env.step_arrays(zeros)
 
-    actions = {a: np.zeros(2, np.float32) for a in pz.agents}  # one dict, as a policy's would be reused
+    actions = {a: np.zeros(2, np.float32) for a in pz.agents}  # made once: the step is timed, not the dict
 
     def dict_step() -> None:
         nonlocal actions
