@@ -192,12 +192,10 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
             missing = [a for a in self.agents if a not in actions]
             raise KeyError(f"actions: missing actions for live agents {missing[:5]} ({len(missing)} in all)")
         rows = list(actions.values()) if in_order else [actions[a] for a in self.agents]
-        try:
-            array = np.asarray(rows)  # one conversion of all the rows; float64 and checked by step_arrays
+        try:  # one conversion of all the rows; step_arrays checks their values
+            array = act.check_shape(np.asarray(rows), len(rows))
         except (TypeError, ValueError):
-            array = None
-        if array is None or array.dtype.kind not in "fiu" or array.shape != (len(rows), 2):
-            raise act.agent_action_error(self.agents, rows)
+            raise act.agent_action_error(self.agents, rows) from None
         res = self.step_arrays(array)
         obs32 = res.observations.astype(np.float32)
         names = res.agents
