@@ -114,7 +114,7 @@ class SwarmVectorEnv(VectorEnv):
         Raises:
             ValueError: a seed that is not an int ≥ 0 or None, or a list of the wrong length (nothing is reset).
         """
-        if isinstance(seed, (list, tuple)):
+        if isinstance(seed, (list, tuple, np.ndarray)):
             if len(seed) != self.num_rows:
                 raise ValueError(f"seed: expected one seed per sub-environment ({self.num_rows}), got {len(seed)}")
             seeds = [checked_seed(seed[k * self.slots], f"seed[{k * self.slots}]") for k in range(self.num_swarms)]

@@ -240,6 +240,7 @@ def test_a_list_of_seeds_gives_each_swarm_its_first_slots_seed_and_bad_seeds_res
         np.testing.assert_array_equal(obs[k * P:(k + 1) * P], single)
     listed, _ = venv.reset(seed=list(range(9, 9 + venv.num_envs)))
     np.testing.assert_array_equal(listed, venv.reset(seed=9)[0])  # seed + k·P either way
+    np.testing.assert_array_equal(venv.reset(seed=np.arange(9, 9 + venv.num_envs))[0], listed)
     venv.step(np.full((venv.num_envs, 2), 0.5))
     before = venv.state()
     n = venv.num_envs
