@@ -32,7 +32,7 @@ from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper, Ve
 
 from baselines.analytic import AnalyticController, residual_action
 from swarm_region_env import SwarmRegionEnv, SwarmVectorEnv, make_vector
-from swarm_region_env.arguments import checked_swarms
+from swarm_region_env.arguments import checked_seed, checked_swarms
 
 EnvFn = Callable[[], SwarmVectorEnv | SwarmRegionEnv]
 
@@ -214,6 +214,14 @@ class SwarmVecEnv(VecEnv):
 
     def _split(self, actions: np.ndarray) -> list[np.ndarray]:
         return [actions[self.offsets[k] : self.offsets[k + 1]] for k in range(len(self.runners))]
+
+    def seed(self, seed: int | None = None) -> list[int | None]:
+        """SB3's ``seed``: slot i is seeded with seed + i at the next reset (see the module docstring).
+
+        Raises:
+            ValueError: a seed that is not an int ≥ 0 or None (SB3's own adds the index to it first).
+        """
+        return super().seed(checked_seed(seed))
 
     def reset(self):
         seeds = [self._seeds[int(self.offsets[k])] for k in range(len(self.runners))]

@@ -227,3 +227,13 @@ def test_make_sb3_env_names_a_bad_count(kwargs, message):
 
     with pytest.raises(ValueError, match=message):
         make_sb3_env("level0_static", num_robots=4, **kwargs)
+
+
+def test_sb3_seed_refuses_a_seed_that_is_not_a_non_negative_int():
+    from baselines.sb3_vec_env import make_sb3_env
+
+    venv = make_sb3_env("level0_static", num_swarms=2, num_robots=4)
+    for seed in ("x", -1, 1.5):
+        with pytest.raises(ValueError, match="seed: expected a non-negative int or None"):
+            venv.seed(seed)
+    assert venv.seed(5) == list(range(5, 5 + venv.num_envs)) and len(venv.seed()) == venv.num_envs
