@@ -9,25 +9,11 @@ zero actions); process time, best of five rounds of 2,000 steps each.
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
 from baselines.bench import SCALED
+from benchmarks.step_floor import _per_call
 from swarm_region_env import make
-
-
-def best(fn, rounds: int = 5, calls: int = 2000) -> float:
-    """Best process time per call of ``fn`` over ``rounds``, µs."""
-    for _ in range(200):
-        fn()
-    out = np.inf
-    for _ in range(rounds):
-        start = time.process_time()
-        for _ in range(calls):
-            fn()
-        out = min(out, (time.process_time() - start) / calls)
-    return out * 1e6
 
 
 def main() -> None:
@@ -50,7 +36,7 @@ def main() -> None:
             actions = {a: np.zeros(2, np.float32) for a in pz.agents}
         pz.step(actions)
 
-    print(f"{best(array_step):.1f} {best(dict_step):.1f}")
+    print(f"{_per_call(array_step, 5, 2000):.1f} {_per_call(dict_step, 5, 2000):.1f}")
 
 
 if __name__ == "__main__":
