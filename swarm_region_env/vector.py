@@ -20,7 +20,10 @@ It is also a :class:`gymnasium.vector.VectorEnv` whose sub-environments are the 
 Gymnasium's types: float32 observations, infos as arrays with their ``_key`` masks), with
 ``metadata["autoreset_mode"]`` = SAME_STEP: a slot done in a step (its robot left, was lost, or its
 swarm's time is up) returns the next episode's first observation, the last one in
-``infos["final_obs"]``. A slot without a robot (it left, or has not joined yet) runs an empty episode
+``infos["final_obs"]``. ``autoreset_mode=NEXT_STEP`` (what Gymnasium's observation wrappers need)
+returns the last observation in the step itself, and spends the slot's next step on its reset (action
+ignored, reward 0, the next episode's first observation); a swarm whose episode ended is not stepped
+then. A slot without a robot (it left, or has not joined yet) runs an empty episode
 of zero observations and rewards, which ends (truncated) when its swarm's episode ends or a robot
 joins into it, so that every real episode of a slot starts at a boundary Gymnasium can see.
 """
@@ -71,13 +74,16 @@ class SwarmVectorEnv(VectorEnv):
     docstring).
 
     Args:
-        config: the validated scenario. num_swarms: K. auto_reset: reset a swarm when its episode ends
-            (Gymnasium's ``step`` needs it).
+        config: the validated scenario. num_swarms: K. auto_reset: :meth:`step_arrays` resets a swarm when
+            its episode ends. autoreset_mode: Gymnasium's :meth:`step`'s, SAME_STEP or NEXT_STEP.
     """
 
     metadata: ClassVar[dict[str, Any]] = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
 
-    def __init__(self, config: SwarmConfig, num_swarms: int, auto_reset: bool = True) -> None:
+    def __init__(self, config: SwarmConfig, num_swarms: int, auto_reset: bool = True,
+                 autoreset_mode: AutoresetMode | str = AutoresetMode.SAME_STEP) -> None:
+        mode = _autoreset_mode(autoreset_mode)
+        self.metadata = {**type(self).metadata, "autoreset_mode": mode}
         self.config = config
         self.core = SwarmBatch(config, num_swarms)
         self.num_swarms = num_swarms
@@ -92,7 +98,9 @@ class SwarmVectorEnv(VectorEnv):
         self.obs_dim = self.single_observation_space.shape[0]
         self._active = np.zeros(self.num_rows, dtype=bool)
         self._all_active = False
-        self._seed: int | None = None
+        self._gym_active: np.ndarray | None = None
+        self._resetting = np.zeros(self.num_rows, dtype=bool)  # NEXT_STEP: slots whose reset step is the next
+        self._resetting_swarms = np.zeros(num_swarms, dtype=bool)
 
     def _rows(self) -> np.ndarray:
         """The global row (k·P + slot) of each core row."""
@@ -170,13 +178,18 @@ class SwarmVectorEnv(VectorEnv):
         Raises:
             ValueError: wrong shape, non-numeric or non-finite actions of active rows (state untouched).
         """
-        core = self.core
-        if core.world is None:
-            raise RuntimeError("step before reset_arrays(): call reset_arrays() first")
-        a = np.asarray(actions)
+        return self._step(np.asarray(actions), self.auto_reset)
+
+    def _checked_shape(self, a: np.ndarray) -> None:
         if a.shape != (self.num_rows, 2):
             raise ValueError(f"actions: expected shape ({self.num_rows}, 2) (K·P = {self.num_swarms}·{self.slots} "
                              f"rows, one 2-D action each), got {a.shape}")
+
+    def _step(self, a: np.ndarray, reset_ended: bool) -> VectorStep:
+        core = self.core
+        if core.world is None:
+            raise RuntimeError("step before reset_arrays(): call reset_arrays() first")
+        self._checked_shape(a)
         if np.all(core.done):
             raise RuntimeError("every swarm's episode is over: call reset_arrays() or reset_swarms()")
         rows_before = self._rows()
@@ -200,7 +213,7 @@ class SwarmVectorEnv(VectorEnv):
             obs[rows[res.terminated]] = 0.0  # robots that left hold no row from now on
         summaries = {int(k): core.summary(int(k)) for k in np.flatnonzero(res.ended)} if res.any_ended else {}
         infos = {key: scatter(v) for key, v in res.infos.items()}
-        if self.auto_reset and res.any_ended:
+        if reset_ended and res.any_ended:
             obs = self.reset_swarms(np.flatnonzero(res.ended))
         elif left or res.any_ended or not (self._all_active and len(rows) == self.num_rows):
             # a swarm that ended without a reset keeps no active row
@@ -224,35 +237,80 @@ class SwarmVectorEnv(VectorEnv):
         its first slot's."""
         obs = self.reset_arrays(seed=seed, options=options)
         self._gym_active = self._active.copy()
+        self._resetting[:], self._resetting_swarms[:] = False, False
         return obs.astype(self.single_observation_space.dtype), {}
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
-        """Gymnasium's step over the K·P slots (SAME_STEP autoreset; see the module docstring)."""
-        if not self.auto_reset:
-            raise RuntimeError("auto_reset: Gymnasium's step needs auto_reset=True (make_vector's default)")
-        before = getattr(self, "_gym_active", None)
+        """Gymnasium's step over the K·P slots, autoreset as ``metadata["autoreset_mode"]`` says (see the
+        module docstring); ``auto_reset`` is :meth:`step_arrays`' and plays no part here."""
+        before = self._gym_active
         if before is None:
             raise RuntimeError("step before reset(): call reset() first")
-        res = self.step_arrays(np.asarray(actions))
-        terminated = res.terminated.copy()
-        truncated = res.truncated.copy()
-        ended = np.repeat(res.ended, self.slots)
-        # empty episodes end with their swarm's, or when a robot joins into the slot
-        joined = res.active & ~before & ~ended
-        truncated |= (ended & ~before) | joined
+        if self.metadata["autoreset_mode"] is AutoresetMode.NEXT_STEP:
+            return self._step_next(np.asarray(actions), before)
+        res = self._step(np.asarray(actions), reset_ended=True)
+        terminated, truncated = self._gym_flags(res, before)
         done = terminated | truncated
         dtype = self.single_observation_space.dtype
-        obs = res.observations.astype(dtype)
-        infos: dict[str, Any] = {}
+        infos = self._gym_infos(res, before)
         if done.any():
             infos["final_obs"] = res.final_observations.astype(dtype)  # zeros for the empty episodes
             infos["_final_obs"] = done
             infos["final_info"] = {"robot_present": before & done, "_robot_present": done}
+        self._gym_active = res.active.copy()
+        return res.observations.astype(dtype), res.rewards.copy(), terminated, truncated, infos
+
+    def _step_next(self, a: np.ndarray, before: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        """NEXT_STEP: a slot done in the last step spends this one on its reset (its action ignored, reward 0),
+        and a swarm whose episode ended then starts its next one now, not stepped."""
+        resetting, swarms = self._resetting, self._resetting_swarms
+        dtype = self.single_observation_space.dtype
+        self._checked_shape(a)
+        if resetting.any():
+            a = np.where(resetting[:, None], 0, a)
+        if swarms.all():
+            obs = self.reset_swarms(np.arange(self.num_swarms))
+            zeros = np.zeros(self.num_rows, dtype=bool)
+            self._after_next_step(zeros, zeros, np.zeros(self.num_swarms, dtype=bool))
+            return obs.astype(dtype), np.zeros(self.num_rows), zeros, zeros.copy(), {}
+        res = self._step(a, reset_ended=False)
+        terminated, truncated = self._gym_flags(res, before)
+        done = terminated | truncated
+        obs = np.where(done[:, None], res.final_observations, res.observations) if done.any() else res.observations
+        rewards = np.where(resetting, 0.0, res.rewards)
+        infos = self._gym_infos(res, before)
+        if swarms.any():
+            fresh = self.reset_swarms(np.flatnonzero(swarms))
+            rows = np.repeat(swarms, self.slots)
+            obs = np.where(rows[:, None], fresh, obs)
+            rewards[rows], terminated[rows], truncated[rows] = 0.0, False, False
+            self._set_active(self._active & ~np.repeat(self.core.done, self.slots))  # swarms that ended now wait
+            done = terminated | truncated
+        if done.any():
+            infos["robot_present"], infos["_robot_present"] = before & done, done
+        self._after_next_step(terminated, truncated, res.ended)
+        return obs.astype(dtype), rewards, terminated, truncated, infos
+
+    def _after_next_step(self, terminated: np.ndarray, truncated: np.ndarray, ended: np.ndarray) -> None:
+        self._resetting = terminated | truncated
+        self._resetting_swarms = ended.copy()
+        self._gym_active = self._active.copy()
+
+    def _gym_flags(self, res: VectorStep, before: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Gymnasium's terminated and truncated (K·P,): the robots' own, and the empty episodes', which end
+        with their swarm's or when a robot joins into the slot."""
+        ended = np.repeat(res.ended, self.slots)
+        joined = res.active & ~before & ~ended
+        return res.terminated.copy(), res.truncated | (ended & ~before) | joined
+
+    def _gym_infos(self, res: VectorStep, before: np.ndarray) -> dict[str, Any]:
+        """The per-row info columns, each masked to the slots that held a robot in the step."""
         active = before | res.active
+        infos: dict[str, Any] = {}
         for key, column in res.infos.items():
             infos[key], infos[f"_{key}"] = column, active
-        self._gym_active = res.active.copy()
-        return obs, res.rewards.copy(), terminated, truncated, infos
+        return infos
 
     def to_slots(self, values: np.ndarray) -> np.ndarray:
         """Values (R, ...) of the core's rows (robots now present, in the core's order) as (K·P, ...) rows
@@ -272,9 +330,24 @@ class SwarmVectorEnv(VectorEnv):
 
 
 def make_vector(scenario: str = "door_circle", num_swarms: int = 16, config: Any = None, auto_reset: bool = True,
-                **overrides: Any) -> SwarmVectorEnv:
-    """K swarms of a scenario stepped as one array program; same config keywords as ``parallel_env``."""
-    return SwarmVectorEnv(load_config(scenario, config, **overrides), num_swarms, auto_reset)
+                autoreset_mode: AutoresetMode | str = AutoresetMode.SAME_STEP, **overrides: Any) -> SwarmVectorEnv:
+    """K swarms of a scenario stepped as one array program; same config keywords as ``parallel_env``.
+    ``autoreset_mode`` is Gymnasium's (``step``): SAME_STEP, or NEXT_STEP, which Gymnasium's observation
+    wrappers need."""
+    return SwarmVectorEnv(load_config(scenario, config, **overrides), num_swarms, auto_reset, autoreset_mode)
+
+
+def _autoreset_mode(value: AutoresetMode | str) -> AutoresetMode:
+    """The mode ``value`` names (an :class:`AutoresetMode` or its value, as Gymnasium's vector envs take it)."""
+    allowed = (AutoresetMode.SAME_STEP, AutoresetMode.NEXT_STEP)
+    try:
+        mode = AutoresetMode(value)
+    except (ValueError, TypeError):
+        mode = None
+    if mode not in allowed:
+        raise ValueError(f"autoreset_mode: expected one of {', '.join(repr(m.value) for m in allowed)} "
+                         f"(gymnasium.vector.AutoresetMode), got {value!r}")
+    return mode
 
 
 __all__ = ["INFO_KEYS", "SwarmVectorEnv", "VectorStep", "make_vector"]

@@ -177,20 +177,96 @@ def test_make_vector_is_a_gymnasium_vector_env_over_robot_slots():
     assert not infos.get("_final_obs", np.zeros(22, bool)).any()
 
 
-def test_gymnasiums_vector_wrappers_run_over_it():
-    from gymnasium.wrappers.vector import ClipAction, NormalizeObservation, RecordEpisodeStatistics
+@pytest.mark.parametrize("mode", ["SameStep", "NextStep"])
+def test_gymnasiums_vector_wrappers_run_over_it(mode):
+    from gymnasium.wrappers.vector import ClipAction, NormalizeObservation, NormalizeReward, RecordEpisodeStatistics
 
-    # Gymnasium's observation wrappers take NEXT_STEP or DISABLED envs only (they would miss final_obs)
-    with pytest.raises(ValueError, match="Expected autoreset_mode to be NEXT_STEP or DISABLED"):
-        NormalizeObservation(make_vector("level0_static", num_swarms=2))
-    venv = RecordEpisodeStatistics(ClipAction(make_vector("level0_static", num_swarms=2, duration=0.1)))
+    venv = make_vector("level0_static", num_swarms=2, duration=0.1, autoreset_mode=mode)
+    assert venv.metadata["autoreset_mode"].value == mode
+    if mode == "SameStep":
+        # Gymnasium's observation wrappers take NEXT_STEP or DISABLED envs only (they would miss final_obs)
+        with pytest.raises(ValueError, match="Expected autoreset_mode to be NEXT_STEP or DISABLED"):
+            NormalizeObservation(venv)
+    else:
+        venv = NormalizeObservation(venv)
+    venv = RecordEpisodeStatistics(ClipAction(NormalizeReward(venv)))
     venv.reset(seed=1)
     finished = []
-    for _ in range(6):
+    for _ in range(12):
         *_, infos = venv.step(np.zeros((20, 2), np.float32))
         if "episode" in infos:
-            finished.append(infos["_episode"].sum())
-    assert finished == [20]  # every slot's 5-step episode, recorded once
+            finished.append((infos["_episode"].sum(), set(infos["episode"]["l"])))
+    # every slot's 5-step episodes, each recorded once (NEXT_STEP spends a step between them on the reset)
+    assert finished == [(20, {5})] * 2
+
+
+@pytest.mark.parametrize("case", ["time limit, every swarm", "lost robot, one swarm"])
+def test_next_step_autoreset_is_same_step_with_one_reset_step_between_episodes(case):
+    """NEXT_STEP returns what SAME_STEP returns, bit for bit, except that the step which ends a slot's episode
+    returns its last observation (SAME_STEP's final_obs), and the next step is that slot's reset: its action
+    ignored, reward 0, not done, and the new episode's first observation (SAME_STEP's, one step earlier). A
+    swarm whose episode ended is not stepped in that step, so both modes then run the same episodes."""
+    if case.startswith("time"):
+        kw = dict(scenario="level1_translating", num_swarms=2, duration=0.1)
+        rng = np.random.default_rng(0)
+        actions = [rng.uniform(-1, 1, (20, 2)).astype(np.float32) for _ in range(7)]
+    else:  # swarm 0's one robot is pushed out of the region and lost (at step 36); swarm 1's is held
+        kw = dict(scenario="level0_static", num_swarms=2, num_robots=1, duration=2.0)
+        actions = [np.array([[1.0, 1.0], [0.0, 0.0]], np.float32)] * 40
+    same, nxt = make_vector(autoreset_mode="SameStep", **kw), make_vector(autoreset_mode="NextStep", **kw)
+    np.testing.assert_array_equal(same.reset(seed=4)[0], nxt.reset(seed=4)[0])
+    steps = iter(actions)
+    for a in steps:
+        s_obs, s_rew, s_term, s_trunc, s_info = same.step(a)
+        n_obs, n_rew, n_term, n_trunc, _ = nxt.step(a)
+        for n, s in ((n_rew, s_rew), (n_term, s_term), (n_trunc, s_trunc)):
+            np.testing.assert_array_equal(n, s)
+        done = s_term | s_trunc
+        np.testing.assert_array_equal(n_obs[~done], s_obs[~done])
+        if done.any():
+            break
+    else:
+        pytest.fail("no episode ended")
+    np.testing.assert_array_equal(n_obs[done], s_info["final_obs"][done])
+    after = next(steps)
+    s_next = same.step(after)
+    n_reset = nxt.step(np.where(done[:, None], np.nan, after))  # a resetting slot's action is ignored
+    np.testing.assert_array_equal(n_reset[0][done], s_obs[done])
+    assert not (n_reset[1][done].any() or n_reset[2].any() or n_reset[3].any())
+    np.testing.assert_array_equal(n_reset[0][~done], s_next[0][~done])  # the others stepped as in SAME_STEP
+    np.testing.assert_array_equal(nxt.step(after)[0][done], s_next[0][done])  # the new episodes, a step behind
+
+
+def test_next_step_autoreset_through_a_departure_and_a_join():
+    venv = make_vector("level0_static", num_swarms=2, duration=0.1, autoreset_mode="NextStep", events=[
+        {"time": 0.04, "kind": "leave", "robot": 3}, {"time": 0.06, "kind": "join", "position": [0.0, 0.0]}])
+    twin = make_vector("level0_static", num_swarms=2, duration=0.1, events=venv.config.events)
+    venv.reset(seed=0), twin.reset(seed=0)
+    zeros = np.zeros((22, 2), np.float32)
+    flags = []
+    for t in range(6):
+        a = zeros.copy()
+        if t == 3:  # the joined robots' reset step: their actions are ignored
+            a[[10, 21]] = np.nan
+        obs, rew, term, trunc, infos = venv.step(a)
+        *_, s_info = twin.step(zeros)
+        flags.append((set(np.flatnonzero(term)), set(np.flatnonzero(trunc))))
+        if t == 1:  # robot_3 left: its last observation, as SAME_STEP's final_obs
+            np.testing.assert_array_equal(obs[[3, 14]], s_info["final_obs"][[3, 14]])
+            assert infos["robot_present"][[3, 14]].all()
+        if t == 2:  # its slot's reset step: an empty episode starts; robot_10 joins, ending slot 10's empty one
+            assert not obs[[3, 14]].any() and rew[[3, 14]].tolist() == [0.0, 0.0]
+            assert not obs[[10, 21]].any() and not infos["robot_present"][[10, 21]].any()
+        if t == 3:  # slot 10's reset step: the joined robot's first observation, reward 0
+            assert obs[[10, 21]].any(axis=1).all() and rew[[10, 21]].tolist() == [0.0, 0.0]
+    assert flags[1] == ({3, 14}, set()) and flags[2] == (set(), {10, 21})
+    assert flags[3] == (set(), set()) and flags[4] == (set(), set(range(22))) and flags[5] == (set(), set())
+
+
+def test_autoreset_mode_names_the_modes_it_has():
+    for bad in ("Disabled", "next_step", 3, [1]):
+        with pytest.raises(ValueError, match="autoreset_mode: expected one of 'SameStep', 'NextStep'"):
+            make_vector("level0_static", num_swarms=1, autoreset_mode=bad)
 
 
 def test_the_cleanrl_style_ppo_example_runs(tmp_path):
