@@ -23,9 +23,10 @@ swarm's time is up) returns the next episode's first observation, the last one i
 ``infos["final_obs"]``. ``autoreset_mode=NEXT_STEP`` (what Gymnasium's observation wrappers need)
 returns the last observation in the step itself, and spends the slot's next step on its reset (action
 ignored, reward 0, the next episode's first observation); a swarm whose episode ended is not stepped
-then. A slot without a robot (it left, or has not joined yet) runs an empty episode
-of zero observations and rewards, which ends (truncated) when its swarm's episode ends or a robot
-joins into it, so that every real episode of a slot starts at a boundary Gymnasium can see.
+then. ``DISABLED`` returns it too and waits for ``reset(options={"reset_mask": ...})``. A slot without
+a robot (it left, or has not joined yet) runs an empty episode of zero observations and rewards,
+which ends (truncated) when its swarm's episode ends or a robot joins into it, so that every real
+episode of a slot starts at a boundary Gymnasium can see.
 """
 
 from __future__ import annotations
@@ -75,7 +76,7 @@ class SwarmVectorEnv(VectorEnv):
 
     Args:
         config: the validated scenario. num_swarms: K. auto_reset: :meth:`step_arrays` resets a swarm when
-            its episode ends. autoreset_mode: Gymnasium's :meth:`step`'s, SAME_STEP or NEXT_STEP.
+            its episode ends. autoreset_mode: Gymnasium's :meth:`step`'s, SAME_STEP, NEXT_STEP or DISABLED.
     """
 
     metadata: ClassVar[dict[str, Any]] = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
@@ -99,6 +100,7 @@ class SwarmVectorEnv(VectorEnv):
         self._active = np.zeros(self.num_rows, dtype=bool)
         self._all_active = False
         self._gym_active: np.ndarray | None = None
+        self._last_obs: np.ndarray | None = None  # the last observations Gymnasium got (float64), for a masked reset
         self._resetting = np.zeros(self.num_rows, dtype=bool)  # NEXT_STEP: slots whose reset step is the next
         self._resetting_swarms = np.zeros(num_swarms, dtype=bool)
 
@@ -122,17 +124,19 @@ class SwarmVectorEnv(VectorEnv):
         Raises:
             ValueError: a seed that is not an int ≥ 0 or None, or a list of the wrong length (nothing is reset).
         """
-        if isinstance(seed, (list, tuple, np.ndarray)):
-            if len(seed) != self.num_rows:
-                raise ValueError(f"seed: expected one seed per sub-environment ({self.num_rows}), got {len(seed)}")
-            seeds = [checked_seed(seed[k * self.slots], f"seed[{k * self.slots}]") for k in range(self.num_swarms)]
-        else:
-            seed = checked_seed(seed)
-            seeds = None if seed is None else [seed + k * self.slots for k in range(self.num_swarms)]
-        obs = self.core.reset(seeds)
+        obs = self.core.reset(self._swarm_seeds(seed))
         rows = self._rows()
         self._set_active(self._scatter(np.ones(len(rows), dtype=bool), rows))
         return self._scatter(obs, rows)
+
+    def _swarm_seeds(self, seed: int | list[int | None] | None) -> list[int | None] | None:
+        """Each swarm's seed from :meth:`reset_arrays`' ``seed`` (checked); None to continue the generators."""
+        if isinstance(seed, (list, tuple, np.ndarray)):
+            if len(seed) != self.num_rows:
+                raise ValueError(f"seed: expected one seed per sub-environment ({self.num_rows}), got {len(seed)}")
+            return [checked_seed(seed[k * self.slots], f"seed[{k * self.slots}]") for k in range(self.num_swarms)]
+        seed = checked_seed(seed)
+        return None if seed is None else [seed + k * self.slots for k in range(self.num_swarms)]
 
     def reset_swarms(self, swarms: np.ndarray, seeds: list[int | None] | None = None) -> np.ndarray:
         """New episodes for these swarms only (TorchRL's partial reset); observations (K·P, D)."""
@@ -234,10 +238,45 @@ class SwarmVectorEnv(VectorEnv):
               ) -> tuple[np.ndarray, dict[str, Any]]:
         """Gymnasium's reset: every swarm at the start; observations (K·P, D) float32 and an empty info.
         ``seed`` as :meth:`reset_arrays`: an int seeds swarm k with seed + k·P, a list gives each swarm
-        its first slot's."""
+        its first slot's. ``options={"reset_mask": mask}`` (K·P,) bool, as Gymnasium's vector envs take it,
+        resets only the slots of the mask, which must have ended their episodes: a swarm whose episode
+        ended starts its next one (seeded as above), a slot in a swarm that goes on starts its next
+        episode where it stands (zeros when it holds no robot); the other slots keep their last
+        observation."""
+        if isinstance(options, dict) and "reset_mask" in options:
+            return self._reset_masked(options["reset_mask"], seed)
         obs = self.reset_arrays(seed=seed, options=options)
         self._gym_active = self._active.copy()
         self._resetting[:], self._resetting_swarms[:] = False, False
+        self._last_obs = obs
+        return obs.astype(self.single_observation_space.dtype), {}
+
+    def _reset_masked(self, mask: Any, seed: int | list[int] | None) -> tuple[np.ndarray, dict[str, Any]]:
+        if self._gym_active is None:
+            raise RuntimeError("reset with a reset_mask before reset(): call reset() first")
+        if not (isinstance(mask, np.ndarray) and mask.dtype == np.bool_ and mask.shape == (self.num_rows,)):
+            got = f"shape {mask.shape} of dtype {mask.dtype}" if isinstance(mask, np.ndarray) else type(mask).__name__
+            raise ValueError(f"options['reset_mask']: expected a numpy bool array of shape ({self.num_rows},), "
+                             f"got {got}")
+        going_on = mask & self._active & ~self._resetting
+        if going_on.any():
+            raise ValueError(f"options['reset_mask']: slots {np.flatnonzero(going_on)[:5].tolist()} hold robots whose "
+                             "episodes go on; a slot is reset after its episode ended (terminated or truncated)")
+        seeds = self._swarm_seeds(seed)
+        swarms = self._resetting_swarms & mask.reshape(self.num_swarms, self.slots).any(axis=1)
+        obs = self._last_obs.copy()
+        if swarms.any():
+            chosen = np.flatnonzero(swarms)
+            now = self.reset_swarms(chosen, None if seeds is None else [seeds[k] for k in chosen])
+            self._set_active(self._active & ~np.repeat(self.core.done, self.slots))  # the others that ended wait
+        else:
+            now = self._scatter(self.core.interface.observe(self.core.snapshot), self._rows())
+        rows = mask | np.repeat(swarms, self.slots)
+        obs[rows] = np.where(self._active[rows, None], now[rows], 0.0)
+        self._resetting &= ~rows
+        self._resetting_swarms &= ~swarms
+        self._gym_active = self._active.copy()
+        self._last_obs = obs
         return obs.astype(self.single_observation_space.dtype), {}
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
@@ -246,8 +285,8 @@ class SwarmVectorEnv(VectorEnv):
         before = self._gym_active
         if before is None:
             raise RuntimeError("step before reset(): call reset() first")
-        if self.metadata["autoreset_mode"] is AutoresetMode.NEXT_STEP:
-            return self._step_next(np.asarray(actions), before)
+        if self.metadata["autoreset_mode"] is not AutoresetMode.SAME_STEP:
+            return self._step_then_reset(np.asarray(actions), before)
         res = self._step(np.asarray(actions), reset_ended=True)
         terminated, truncated = self._gym_flags(res, before)
         done = terminated | truncated
@@ -258,21 +297,28 @@ class SwarmVectorEnv(VectorEnv):
             infos["_final_obs"] = done
             infos["final_info"] = {"robot_present": before & done, "_robot_present": done}
         self._gym_active = res.active.copy()
+        self._last_obs = res.observations
         return res.observations.astype(dtype), res.rewards.copy(), terminated, truncated, infos
 
-    def _step_next(self, a: np.ndarray, before: np.ndarray
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
-        """NEXT_STEP: a slot done in the last step spends this one on its reset (its action ignored, reward 0),
-        and a swarm whose episode ended then starts its next one now, not stepped."""
+    def _step_then_reset(self, a: np.ndarray, before: np.ndarray
+                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        """NEXT_STEP and DISABLED: the step that ends a slot's episode returns its last observation. Under
+        NEXT_STEP the slot spends its next step on its reset (its action ignored, reward 0), and a swarm
+        whose episode ended starts its next one then, not stepped; under DISABLED the caller resets them
+        (``reset(options={"reset_mask": ...})``) before the next step."""
         resetting, swarms = self._resetting, self._resetting_swarms
         dtype = self.single_observation_space.dtype
         self._checked_shape(a)
+        if self.metadata["autoreset_mode"] is AutoresetMode.DISABLED and resetting.any():
+            raise RuntimeError(f"slots {np.flatnonzero(resetting)[:5].tolist()} ended their episodes: reset them with "
+                               "reset(options={'reset_mask': terminated | truncated}) before the next step "
+                               "(autoreset_mode Disabled)")
         if resetting.any():
             a = np.where(resetting[:, None], 0, a)
         if swarms.all():
             obs = self.reset_swarms(np.arange(self.num_swarms))
             zeros = np.zeros(self.num_rows, dtype=bool)
-            self._after_next_step(zeros, zeros, np.zeros(self.num_swarms, dtype=bool))
+            self._after_next_step(zeros, zeros, np.zeros(self.num_swarms, dtype=bool), obs)
             return obs.astype(dtype), np.zeros(self.num_rows), zeros, zeros.copy(), {}
         res = self._step(a, reset_ended=False)
         terminated, truncated = self._gym_flags(res, before)
@@ -289,13 +335,15 @@ class SwarmVectorEnv(VectorEnv):
             done = terminated | truncated
         if done.any():
             infos["robot_present"], infos["_robot_present"] = before & done, done
-        self._after_next_step(terminated, truncated, res.ended)
+        self._after_next_step(terminated, truncated, res.ended, obs)
         return obs.astype(dtype), rewards, terminated, truncated, infos
 
-    def _after_next_step(self, terminated: np.ndarray, truncated: np.ndarray, ended: np.ndarray) -> None:
+    def _after_next_step(self, terminated: np.ndarray, truncated: np.ndarray, ended: np.ndarray,
+                         obs: np.ndarray) -> None:
         self._resetting = terminated | truncated
         self._resetting_swarms = ended.copy()
         self._gym_active = self._active.copy()
+        self._last_obs = obs
 
     def _gym_flags(self, res: VectorStep, before: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Gymnasium's terminated and truncated (K·P,): the robots' own, and the empty episodes', which end
@@ -332,14 +380,14 @@ class SwarmVectorEnv(VectorEnv):
 def make_vector(scenario: str = "door_circle", num_swarms: int = 16, config: Any = None, auto_reset: bool = True,
                 autoreset_mode: AutoresetMode | str = AutoresetMode.SAME_STEP, **overrides: Any) -> SwarmVectorEnv:
     """K swarms of a scenario stepped as one array program; same config keywords as ``parallel_env``.
-    ``autoreset_mode`` is Gymnasium's (``step``): SAME_STEP, or NEXT_STEP, which Gymnasium's observation
-    wrappers need."""
+    ``autoreset_mode`` is Gymnasium's (``step``): SAME_STEP, NEXT_STEP (which Gymnasium's observation
+    wrappers need) or DISABLED."""
     return SwarmVectorEnv(load_config(scenario, config, **overrides), num_swarms, auto_reset, autoreset_mode)
 
 
 def _autoreset_mode(value: AutoresetMode | str) -> AutoresetMode:
     """The mode ``value`` names (an :class:`AutoresetMode` or its value, as Gymnasium's vector envs take it)."""
-    allowed = (AutoresetMode.SAME_STEP, AutoresetMode.NEXT_STEP)
+    allowed = (AutoresetMode.SAME_STEP, AutoresetMode.NEXT_STEP, AutoresetMode.DISABLED)
     try:
         mode = AutoresetMode(value)
     except (ValueError, TypeError):

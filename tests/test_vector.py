@@ -263,9 +263,50 @@ def test_next_step_autoreset_through_a_departure_and_a_join():
     assert flags[3] == (set(), set()) and flags[4] == (set(), set(range(22))) and flags[5] == (set(), set())
 
 
+def test_disabled_autoreset_with_a_masked_reset_after_each_step_is_same_step():
+    """DISABLED returns each ended episode's last observation and waits: stepping before the done slots are
+    reset is refused (nothing changes), and ``reset(options={"reset_mask": done})`` at once gives, bit for
+    bit, what SAME_STEP's step returned (through a departure, a join and the time limit)."""
+    events = [{"time": 0.04, "kind": "leave", "robot": 3}, {"time": 0.06, "kind": "join", "position": [0.0, 0.0]}]
+    kw = dict(scenario="level1_translating", num_swarms=2, duration=0.1, events=events)
+    disabled, same = make_vector(autoreset_mode="Disabled", **kw), make_vector(**kw)
+    disabled.reset(seed=0), same.reset(seed=0)
+    rng = np.random.default_rng(1)
+    resets = 0
+    for _ in range(11):
+        a = rng.uniform(-1, 1, (22, 2)).astype(np.float32)
+        obs, rew, term, trunc, _ = disabled.step(a)
+        s_obs, s_rew, s_term, s_trunc, s_info = same.step(a)
+        for got, want in ((rew, s_rew), (term, s_term), (trunc, s_trunc)):
+            np.testing.assert_array_equal(got, want)
+        done = term | trunc
+        np.testing.assert_array_equal(obs[~done], s_obs[~done])
+        if done.any():
+            np.testing.assert_array_equal(obs[done], s_info["final_obs"][done])
+            state = disabled.state()
+            with pytest.raises(RuntimeError, match=r"reset\(options=\{'reset_mask'"):
+                disabled.step(a)
+            np.testing.assert_array_equal(disabled.state(), state)
+            np.testing.assert_array_equal(disabled.reset(options={"reset_mask": done})[0], s_obs)
+            resets += 1
+    assert resets == 6  # the departure, the join and the time limit, twice
+
+
+def test_a_reset_mask_must_name_ended_episodes():
+    venv = make_vector("level0_static", num_swarms=2, duration=0.1, autoreset_mode="Disabled")
+    venv.reset(seed=0)
+    venv.step(np.zeros((20, 2), np.float32))
+    state = venv.state()
+    for bad, message in ((np.ones(20, bool), r"slots \[0, 1, 2, 3, 4\] hold robots whose episodes go on"),
+                         ([True] * 20, "got list"), (np.ones(19, bool), r"got shape \(19,\) of dtype bool")):
+        with pytest.raises(ValueError, match=message):
+            venv.reset(options={"reset_mask": bad})
+        np.testing.assert_array_equal(venv.state(), state)
+
+
 def test_autoreset_mode_names_the_modes_it_has():
-    for bad in ("Disabled", "next_step", 3, [1]):
-        with pytest.raises(ValueError, match="autoreset_mode: expected one of 'SameStep', 'NextStep'"):
+    for bad in ("next_step", 3, [1]):
+        with pytest.raises(ValueError, match="autoreset_mode: expected one of 'SameStep', 'NextStep', 'Disabled'"):
             make_vector("level0_static", num_swarms=1, autoreset_mode=bad)
 
 
