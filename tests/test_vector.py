@@ -302,6 +302,12 @@ def test_a_reset_mask_must_name_ended_episodes():
         with pytest.raises(ValueError, match=message):
             venv.reset(options={"reset_mask": bad})
         np.testing.assert_array_equal(venv.state(), state)
+    for _ in range(4):  # to the time limit: every slot ends
+        *_, term, trunc, _ = venv.step(np.zeros((20, 2), np.float32))
+    assert (term | trunc).all()
+    # a masked reset seeds the swarms it resets as reset(seed=) does
+    fresh, _ = make_vector("level0_static", num_swarms=2, duration=0.1).reset(seed=7)
+    np.testing.assert_array_equal(venv.reset(seed=7, options={"reset_mask": term | trunc})[0], fresh)
 
 
 def test_autoreset_mode_names_the_modes_it_has():
