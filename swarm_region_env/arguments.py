@@ -1,8 +1,10 @@
 """Checks of what a caller hands the engine besides actions (those are :mod:`swarm_region_env.actions`'):
-seeds, start positions, swarm counts. Each returns the value as the engine uses it, or raises a
+seeds, reset options, start positions, swarm counts. Each returns the value as the engine uses it, or raises a
 ValueError naming the argument, before anything has changed."""
 
 from __future__ import annotations
+
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -16,6 +18,19 @@ def checked_seed(seed, field: str = "seed") -> int | None:
     if seed is None or (isinstance(seed, (int, np.integer)) and seed >= 0):
         return None if seed is None else int(seed)
     raise ValueError(f"{field}: expected a non-negative int or None, got {seed!r}")
+
+
+def checked_options(options) -> Mapping:
+    """A reset's ``options`` as a mapping ({} for None).
+
+    Raises:
+        TypeError: for anything but a mapping or None.
+    """
+    if options is None:
+        return {}
+    if not isinstance(options, Mapping):
+        raise TypeError(f"options: expected a dict or None, got {type(options).__name__}")
+    return options
 
 
 def checked_swarms(num_swarms) -> int:

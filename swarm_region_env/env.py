@@ -8,7 +8,6 @@ and ``step`` are a thin dict layer over it (observations cast to the float32 Box
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar
@@ -19,6 +18,7 @@ from gymnasium.utils import EzPickle
 from pettingzoo import ParallelEnv
 
 from swarm_region_env import actions as act
+from swarm_region_env.arguments import checked_options
 from swarm_region_env.config import SwarmConfig, load_config
 from swarm_region_env.core import INFO_KEYS, SwarmBatch
 from swarm_region_env.metrics import EpisodeMetrics
@@ -256,9 +256,8 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
                 continues the generator of the last seeded reset (Gymnasium's rule).
             options: ``{"positions": (N, 2) array}`` places the robots there (m) instead.
         """
-        if options is not None and not isinstance(options, Mapping):
-            raise TypeError(f"options: expected a dict or None, got {type(options).__name__}")
-        positions = (options or {}).get("positions")  # other keys are ignored (PettingZoo's api_test sends one)
+        # other keys are ignored (PettingZoo's api_test sends one)
+        positions = checked_options(options).get("positions")
         obs = self.core.reset([seed], None if positions is None else [positions])
         self._sync_agents()
         self._drawn_at = -np.inf

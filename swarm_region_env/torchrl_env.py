@@ -103,7 +103,10 @@ class SwarmTorchEnv(EnvBase):
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         K, P = self.K, self.P
-        action = tensordict.get((GROUP, "action"))
+        action = tensordict.get((GROUP, "action"), None)
+        if action is None:
+            raise KeyError(f"({GROUP!r}, 'action'): the tensordict has no actions; put ({K}, {P}, 2) there (a policy "
+                           "writes them under env.action_key)")
         if tuple(action.shape) != (K, P, 2):
             raise ValueError(f"({GROUP!r}, 'action'): expected shape ({K}, {P}, 2), one action per robot slot of each "
                              f"swarm, got {tuple(action.shape)}")

@@ -41,7 +41,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from swarm_region_env import actions as act
-from swarm_region_env.arguments import checked_seed
+from swarm_region_env.arguments import checked_options, checked_seed
 from swarm_region_env.config import SwarmConfig, load_config
 from swarm_region_env.core import INFO_KEYS, SwarmBatch
 
@@ -83,6 +83,8 @@ class SwarmVectorEnv(VectorEnv):
 
     def __init__(self, config: SwarmConfig, num_swarms: int, auto_reset: bool = True,
                  autoreset_mode: AutoresetMode | str = AutoresetMode.SAME_STEP) -> None:
+        if not isinstance(auto_reset, (bool, np.bool_)):
+            raise TypeError(f"auto_reset: expected True or False, got {auto_reset!r}")
         mode = _autoreset_mode(autoreset_mode)
         self.metadata = {**type(self).metadata, "autoreset_mode": mode}
         self.config = config
@@ -124,6 +126,7 @@ class SwarmVectorEnv(VectorEnv):
         Raises:
             ValueError: a seed that is not an int ≥ 0 or None, or a list of the wrong length (nothing is reset).
         """
+        checked_options(options)  # no key of its own: Gymnasium's rule, unknown keys are ignored
         obs = self.core.reset(self._swarm_seeds(seed))
         rows = self._rows()
         self._set_active(self._scatter(np.ones(len(rows), dtype=bool), rows))
@@ -243,7 +246,7 @@ class SwarmVectorEnv(VectorEnv):
         ended starts its next one (seeded as above), a slot in a swarm that goes on starts its next
         episode where it stands (zeros when it holds no robot); the other slots keep their last
         observation."""
-        if isinstance(options, dict) and "reset_mask" in options:
+        if "reset_mask" in checked_options(options):
             return self._reset_masked(options["reset_mask"], seed)
         obs = self.reset_arrays(seed=seed, options=options)
         self._gym_active = self._active.copy()

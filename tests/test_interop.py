@@ -105,7 +105,7 @@ def test_torchrl_env_over_make_vector():
     assert partial["robots", "observation"].shape == (3, 10, env.vector.obs_dim)
 
 
-def test_torchrl_env_refuses_a_wrong_action_shape_and_a_bad_seed():
+def test_torchrl_env_refuses_a_wrong_action_shape_missing_actions_and_a_bad_seed():
     pytest.importorskip("torchrl", reason="TorchRL is in the 'torchrl' extra")
     import torch
 
@@ -117,6 +117,9 @@ def test_torchrl_env_refuses_a_wrong_action_shape_and_a_bad_seed():
     td.set(("robots", "action"), torch.zeros(2, 4, 3))
     with pytest.raises(ValueError, match=r"\('robots', 'action'\): expected shape \(2, 4, 2\).* got \(2, 4, 3\)"):
         env.step(td)
+    np.testing.assert_array_equal(env.vector.state(), before)
+    with pytest.raises(KeyError, match=r"\('robots', 'action'\): the tensordict has no actions"):
+        env.step(td.exclude(("robots", "action")))
     np.testing.assert_array_equal(env.vector.state(), before)
     for seed in ("x", -3, 2.5):
         with pytest.raises(ValueError, match="seed: expected a non-negative int or None"):

@@ -384,3 +384,17 @@ def test_reset_swarms_refuses_swarms_it_does_not_have_and_resets_nothing():
         with pytest.raises(ValueError, match=r"swarms: expected indices of swarms in \[0, 2\)"):
             venv.reset_swarms(swarms)
         np.testing.assert_array_equal(venv.state(), before)
+
+
+def test_reset_options_and_auto_reset_are_checked_by_name():
+    with pytest.raises(TypeError, match="auto_reset: expected True or False, got 'no'"):
+        make_vector("level0_static", num_swarms=1, auto_reset="no")
+    venv = make_vector("level0_static", num_swarms=2, num_robots=4)
+    venv.reset(seed=0)
+    venv.step(np.full((venv.num_envs, 2), 0.5, np.float32))
+    before = venv.state()
+    for reset in (venv.reset, venv.reset_arrays):
+        with pytest.raises(TypeError, match="options: expected a dict or None, got int"):
+            reset(options=5)
+        np.testing.assert_array_equal(venv.state(), before)
+    venv.reset(seed=0, options={"not_a_key": 1})  # unknown keys are ignored, as Gymnasium's envs do
