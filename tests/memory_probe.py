@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import ctypes
 import gc
+import itertools
 import json
 import sys
 
@@ -53,7 +54,16 @@ def settled(samples: list[int]) -> int:
     return min(samples[-2:])
 
 
-def single(warm: int, measured: int) -> tuple[int, int]:
+def steady_growth(before: int, samples: list[int]) -> int:
+    """The growth over the run less its largest step between two readings: a leak grows at every reading,
+    while on Python 3.13 the resident set steps up once by about 2 MB at some point of a run and then
+    stays flat (over 16,000 episodes; not on 3.11), which alone would read as growth."""
+    readings = [before, *samples]
+    largest = max(b - a for a, b in itertools.pairwise(readings))
+    return settled(samples) - before - max(largest, 0)
+
+
+def single(warm: int, measured: int) -> tuple[int, list[int]]:
     """door_circle at N = 100, one robot leaving and one joining per episode."""
     env = make("door_circle", duration=0.006, events=EVENTS)
 
@@ -69,10 +79,10 @@ def single(warm: int, measured: int) -> tuple[int, int]:
     for chunk in range(CHUNKS):
         episodes(measured // CHUNKS, warm + chunk * (measured // CHUNKS))
         samples.append(rss())
-    return before, settled(samples)
+    return before, samples
 
 
-def batch(warm: int, measured: int, events: bool) -> tuple[int, int]:
+def batch(warm: int, measured: int, events: bool) -> tuple[int, list[int]]:
     """64 swarms of level 0 whose episodes end every 2 steps, each auto-reset in place (its bodies moved)
     or, with a robot leaving and one joining, rebuilt (bodies removed and added)."""
     venv = make_vector("level0_static", num_swarms=64, duration=0.04, **({"events": BATCH_EVENTS} if events else {}))
@@ -89,18 +99,19 @@ def batch(warm: int, measured: int, events: bool) -> tuple[int, int]:
     for _ in range(CHUNKS):
         resets(measured // CHUNKS)
         samples.append(rss())
-    return before, settled(samples)
+    return before, samples
 
 
 def main(argv: list[str]) -> None:
     case, warm, measured = argv[0], int(argv[1]), int(argv[2])
     if case == "single":
-        before, after = single(warm, measured)
+        before, samples = single(warm, measured)
     elif case in ("batch-place", "batch-rebuild"):
-        before, after = batch(warm, measured, case == "batch-rebuild")
+        before, samples = batch(warm, measured, case == "batch-rebuild")
     else:
         raise SystemExit(f"unknown case {case!r}; one of single, batch-place, batch-rebuild")
-    print(json.dumps({"case": case, "warm": warm, "measured": measured, "before": before, "after": after}))
+    print(json.dumps({"case": case, "warm": warm, "measured": measured, "before": before, "samples": samples,
+                      "after": settled(samples), "steady": steady_growth(before, samples)}))
 
 
 if __name__ == "__main__":
