@@ -103,7 +103,9 @@ class SwarmVectorEnv(VectorEnv):
         self._all_active = False
         self._gym_active: np.ndarray | None = None
         self._last_obs: np.ndarray | None = None  # the last observations Gymnasium got (float64), for a masked reset
-        self._resetting = np.zeros(self.num_rows, dtype=bool)  # NEXT_STEP: slots whose reset step is the next
+        # slots and swarms whose episodes ended in the last Gymnasium step, not reset since (NEXT_STEP resets them
+        # in the next step, DISABLED waits for a masked reset)
+        self._resetting = np.zeros(self.num_rows, dtype=bool)
         self._resetting_swarms = np.zeros(num_swarms, dtype=bool)
 
     def _rows(self) -> np.ndarray:
