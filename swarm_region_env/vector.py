@@ -225,13 +225,16 @@ class SwarmVectorEnv(VectorEnv):
         if reset_ended and res.any_ended:
             obs = self.reset_swarms(np.flatnonzero(res.ended))
         elif left or res.any_ended or not (self._all_active and len(rows) == self.num_rows):
-            # a swarm that ended without a reset keeps no active row
-            self._set_active(self._scatter(np.ones(core.world.num_robots, dtype=bool), self._rows())
-                             & ~np.repeat(core.done, self.slots))
+            self._activate_live_swarms()
             obs = obs if obs.flags.writeable else obs.copy()
             obs[~self._active] = 0.0
         return VectorStep(obs, scatter(res.rewards), scatter(res.terminated), scatter(res.truncated),
                           self._active.copy(), done_rows, done_obs, res.ended, summaries, infos)
+
+    def _activate_live_swarms(self) -> None:
+        """Every row holding a robot is active, except in swarms that ended without a reset: they keep none."""
+        self._set_active(self._scatter(np.ones(self.core.world.num_robots, dtype=bool), self._rows())
+                         & ~np.repeat(self.core.done, self.slots))
 
     def _set_active(self, active: np.ndarray) -> None:
         self._active = active
@@ -273,7 +276,7 @@ class SwarmVectorEnv(VectorEnv):
         if swarms.any():
             chosen = np.flatnonzero(swarms)
             now = self.reset_swarms(chosen, None if seeds is None else [seeds[k] for k in chosen])
-            self._set_active(self._active & ~np.repeat(self.core.done, self.slots))  # the others that ended wait
+            self._activate_live_swarms()  # the swarms that ended and were not reset wait
         else:
             now = self._scatter(self.core.interface.observe(self.core.snapshot), self._rows())
         rows = mask | np.repeat(swarms, self.slots)
@@ -336,7 +339,7 @@ class SwarmVectorEnv(VectorEnv):
             rows = np.repeat(swarms, self.slots)
             obs = np.where(rows[:, None], fresh, obs)
             rewards[rows], terminated[rows], truncated[rows] = 0.0, False, False
-            self._set_active(self._active & ~np.repeat(self.core.done, self.slots))  # swarms that ended now wait
+            self._activate_live_swarms()  # the swarms that ended and were not reset wait
             done = terminated | truncated
         if done.any():
             infos["robot_present"], infos["_robot_present"] = before & done, done

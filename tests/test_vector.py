@@ -200,6 +200,21 @@ def test_gymnasiums_vector_wrappers_run_over_it(mode):
     assert finished == [(20, {5})] * 2
 
 
+def _step_beside_same_step(venv, same, a):
+    """Step ``venv`` (NEXT_STEP or DISABLED) and the SAME_STEP twin ``same`` by actions ``a``: rewards and
+    flags are the same, and so are the observations, except that a slot done in the step returns its last
+    one (SAME_STEP's final_obs). Returns the slots done, and SAME_STEP's observations."""
+    obs, rew, term, trunc, _ = venv.step(a)
+    s_obs, s_rew, s_term, s_trunc, s_info = same.step(a)
+    for got, want in ((rew, s_rew), (term, s_term), (trunc, s_trunc)):
+        np.testing.assert_array_equal(got, want)
+    done = term | trunc
+    np.testing.assert_array_equal(obs[~done], s_obs[~done])
+    if done.any():
+        np.testing.assert_array_equal(obs[done], s_info["final_obs"][done])
+    return done, s_obs
+
+
 @pytest.mark.parametrize("case", ["time limit, every swarm", "lost robot, one swarm"])
 def test_next_step_autoreset_is_same_step_with_one_reset_step_between_episodes(case):
     """NEXT_STEP returns what SAME_STEP returns, bit for bit, except that the step which ends a slot's episode
@@ -217,17 +232,11 @@ def test_next_step_autoreset_is_same_step_with_one_reset_step_between_episodes(c
     np.testing.assert_array_equal(same.reset(seed=4)[0], nxt.reset(seed=4)[0])
     steps = iter(actions)
     for a in steps:
-        s_obs, s_rew, s_term, s_trunc, s_info = same.step(a)
-        n_obs, n_rew, n_term, n_trunc, _ = nxt.step(a)
-        for n, s in ((n_rew, s_rew), (n_term, s_term), (n_trunc, s_trunc)):
-            np.testing.assert_array_equal(n, s)
-        done = s_term | s_trunc
-        np.testing.assert_array_equal(n_obs[~done], s_obs[~done])
+        done, s_obs = _step_beside_same_step(nxt, same, a)
         if done.any():
             break
     else:
         pytest.fail("no episode ended")
-    np.testing.assert_array_equal(n_obs[done], s_info["final_obs"][done])
     after = next(steps)
     s_next = same.step(after)
     n_reset = nxt.step(np.where(done[:, None], np.nan, after))  # a resetting slot's action is ignored
@@ -275,14 +284,8 @@ def test_disabled_autoreset_with_a_masked_reset_after_each_step_is_same_step():
     resets = 0
     for _ in range(11):
         a = rng.uniform(-1, 1, (22, 2)).astype(np.float32)
-        obs, rew, term, trunc, _ = disabled.step(a)
-        s_obs, s_rew, s_term, s_trunc, s_info = same.step(a)
-        for got, want in ((rew, s_rew), (term, s_term), (trunc, s_trunc)):
-            np.testing.assert_array_equal(got, want)
-        done = term | trunc
-        np.testing.assert_array_equal(obs[~done], s_obs[~done])
+        done, s_obs = _step_beside_same_step(disabled, same, a)
         if done.any():
-            np.testing.assert_array_equal(obs[done], s_info["final_obs"][done])
             state = disabled.state()
             with pytest.raises(RuntimeError, match=r"reset\(options=\{'reset_mask'"):
                 disabled.step(a)
