@@ -104,6 +104,7 @@ def train_imitation(cfg, out: Path, venv, model, progress: bool = False) -> dict
     import torch
     from tqdm import tqdm
 
+    from baselines.splits import training_seeds
     from baselines.train import CURVE_KEYS
 
     settings: ImitationSettings = cfg.imitation
@@ -115,7 +116,7 @@ def train_imitation(cfg, out: Path, venv, model, progress: bool = False) -> dict
     slots = [runner.slots for runner in venv.runners]
     P = [runner.env.slots for runner in venv.runners]
     per_round = max(1, math.ceil(cfg.total_timesteps / settings.rounds / venv.num_envs))
-    venv.seed(cfg.seed)
+    venv.seed(training_seeds(cfg.seed))  # the training split: no evaluation seed among the swarms'
     obs = venv.reset()
     X, Y = [], []
     steps = 0

@@ -26,6 +26,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from baselines.algorithms import ALGORITHMS, algorithm
 from baselines.imitation import ImitationSettings
+from baselines.splits import training_seeds
 from swarm_region_env.config import ConfigError, deep_merge, load_config, load_yaml, scenario_names
 
 CURVE_KEYS = ("time_avg_fraction_in_formation", "time_avg_fraction_inside", "return_per_robot",
@@ -276,9 +277,12 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
             venv.close()
             venv = new
             model.set_env(venv)
+            venv.seed(training_seeds(cfg.seed))
         steps = max(1, round(stage.fraction * cfg.total_timesteps))
         if model is None:
             model, steps = build_model(cfg, venv, out / "tb", steps)
+        if i == 0:  # SB3 seeded the slots with seed + i; the training split's seeds instead (baselines.splits)
+            venv.seed(training_seeds(cfg.seed))
         elif cfg.algo == "ppo":
             steps = plan_rollout(steps, venv.num_envs, model.n_steps, model.batch_size)[2]
         checkpoint = CheckpointCallback(max(1, cfg.checkpoint_every // venv.num_envs), str(out / "checkpoints"),

@@ -22,7 +22,7 @@ import pymunk.batch as pb
 
 from baselines.bench import SCALED, bare_pymunk
 from swarm_region_env import kernels, make
-from swarm_region_env.metrics import STEP_KEYS
+from swarm_region_env.metrics import SCORE_SPACINGS, STEP_KEYS
 from swarm_region_env.physics import _ARB, _VEL
 
 
@@ -50,6 +50,7 @@ def floor_step(env, actions: np.ndarray | None = None):
     factor, w = float(cfg.action.u_max) if cfg.action.scale == "normalized" else 1.0, cfg.reward
     clock = core.clock
     state = {"steps": clock.steps}
+    score_d2 = (np.asarray(SCORE_SPACINGS) * cfg.spacing_radius) ** 2
 
     def step():
         u, _ = kernels.force_command(held, factor, float(cfg.action.u_max))
@@ -74,7 +75,7 @@ def floor_step(env, actions: np.ndarray | None = None):
         kernels._step_metrics(world.swarm, a.outside, a.f, a.neighbor_distance, a.spacing_pairs, a.spacing_d2,
                               a.wall_distance, a.x, states.xo, u, t, dt, cfg.spacing_radius, cfg.inside_tolerance,
                               True, core.wall_far_side, counts[2], counts[3], core.episodes.lost, counts[0], 0.0,
-                              np.empty((K, len(STEP_KEYS))))
+                              score_d2, np.empty((K, len(STEP_KEYS))))
         return obs, reward
     return step
 

@@ -13,11 +13,13 @@ as a backend registered under ``kernels: numpy``. Shapes: N robots (rows), K swa
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from swarm_region_env import kernels, neighbors
 from swarm_region_env.errors import ConfigError
-from swarm_region_env.metrics import STEP_KEYS, outside_distances
+from swarm_region_env.metrics import SCORE_SPACINGS, STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import layout_offsets, observation_size
 from swarm_region_env.regions import Region
@@ -145,8 +147,16 @@ class Backend:
         kernels._step_metrics(snap.swarm, snap.outside, snap.f, snap.neighbor_distance, snap.spacing_pairs,
                               snap.spacing_d2, snap.wall_distance, snap.x, snap.region.xo, forces, snap.region.t, dt,
                               r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits, lost,
-                              snap.contacts_robot, float(formation_d2), out)
+                              snap.contacts_robot, float(formation_d2), _score_d2(r), out)
         return out
+
+
+@functools.lru_cache(maxsize=8)
+def _score_d2(r: float) -> np.ndarray:
+    """(S,) the squared region-frame spacings of the score's thresholds for spacing radius ``r`` (m)."""
+    out = (np.asarray(SCORE_SPACINGS) * r) ** 2
+    out.flags.writeable = False
+    return out
 
 
 BACKENDS: dict[str, type[Backend]] = {"numba": Backend}

@@ -31,7 +31,7 @@ from swarm_region_env.episodes import Episodes
 from swarm_region_env.errors import NonFiniteStateError
 from swarm_region_env.global_state import global_state, state_bounds
 from swarm_region_env.interfaces import make_interface
-from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics
+from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics, manoeuvre_window
 from swarm_region_env.motion import RegionMotion, flow_velocity, to_world
 from swarm_region_env.physics import Contacts, World
 from swarm_region_env.placement import start_positions
@@ -99,6 +99,7 @@ class SwarmBatch:
         self.max_steps = cfg.num_steps
         self.control_dt = cfg.control_dt  # s; read a few times a step (a property of the config)
         self._formation_d2 = (cfg.formation_spacing * cfg.spacing_radius) ** 2
+        self._manoeuvre = manoeuvre_window(cfg.motion)
         self.view = scenario_view(cfg)
         self._state_bounds = state_bounds(cfg, self.slots, self.view)  # (S,) low, high: global_state clips into them
         band = self.view[3] - self.view[2] + _SWARM_GAP
@@ -378,7 +379,7 @@ class SwarmBatch:
 
     def episode(self, k: int) -> EpisodeMetrics:
         """Swarm k's episode so far (its final full metrics once it ended)."""
-        return self.record.episode(k, self.episodes.final[k])
+        return self.record.episode(k, self.episodes.final[k], manoeuvre=self._manoeuvre)
 
     def summary(self, k: int) -> dict:
         """Swarm k's episode summary (:meth:`EpisodeMetrics.summary`) with its returns per robot (own and

@@ -23,7 +23,10 @@ Names (keys of the dicts returned; per step unless said):
     fraction_in_formation  robots in formation, over robots + lost: within ``inside_tolerance`` of the
                           region, touching no robot, and no neighbour closer than ``formation_spacing``·r
                           in the region frame (‖y_i − y_j‖, i.e. formation_spacing·r·s apart); the
-                          benchmark's primary score is its time average
+                          benchmark's time_avg_fraction_in_formation is its time average
+    fraction_in_formation_80 … _100  the same at the spacing thresholds SCORE_SPACINGS (0.80 … 1.00 r·s,
+                          whatever formation_spacing is); the benchmark's primary score, ``formation_score``,
+                          is their time averages' mean (:meth:`EpisodeMetrics.summary`)
   and of the final state only (:func:`full_metrics`):
     mean_outside_distance, outside_distance_p50/p90/p99  distribution of the outside distance
     spacing_violations    pairs with g_ij > 0
@@ -37,11 +40,46 @@ from typing import Any
 
 import numpy as np
 
+# The formation score's spacing thresholds, in r·s (region frame: r): the score averages the in-formation
+# fraction over them, so that no single threshold (the learner's reward has an indicator at one) decides a rank.
+SCORE_SPACINGS = (0.80, 0.85, 0.90, 0.95, 1.00)
+SCORE_KEYS = tuple(f"fraction_in_formation_{round(100 * c)}" for c in SCORE_SPACINGS)
 STEP_KEYS = ("time", "robots", "lost", "fraction_inside", "fraction_strictly_inside", "max_outside_distance",
              "min_pair_distance", "min_pair_distance_over_rs", "robots_inside_walls", "centroid_lag",
              "robots_before_obstacle", "max_force", "mean_force", "effort", "collisions_began", "wall_hits_began",
-             "fraction_in_formation")
+             "fraction_in_formation", *SCORE_KEYS)
 _COL = {k: i for i, k in enumerate(STEP_KEYS)}
+GATHERING_S = 2.0  # the score's first phase: the swarm gathers from its scattered start, s of schedule time
+PHASES = ("gathering", "manoeuvre", "holding")
+
+
+def manoeuvre_window(motion) -> tuple[float, float] | None:
+    """(t0, t1), s: the span of the schedule over which the region's shape changes (its scalings or rotation
+    leave their first value: door_circle's squeeze, 4–14 s; tunnel_ellipse's turn, 2–10 s); None when they
+    are held (a translating region).
+
+    Args:
+        motion: the scenario's :class:`~swarm_region_env.config.MotionConfig`.
+    """
+    spans = []
+    for schedule in (motion.s1, motion.s2, motion.theta):
+        knots = schedule.knots
+        moving = [i for i in range(1, len(knots)) if knots[i][1] != knots[i - 1][1]]
+        if moving:
+            spans.append((knots[moving[0] - 1][0], knots[moving[-1]][0]))
+    if not spans:
+        return None
+    return min(a for a, _ in spans), max(b for _, b in spans)
+
+
+def phase_masks(times: np.ndarray, window: tuple[float, float] | None) -> dict[str, np.ndarray]:
+    """(T,) bool per phase of :data:`PHASES` for steps ending at schedule ``times`` (s): ``gathering``, the
+    first :data:`GATHERING_S`; ``manoeuvre``, the rest of ``window`` (:func:`manoeuvre_window`);
+    ``holding``, every other step. The three partition the steps."""
+    gathering = times <= GATHERING_S
+    manoeuvre = np.zeros_like(gathering) if window is None else \
+        ~gathering & (times > window[0]) & (times <= window[1])
+    return {"gathering": gathering, "manoeuvre": manoeuvre, "holding": ~gathering & ~manoeuvre}
 
 
 def outside_distances(region, C_inv: np.ndarray, swarm: np.ndarray, y: np.ndarray, f: np.ndarray) -> np.ndarray:
@@ -130,12 +168,12 @@ class EpisodeRecord:
         return self._base + len(self._rows) - int(self._start[k])
 
     def episode(self, k: int, final: dict[str, float] | None = None, dt: float = 0.0,
-                convergence_level: float = 0.95) -> EpisodeMetrics:
-        """Swarm k's current episode so far."""
+                convergence_level: float = 0.95, manoeuvre: tuple[float, float] | None = None) -> EpisodeMetrics:
+        """Swarm k's current episode so far (``manoeuvre``: the scenario's :func:`manoeuvre_window`)."""
         first = int(self._start[k]) - self._base
         rows = self._rows[first:]
         data = np.stack([r[k] for r in rows]) if rows else np.zeros((0, len(STEP_KEYS)))
-        return EpisodeMetrics(data, final, convergence_level)
+        return EpisodeMetrics(data, final, convergence_level, manoeuvre)
 
 
 @dataclass
@@ -145,6 +183,7 @@ class EpisodeMetrics:
     data: np.ndarray
     final: dict[str, float] | None = None
     convergence_level: float = 0.95
+    manoeuvre: tuple[float, float] | None = None  # :func:`manoeuvre_window` of the scenario, for the phases
 
     @property
     def times(self) -> list[float]:
@@ -170,6 +209,20 @@ class EpisodeMetrics:
     def peak_force(self) -> float:
         return float(self.data[:, _COL["max_force"]].max(initial=0.0))
 
+    def formation_scores(self) -> dict[str, float]:
+        """The primary score and what it is made of: ``formation_score``, the mean over
+        :data:`SCORE_SPACINGS` of the time-averaged in-formation fraction; each threshold's time average
+        (``time_avg_fraction_in_formation_80`` … ``_100``); and ``formation_score_<phase>`` over the steps
+        of each phase of :func:`phase_masks` that has any (a translating region has no manoeuvre)."""
+        columns = self.data[:, [_COL[k] for k in SCORE_KEYS]]  # (T, S)
+        per_step = columns.mean(axis=1)
+        out = {f"time_avg_{k}": float(v) for k, v in zip(SCORE_KEYS, columns.mean(axis=0), strict=True)}
+        out["formation_score"] = float(per_step.mean())
+        for phase, mask in phase_masks(self.data[:, _COL["time"]], self.manoeuvre).items():
+            if mask.any():
+                out[f"formation_score_{phase}"] = float(per_step[mask].mean())
+        return out
+
     def time_to_convergence(self) -> float:
         """First time after which ``fraction_inside`` stays ≥ the convergence level (inf if never)."""
         frac = self.series("fraction_inside")
@@ -191,6 +244,7 @@ class EpisodeMetrics:
         convergence = self.time_to_convergence()
         frac = self.series("fraction_inside")
         times = self.data[:, _COL["time"]]
+        out.update(self.formation_scores())
         out.update(
             duration=float(times[-1]),
             steps=int(self.data.shape[0]),

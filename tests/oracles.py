@@ -19,7 +19,7 @@ from swarm_region_env.config import RewardConfig
 from swarm_region_env.interfaces.learner import LearnerInterface
 from swarm_region_env.interfaces.learner import saturate as saturate_unit
 from swarm_region_env.kernels import PassArrays
-from swarm_region_env.metrics import _COL, STEP_KEYS, out_of_formation, outside_distances
+from swarm_region_env.metrics import _COL, SCORE_KEYS, SCORE_SPACINGS, STEP_KEYS, out_of_formation, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import observation_layout, observation_size
 from swarm_region_env.regions import Region
@@ -179,6 +179,9 @@ def step_metrics(snap, forces: np.ndarray, dt: float, r: float, tolerance: float
     out[:, c["wall_hits_began"]] = new_wall_hits
     good = (~out_of_formation(snap, tolerance, formation_d2)).astype(float)
     out[:, c["fraction_in_formation"]] = _sum(good, sw, K) / denom
+    for key, spacing in zip(SCORE_KEYS, SCORE_SPACINGS, strict=True):
+        good = (~out_of_formation(snap, tolerance, (spacing * r) ** 2)).astype(float)
+        out[:, c[key]] = _sum(good, sw, K) / denom
     return out
 
 

@@ -11,16 +11,24 @@ from swarm_region_env.kernels._jit import jit
 
 @jit
 def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x, xo, forces, t, dt, r, tol,
-                  walls, far_side, new_pairs, new_walls, lost, contacts, formation_d2, out):
+                  walls, far_side, new_pairs, new_walls, lost, contacts, formation_d2, score_d2, out):
     """One step's metrics (tests/oracles.py's ``step_metrics``) in one pass (columns in STEP_KEYS order;
-    sums run in row order); the nearest neighbour is column 0 of neighbor_distance (R, K_nb), inf without slots."""
+    sums run in row order); the nearest neighbour is column 0 of neighbor_distance (R, K_nb), inf without slots.
+    ``score_d2`` (S,): the squared region-frame spacings of the score's thresholds (metrics.SCORE_SPACINGS),
+    whose in-formation fractions fill the last S columns."""
     K = out.shape[0]
+    S = score_d2.shape[0]
+    first = out.shape[1] - S
     bad = np.zeros(swarm.shape[0], np.bool_)  # out of formation (metrics.out_of_formation)
+    nearest = np.full(swarm.shape[0], np.inf)  # each robot's closest spacing pair, squared, region frame
     for p in range(pairs.shape[0]):
         if d2[p] < formation_d2:
             bad[pairs[p, 0]] = True
             bad[pairs[p, 1]] = True
+        nearest[pairs[p, 0]] = min(nearest[pairs[p, 0]], d2[p])
+        nearest[pairs[p, 1]] = min(nearest[pairs[p, 1]], d2[p])
     formed = np.zeros(K)
+    formed_at = np.zeros((K, S))
     robots, inside, strict, sum_x = np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K)
     max_out, min_near, min_d2 = np.zeros(K), np.full(K, np.inf), np.full(K, np.inf)
     in_walls, before, max_f, sum_f, sum_f2 = np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K)
@@ -28,7 +36,11 @@ def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x,
         k = swarm[i]
         robots[k] += 1.0
         inside[k] += 1.0 if outside[i] <= tol else 0.0
-        formed[k] += 1.0 if not (bad[i] or outside[i] > tol or contacts[i] > 0) else 0.0
+        placed = not (outside[i] > tol or contacts[i] > 0)
+        formed[k] += 1.0 if placed and not bad[i] else 0.0
+        if placed:
+            for c in range(S):
+                formed_at[k, c] += 1.0 if nearest[i] >= score_d2[c] else 0.0
         fmax = -np.inf
         for c in range(f.shape[1]):
             fmax = max(fmax, f[i, c])
@@ -58,3 +70,5 @@ def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x,
         out[k, 10], out[k, 11], out[k, 12] = before[k], max_f[k], sum_f[k] / n
         out[k, 13], out[k, 14], out[k, 15] = sum_f2[k] * dt, new_pairs[k], new_walls[k]
         out[k, 16] = formed[k] / denom
+        for c in range(S):
+            out[k, first + c] = formed_at[k, c] / denom

@@ -1,0 +1,285 @@
+"""Searches on the validation split: the references' gains and every learned family's hyperparameters.
+
+    python -m baselines.tuning reference --kind analytic --level level3_door --num-robots 100 --trials 60
+    python -m baselines.tuning learner --family ppo --level level3_door --num-robots 100 --trials 30 \\
+        --trial-steps 2000000 --out runs/tune
+
+Each search is an Optuna study (TPE, seeded) kept in SQLite (``--storage``, default
+``sqlite:///runs/tune/<study>.db``; an RDB URL shares one study between machines, and a study resumes
+where it stopped). A trial is scored by the mean ``formation_score`` over the first ``--episodes`` seeds of
+the validation split (:mod:`baselines.splits`); no test seed is read (:func:`baselines.splits.check_split`).
+
+- ``reference``: the paper's controller (K_s, k_p, γ, α, the adaptation gain L) at its 2 ms period, or the
+  velocity field's gain κ; the first trial is the paper's own (κ = 5). The best trial is written to
+  ``configs/tuned/<level>_n<N>.yaml`` (:mod:`baselines.tuned`), which the ``analytic-tuned`` and
+  ``analytic-velocity-tuned`` rows read.
+- ``learner``: a family's training YAML (:data:`FAMILIES`) with the sampled keys set, trained for
+  ``--trial-steps`` agent-steps (training seed = the trial number + 100, apart from the record runs' 0–9)
+  and evaluated on the validation seeds. Every family has the same trial count and budget per trial when
+  run with the same flags; the best configuration is written to ``<out>/<study>/best.yaml``, a training
+  YAML to run at full budget.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from baselines.splits import VALIDATION, check_split
+from swarm_region_env.config import SwarmConfig, load_config
+from swarm_region_env.errors import NonFiniteStateError, SwarmRegionError
+
+# The learned families the search knows: a training YAML per level (N = 100), and what it may sample.
+FAMILIES = {
+    "ppo": "configs/train/{level}_n100_ppo.yaml",
+    "ppo-set": "configs/train/{level}_n100_set.yaml",
+}
+LEARNER_SEED_BASE = 100  # a trial's training seed: LEARNER_SEED_BASE + trial number
+
+
+def controller_space(trial) -> dict[str, Any]:
+    """The paper controller's gains (eq. 16–17), each log-uniform over two to three decades around the paper's."""
+    L = trial.suggest_float("L", 1e-3, 1.0, log=True)
+    return {"K_s": trial.suggest_float("K_s", 0.3, 100.0, log=True),
+            "k_p": trial.suggest_float("k_p", 10.0, 1000.0, log=True),
+            "gamma": trial.suggest_float("gamma", 1.0, 200.0, log=True),
+            "alpha": trial.suggest_float("alpha", 0.5, 50.0, log=True),
+            "L": [L, L]}
+
+
+PAPER_CONTROLLER = {"K_s": 1.0, "k_p": 100.0, "gamma": 15.0, "alpha": 5.0, "L": 0.05}
+
+
+def velocity_space(trial) -> dict[str, Any]:
+    """The velocity field's gain κ (flow + κ(ẋ_r − flow))."""
+    return {"gain": trial.suggest_float("gain", 0.5, 30.0, log=True)}
+
+
+def ppo_space(trial) -> dict[str, Any]:
+    """PPO's keys (TrainConfig overrides): the initial action std, learning rate, rollout length, swarms per
+    batch, training window, network width, entropy coefficient, epochs, minibatches, GAE λ and clip range."""
+    n_steps = trial.suggest_categorical("n_steps", [16, 32, 64, 128])
+    swarms = trial.suggest_categorical("num_swarms", [2, 4, 8, 16])
+    minibatches = trial.suggest_categorical("minibatches", [4, 8, 16])
+    window = trial.suggest_categorical("window", [2.0, 4.0, 8.0, 16.0])
+    width = trial.suggest_categorical("width", [64, 128, 256])
+    return {
+        "num_swarms": swarms,
+        "policy_net": [width, width],
+        "train_env": {"duration": window},
+        "hyperparams": {
+            "learning_rate": trial.suggest_float("learning_rate", 3e-5, 1e-3, log=True),
+            "n_steps": n_steps,
+            "batch_size": n_steps * swarms * 100 // minibatches,
+            "n_epochs": trial.suggest_categorical("n_epochs", [3, 5, 10]),
+            "ent_coef": trial.suggest_float("ent_coef", 1e-6, 1e-2, log=True),
+            "gae_lambda": trial.suggest_categorical("gae_lambda", [0.9, 0.95, 0.98]),
+            "clip_range": trial.suggest_categorical("clip_range", [0.1, 0.2, 0.3]),
+            "policy_kwargs": {"log_std_init": trial.suggest_float("log_std_init", -2.5, 0.0)},
+        },
+    }
+
+
+def validation_seeds(episodes: int, first: int = VALIDATION.start) -> list[int]:
+    """``episodes`` validation seeds from ``first``; anything outside the validation split is refused."""
+    seeds = list(range(first, first + episodes))
+    check_split(seeds, ("validation",), "tuning")
+    return seeds
+
+
+def score_episodes(policy_factory, config: SwarmConfig, seeds: list[int]) -> tuple[float, list[dict[str, Any]]]:
+    """Mean ``formation_score`` of a policy over ``seeds`` (validation only) and the episodes' summaries."""
+    from baselines.rollout import run_episode
+    from swarm_region_env import SwarmRegionEnv
+
+    check_split(seeds, ("validation",), "tuning")
+    rows = []
+    for seed in seeds:
+        env = SwarmRegionEnv(None, config=config)
+        rows.append(run_episode(env, policy_factory(), seed=seed).summary)
+        env.close()
+    return float(np.mean([r["formation_score"] for r in rows])), rows
+
+
+def _study(name: str, storage: str | None, seed: int):
+    import optuna
+
+    if storage is None:
+        Path("runs/tune").mkdir(parents=True, exist_ok=True)
+        storage = f"sqlite:///runs/tune/{name}.db"
+    sampler = optuna.samplers.TPESampler(seed=seed, n_startup_trials=10)
+    return optuna.create_study(study_name=name, storage=storage, direction="maximize", sampler=sampler,
+                               load_if_exists=True)
+
+
+def _finished(study) -> int:
+    import optuna
+
+    return sum(t.state == optuna.trial.TrialState.COMPLETE for t in study.trials)
+
+
+def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes: int, storage: str | None = None,
+                   seed: int = 0, write: bool = True) -> dict[str, Any]:
+    """Tune the ``analytic`` controller's gains or the ``analytic-velocity`` gain κ on validation seeds; write
+    the best to the level's tuned file (with the default's score on the same seeds); return its entry."""
+    from baselines.analytic import AnalyticController, ReferenceVelocityPolicy
+    from baselines.evaluate import PAPER_PERIOD, analytic_config
+    from baselines.tuned import write_tuned
+
+    seeds = validation_seeds(episodes)
+    task = load_config(level, num_robots=num_robots)
+    name = f"{kind}_{level}_n{num_robots}"
+    study = _study(name, storage, seed)
+    if kind == "analytic":
+        paper = analytic_config(task, PAPER_PERIOD)
+
+        def configured(params: dict[str, Any]) -> SwarmConfig:
+            data = paper.model_dump()
+            data["controller"] = {**data["controller"], **params}
+            return load_config(None, config=data)
+
+        def objective(trial) -> float:
+            try:
+                score, rows = score_episodes(AnalyticController, configured(controller_space(trial)), seeds)
+            except NonFiniteStateError:  # gains the 2 ms step cannot integrate: the worst score, said so
+                trial.set_user_attr("diverged", True)
+                return 0.0
+            trial.set_user_attr("collisions_per_robot", float(np.mean([r["collisions_per_robot"] for r in rows])))
+            return score
+
+        if not study.trials:
+            study.enqueue_trial(PAPER_CONTROLLER)
+    elif kind == "analytic-velocity":
+        def objective(trial) -> float:
+            gain = velocity_space(trial)["gain"]
+            score, rows = score_episodes(lambda: ReferenceVelocityPolicy(gain), task, seeds)
+            trial.set_user_attr("collisions_per_robot", float(np.mean([r["collisions_per_robot"] for r in rows])))
+            return score
+
+        if not study.trials:
+            study.enqueue_trial({"gain": 5.0})
+    else:
+        raise SwarmRegionError(f"--kind: expected analytic or analytic-velocity, got {kind!r}")
+    study.optimize(objective, n_trials=max(0, trials - _finished(study)))
+    best = study.best_trial
+    default = study.trials[0]
+    tuning = {"trials": _finished(study), "seeds": [seeds[0], seeds[-1]], "episodes": len(seeds),
+              "score": round(best.value, 6), "default_score": round(default.value, 6),
+              "collisions_per_robot": best.user_attrs.get("collisions_per_robot"),
+              "study": name, "sampler": "optuna TPE, seed " + str(seed)}
+    if kind == "analytic":
+        p = best.params
+        entry = {"controller": {k: float(p[k]) for k in ("K_s", "k_p", "gamma", "alpha")} | {"L": [p["L"], p["L"]]},
+                 "tuning": tuning}
+    else:
+        entry = {"gain": float(best.params["gain"]), "tuning": tuning}
+    if write:
+        print(f"wrote {write_tuned(level, num_robots, kind, entry)}")
+    return entry
+
+
+def learner_config(family: str, level: str, params: dict[str, Any], trial_steps: int, seed: int):
+    """The family's training config for ``level`` with the sampled ``params`` merged, at ``trial_steps``."""
+    from baselines.train import TrainConfig
+    from swarm_region_env.config import deep_merge, load_yaml
+
+    base = load_yaml(Path(FAMILIES[family].format(level=level)).read_text())
+    data = deep_merge(base, params)
+    duration = data.get("train_env", {}).get("duration")
+    if duration is not None:  # windows start anywhere in the episode they fit in
+        length = load_config(level).duration
+        duration = min(float(duration), length)
+        data["train_env"].update(duration=duration, start_time=[0.0, length - duration])
+    data.update(total_timesteps=int(trial_steps), seed=int(seed), checkpoint_every=10 ** 12)
+    return TrainConfig.model_validate(data)
+
+
+def tune_learner(family: str, level: str, trials: int, trial_steps: int, episodes: int, out: Path,
+                 storage: str | None = None, seed: int = 0) -> dict[str, Any]:
+    """Search a learned family's hyperparameters: each trial trains ``trial_steps`` agent-steps and is scored on
+    validation seeds; writes ``out/<study>/best.yaml`` (a training config) and ``trials.json``."""
+    import yaml
+
+    from baselines.evaluate import evaluate
+    from baselines.train import train
+
+    if family not in FAMILIES:
+        raise SwarmRegionError(f"--family: expected one of {', '.join(FAMILIES)}, got {family!r}")
+    seeds = validation_seeds(episodes)
+    name = f"{family}_{level}_n100_{trial_steps // 1000}k"
+    study = _study(name, storage, seed)
+    folder = out / name
+    space = ppo_space
+
+    def objective(trial) -> float:
+        cfg = learner_config(family, level, space(trial), trial_steps, LEARNER_SEED_BASE + trial.number)
+        run = folder / f"trial{trial.number:03d}"
+        start = time.perf_counter()
+        train(cfg, run, progress=False)
+        trial.set_user_attr("train_s", round(time.perf_counter() - start, 1))
+        rows = evaluate([str(run / "model.zip")], [], None, len(seeds), run / "eval", seed=seeds[0], analytic=False)
+        score = float(np.mean([r["formation_score"] for r in rows]))
+        trial.set_user_attr("collisions_per_robot", float(np.mean([r["collisions_per_robot"] for r in rows])))
+        trial.set_user_attr("time_avg_fraction_in_formation",
+                            float(np.mean([r["time_avg_fraction_in_formation"] for r in rows])))
+        (run / "model.zip").unlink(missing_ok=True)  # a trial's model is not kept: its score and config are
+        return score if math.isfinite(score) else 0.0
+
+    study.optimize(objective, n_trials=max(0, trials - _finished(study)))
+    best = study.best_trial
+    cfg = learner_config(family, level, space(best), trial_steps, 0)
+    data = cfg.model_dump(exclude_none=True)
+    data.pop("seed", None)
+    data.pop("checkpoint_every", None)
+    data["tuning"] = {"trials": _finished(study), "agent_steps_per_trial": trial_steps, "validation_seeds":
+                      [seeds[0], seeds[-1]], "score": round(best.value, 6), "trial": best.number, "study": name}
+    folder.mkdir(parents=True, exist_ok=True)
+    tuning = data.pop("tuning")
+    (folder / "best.yaml").write_text(f"# {json.dumps(tuning)}\n" + yaml.safe_dump(data, sort_keys=False))
+    (folder / "trials.json").write_text(json.dumps(
+        [{"number": t.number, "value": t.value, "params": t.params, **t.user_attrs} for t in study.trials
+         if t.value is not None], indent=1))
+    return {"best": data, "tuning": tuning}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="what", required=True)
+    r = sub.add_parser("reference", help="the analytic controller's gains or the velocity field's κ")
+    r.add_argument("--kind", choices=("analytic", "analytic-velocity"), default="analytic")
+    r.add_argument("--no-write", action="store_true", help="do not write configs/tuned/")
+    lr = sub.add_parser("learner", help="a learned family's hyperparameters")
+    lr.add_argument("--family", choices=sorted(FAMILIES), default="ppo")
+    lr.add_argument("--trial-steps", type=int, default=2_000_000, help="agent-steps per trial (default 2 M)")
+    lr.add_argument("--out", type=Path, default=Path("runs/tune"))
+    for q in (r, lr):
+        q.add_argument("--level", default="level3_door")
+        q.add_argument("--trials", type=int, default=40)
+        q.add_argument("--episodes", type=int, default=8, help="validation episodes per trial (seeds 500…)")
+        q.add_argument("--storage", default=None, help="an Optuna storage URL (default sqlite:///runs/tune/<study>.db)")
+        q.add_argument("--seed", type=int, default=0, help="the sampler's seed")
+    r.add_argument("--num-robots", type=int, default=100)
+    args = p.parse_args(argv)
+    try:
+        if args.what == "reference":
+            entry = tune_reference(args.kind, args.level, args.num_robots, args.trials, args.episodes, args.storage,
+                                   args.seed, write=not args.no_write)
+        else:
+            entry = tune_learner(args.family, args.level, args.trials, args.trial_steps, args.episodes, args.out,
+                                 args.storage, args.seed)
+    except SwarmRegionError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(json.dumps(entry, indent=1, default=str))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
