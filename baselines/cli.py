@@ -161,6 +161,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from baselines.evaluate import evaluate, format_table
+    from baselines.splits import split_seeds
 
     for model in args.model:
         if not Path(model).is_file():
@@ -170,7 +171,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.scenario is not None:
         scenario_names(args.scenario)
     out = _free_folder(args.out)
-    rows = evaluate(args.model, args.policy, args.scenario, args.episodes, out, seed=args.seed,
+    seed = args.seed if args.seed is not None else split_seeds(args.split, args.episodes)[0]
+    rows = evaluate(args.model, args.policy, args.scenario, args.episodes, out, seed=seed,
                     overrides=_overrides(args), gif=args.gif, workers=args.workers)
     print(format_table(rows))
     print(f"wrote {out / 'metrics.json'}, {out / 'table.md'}")
@@ -259,11 +261,16 @@ def build_parser() -> Parser:
 
     p = sub.add_parser("evaluate", help="saved models and reference policies on the same held-out seeds")
     p.add_argument("--model", action="append", default=[], metavar="PATH", help="a saved model .zip, repeatable")
-    p.add_argument("--policy", action="append", default=[], choices=("analytic-velocity", "zero", "random"),
-                   help="also a reference policy, repeatable (the analytic rows are always there)")
+    p.add_argument("--policy", action="append", default=[],
+                   choices=("analytic-velocity", "analytic-velocity-tuned", "zero", "random"),
+                   help="also a reference policy, repeatable (the analytic rows, and analytic-tuned where the level "
+                   "and N have tuned gains, are always there)")
     scenario(p, None)
     p.add_argument("--episodes", type=POSITIVE, default=20, help="episodes, seeds seed..seed+episodes−1 (default 20)")
-    p.add_argument("--seed", type=SEED, default=1000, help="first seed (default 1000, held out from training)")
+    p.add_argument("--split", choices=("validation", "test"), default="test",
+                   help="the seeds: test (1000-1019, for final rows; the default) or validation (500-599, for every "
+                   "choice); --seed overrides the first seed")
+    p.add_argument("--seed", type=SEED, default=None, help="first seed (default: the split's first, 1000 or 500)")
     p.add_argument("--out", type=Path, default=Path("runs/eval"), help="output folder (default runs/eval)")
     p.add_argument("--gif", action="store_true", help="GIF of the first episode of each row")
     p.add_argument("--workers", type=POSITIVE, default=1, help="processes running episodes (default 1)")

@@ -22,11 +22,14 @@ from baselines.learned import LearnedPolicy
 from baselines.policies import make_policy
 from baselines.results import markdown_table, median, write_gif, write_metrics
 from baselines.rollout import frame_stride, run_episode
+from baselines.splits import split_of
+from baselines.tuned import TUNED, available, read_tuned
 from swarm_region_env import SwarmRegionEnv
 from swarm_region_env.config import ConfigError, SwarmConfig, load_config
 
 COLUMNS = [
-    ("time_avg_fraction_in_formation", "time-avg in formation", "{:.3f}"),
+    ("formation_score", "formation score", "{:.3f}"),
+    ("time_avg_fraction_in_formation", "time-avg in formation (0.9)", "{:.3f}"),
     ("time_avg_fraction_inside", "time-avg within 2 cm", "{:.3f}"),
     ("final_fraction_inside", "within 2 cm at end", "{:.0%}"),
     ("min_pair_distance_over_rs", "min dist/(r·s)", "{:.2f}"),
@@ -38,6 +41,7 @@ COLUMNS = [
 ]
 KEYS = [k for k, _, _ in COLUMNS]
 PAPER_PERIOD = {"physics_dt": 0.002, "substeps": 1}
+PAPER_POLICIES = ("analytic", "analytic-tuned")  # they run on the paper's interface at its period
 
 
 def analytic_config(task: SwarmConfig, period: dict[str, Any] | None) -> SwarmConfig:
@@ -55,11 +59,16 @@ def entries(task: SwarmConfig, models: list[str], policies: list[str], analytic:
     if analytic:
         paper = analytic_config(task, PAPER_PERIOD)
         rows.append(("analytic", "analytic", paper))
+        if "analytic-tuned" in available(task.name, task.num_robots):
+            rows.append(("analytic-tuned", "analytic-tuned", paper))
         if task.control_dt != paper.control_dt or task.physics_dt != paper.physics_dt:
             rows.append((f"analytic@{task.control_dt * 1000:g}ms", "analytic", analytic_config(task, None)))
     for name in policies:
-        if name != "analytic":
-            rows.append((name, name, task))
+        if name in [row[0] for row in rows]:
+            continue
+        if name in TUNED and name not in available(task.name, task.num_robots):
+            read_tuned(task.name, task.num_robots, TUNED[name])  # the error that says how to tune them
+        rows.append((name, name, analytic_config(task, PAPER_PERIOD) if name in PAPER_POLICIES else task))
     for path in models:
         rows.append((LearnedPolicy.files(path)[2], path, task))
     return rows
@@ -80,7 +89,7 @@ def episode(job: tuple[str, str, dict[str, Any], int, str | None]) -> dict[str, 
 def episode_row(cfg: SwarmConfig, policy: str, seed: int, summary: dict[str, Any]) -> dict[str, Any]:
     """One evaluation JSON row: what ran (scenario, policy, seed, size, period, interface, action) and
     the episode's summary."""
-    return {"scenario": cfg.name, "policy": policy, "seed": seed, "num_robots": cfg.num_robots,
+    return {"scenario": cfg.name, "policy": policy, "seed": seed, "split": split_of(seed), "num_robots": cfg.num_robots,
             "control_dt": cfg.control_dt, "interface": cfg.interface.name, "action": cfg.action.kind, **summary}
 
 

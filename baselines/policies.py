@@ -15,6 +15,7 @@ import numpy as np
 from baselines.analytic import AnalyticController, ReferenceVelocityPolicy
 from baselines.learned import LearnedPolicy
 from baselines.policy import Policy
+from baselines.tuned import TunedController, TunedVelocityPolicy
 from swarm_region_env.errors import UsageError
 
 
@@ -41,20 +42,24 @@ class RandomPolicy(Policy):
         return self._rng.uniform(self._low, self._high, size=(obs.shape[0], 2))
 
 
-POLICIES = ("analytic", "analytic-velocity", "zero", "random")
+POLICIES = ("analytic", "analytic-tuned", "analytic-velocity", "analytic-velocity-tuned", "zero", "random")
 
 
 def make_policy(name: str) -> Policy:
-    """A built-in policy by name (``analytic``, ``analytic-velocity``, ``zero``, ``random``), or a saved model
-    (a path to a .zip).
+    """A built-in policy by name (:data:`POLICIES`; the ``-tuned`` ones read the gains tuned for the episode's
+    level and size, :mod:`baselines.tuned`), or a saved model (a path to a .zip).
 
     Raises:
         UsageError: (a ValueError) an unknown name or a missing model file.
     """
     if name == "analytic":
         return AnalyticController()
+    if name == "analytic-tuned":
+        return TunedController()
     if name == "analytic-velocity":
         return ReferenceVelocityPolicy()
+    if name == "analytic-velocity-tuned":
+        return TunedVelocityPolicy()
     if name == "zero":
         return ZeroPolicy()
     if name == "random":

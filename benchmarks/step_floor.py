@@ -21,6 +21,7 @@ import numpy as np
 import pymunk.batch as pb
 
 from baselines.bench import SCALED, bare_pymunk
+from swarm_region_env import actions as act
 from swarm_region_env import kernels, make
 from swarm_region_env.metrics import SCORE_SPACINGS, STEP_KEYS
 from swarm_region_env.physics import _ARB, _VEL
@@ -51,9 +52,10 @@ def floor_step(env, actions: np.ndarray | None = None):
     clock = core.clock
     state = {"steps": clock.steps}
     score_d2 = (np.asarray(SCORE_SPACINGS) * cfg.spacing_radius) ** 2
+    box = float(act.bound(cfg.action))
 
     def step():
-        u, _ = kernels.force_command(held, factor, float(cfg.action.u_max))
+        u, _ = kernels.force_command(held, box, factor, float(cfg.action.u_max))
         world._native_u[world._row_native] = u
         counts = [np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(K, np.int64), np.zeros(K, np.int64)]
         scratch = np.empty((2, n), np.int64)

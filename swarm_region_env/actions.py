@@ -1,5 +1,9 @@
 """Actions: their space, their checks, and what they command (a force, or a velocity a P loop tracks).
 
+Every API hands the engine its actions through here, and an action outside the box is clipped to it per
+component (as VMAS clamps to its ``u_range``), so no caller gets a faster robot than the task allows;
+NaN and inf are errors.
+
 One mapping each way: :func:`to_command` turns actions (R, 2) into the forces or the velocity
 command the world applies, :func:`force_to_action` turns a force into the action that commands
 it (for a controller that computes forces). Units: N, m/s; see :class:`config.ActionConfig`.
@@ -77,8 +81,9 @@ def first_non_finite(a: np.ndarray) -> int:
     return int(np.flatnonzero(bad)[0]) if bad.any() else -1
 
 
-def check(actions: np.ndarray, n: int, name: Callable[[int], str]) -> np.ndarray:
-    """Actions (n, 2) as float64, one row per live agent; ``name(row)`` labels a row in messages.
+def check(actions: np.ndarray, n: int, name: Callable[[int], str], box: float | None = None) -> np.ndarray:
+    """Actions (n, 2) as float64, one row per live agent, clipped to [−box, box] per component when ``box``
+    is given; ``name(row)`` labels a row in messages.
 
     Raises:
         ValueError: naming ``actions``, for a non-numeric array, a wrong shape or a NaN/inf value.
@@ -87,15 +92,16 @@ def check(actions: np.ndarray, n: int, name: Callable[[int], str]) -> np.ndarray
     bad = first_non_finite(a)
     if bad >= 0:
         raise non_finite(bad, name)
-    return a
+    return a if box is None else np.clip(a, -box, box)
 
 
 def forces(actions: np.ndarray, action: ActionConfig, n: int, name: Callable[[int], str], force_command
            ) -> np.ndarray:
-    """Force actions (n, 2), checked, → forces (n, 2), N, saturated to ‖u‖ ≤ u_max, in one pass of the
-    backend's ``force_command(a, factor, u_max) → (u, first non-finite row or −1)``."""
+    """Force actions (n, 2), checked and clipped to the action box, → forces (n, 2), N, saturated to
+    ‖u‖ ≤ u_max, in one pass of the backend's ``force_command(a, box, factor, u_max) → (u, first
+    non-finite row or −1)``."""
     factor = physical_bound(action) if action.scale == "normalized" else 1.0
-    u, bad = force_command(check_shape(actions, n), float(factor), float(action.u_max))
+    u, bad = force_command(check_shape(actions, n), float(bound(action)), float(factor), float(action.u_max))
     if bad >= 0:
         raise non_finite(bad, name)
     return u

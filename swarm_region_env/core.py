@@ -234,11 +234,12 @@ class SwarmBatch:
         return f"swarm {self.world.swarm[row]} robot_{self.slot[row]}"
 
     def command(self, actions: np.ndarray):
-        """Checked actions (R, 2) → what they command (forces or a velocity command)."""
+        """Actions (R, 2), checked and clipped to the action box → what they command (forces or a velocity
+        command)."""
         if self.config.action.kind == "force":
             return act.forces(actions, self.config.action, self.world.num_robots, self.name,
                               self.backend.force_command)
-        a = act.check(actions, self.world.num_robots, self.name)
+        a = act.check(actions, self.world.num_robots, self.name, act.bound(self.config.action))
         return act.to_command(a, self.config.action, self.snapshot, self.backend.flow_velocity_targets)
 
     def step(self, actions: np.ndarray) -> CoreStep:

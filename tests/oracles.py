@@ -257,13 +257,14 @@ def contact_counts(records: list[np.ndarray], rows_of, swarm: np.ndarray, n: int
     return robot, wall, new_pairs, new_walls
 
 
-def force_command(a: np.ndarray, factor: float, u_max: float) -> tuple[np.ndarray, int]:
-    """The numpy reference of the force pass: (a·factor, or a copy when factor is 1) saturated to
+def force_command(a: np.ndarray, box: float, factor: float, u_max: float) -> tuple[np.ndarray, int]:
+    """The numpy reference of the force pass: a clipped to [−box, box], times factor, saturated to
     u_max, and the first row holding NaN/inf (−1 if none; the forces are then not computed)."""
     bad = first_non_finite(a)
     if bad >= 0:
         return a, bad
-    return saturate(a * factor if factor != 1.0 else a.copy(), u_max), -1
+    a = np.clip(a, -box, box)
+    return saturate(a * factor if factor != 1.0 else a, u_max), -1
 
 
 def flow_velocity_targets(a, xo_dot, C_inv, C_dot, rel, swarm, cos_th, sin_th):

@@ -297,13 +297,15 @@ def test_force_and_account_kernels_are_the_reference():
 
     rng = np.random.default_rng(3)
     a = rng.normal(0, 150, (500, 2))
-    for factor in (1.0, 200.0):
-        u_ref, bad_ref = oracles.force_command(a / factor, factor, 200.0)
-        u, bad = kernels.force_command(a / factor, factor, 200.0)
+    for factor in (1.0, 200.0):  # physical (the box is u_max) and normalized (the box is 1) actions
+        box = 200.0 / factor
+        u_ref, bad_ref = oracles.force_command(a / factor, box, factor, 200.0)
+        u, bad = kernels.force_command(a / factor, box, factor, 200.0)
         np.testing.assert_array_equal(u, u_ref)
         assert bad == bad_ref == -1 and (np.hypot(*u.T) > 199.0).any()
+        assert (np.abs(u) <= 200.0).all() and (np.abs(a) > 200.0).any()  # some were clipped to the box
     a[7, 1] = np.nan
-    assert kernels.force_command(a, 1.0, 200.0)[1] == oracles.force_command(a, 1.0, 200.0)[1] == 7
+    assert kernels.force_command(a, 200.0, 1.0, 200.0)[1] == oracles.force_command(a, 200.0, 1.0, 200.0)[1] == 7
     region, spacing = rng.uniform(0, 5, 500), rng.uniform(0, 5, 500)
     cr, cw = rng.integers(0, 3, 500), rng.integers(0, 2, 500)
     weights = RewardConfig(w_effort=1e-4, w_collision=2.0)

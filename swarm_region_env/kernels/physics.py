@@ -37,15 +37,16 @@ def track_velocity(v, target, gain, u_max, beta, dt_m, out, force_sum):
 
 
 @jit
-def force_command(a, factor, u_max):
-    """:func:`actions.force_command` in one pass: forces (n, 2) and the first non-finite row (−1 if none)."""
+def force_command(a, box, factor, u_max):
+    """:func:`actions.forces` in one pass: forces (n, 2) from actions clipped to [−box, box] per component,
+    and the first non-finite row (−1 if none)."""
     n = a.shape[0]
     u = np.empty((n, 2))
     for i in range(n):
         if not (math.isfinite(a[i, 0]) and math.isfinite(a[i, 1])):
             return u, i
     for i in range(n):
-        u0, u1 = a[i, 0], a[i, 1]
+        u0, u1 = min(max(a[i, 0], -box), box), min(max(a[i, 1], -box), box)
         if factor != 1.0:
             u0, u1 = u0 * factor, u1 * factor
         norm = math.hypot(u0, u1)
