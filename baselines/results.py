@@ -14,7 +14,9 @@
         {"scenario": ..., "policy": ..., "episodes": n,
          "<metric>": {"mean", "median", "min", "max", "iqm", "ci_low", "ci_high"}}
       ],
-      "per_step": {"time": [...], "<series>": [...]}   # of the first episode (run and reproduce)
+      "per_step": {"time": [...], "<series>": [...]},  # of the first episode (run and reproduce)
+      "provenance": {"commit": ..., "command_line": [...], "splits": [...], "python": ..., "packages": {...},
+                     "written": ...}                      # what made the file (:func:`provenance`)
     }
 
 Unreached values (a convergence time that never came) are ``null`` in JSON; no NaN is written.
@@ -24,9 +26,14 @@ over the episodes (rliable's estimator for one task).
 
 from __future__ import annotations
 
+import datetime
 import json
 import math
+import platform
+import subprocess
+import sys
 from collections.abc import Iterable
+from importlib import metadata
 from pathlib import Path
 from typing import Any
 
@@ -34,6 +41,36 @@ import numpy as np
 from scipy.stats import trim_mean
 
 SCHEMA = "swarm-region-metrics/1"
+PACKAGES = ("swarm-region-env", "numpy", "numba", "scipy", "pymunk", "gymnasium", "pettingzoo", "torch",
+            "stable-baselines3", "torchrl", "benchmarl", "optuna")
+
+
+def commit() -> str | None:
+    """The git commit the package runs from (with ``-dirty`` when the tree has changes), or None outside git."""
+    here = Path(__file__).resolve().parent
+    try:
+        head = subprocess.run(["git", "-C", str(here), "rev-parse", "HEAD"], capture_output=True, text=True,
+                              timeout=10, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(here), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=10, check=True).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return head + ("-dirty" if dirty else "") if head else None
+
+
+def provenance(rows: Iterable[dict[str, Any]] = ()) -> dict[str, Any]:
+    """What made a result: the commit, the command line, the seed splits of ``rows``, Python and the versions of
+    the packages that decide the numbers (those installed), and when."""
+    versions = {}
+    for name in PACKAGES:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            continue
+    return {"commit": commit(), "command_line": list(sys.argv), "splits": sorted({r.get("split") for r in rows
+                                                                                   if r.get("split")}),
+            "python": platform.python_version(), "packages": versions,
+            "written": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")}
 
 
 def jsonable(value: Any) -> Any:
@@ -112,6 +149,7 @@ def write_metrics(path: Path, command: str, rows: list[dict[str, Any]], keys: It
     }
     if per_step is not None:
         data["per_step"] = per_step
+    data["provenance"] = provenance(rows)
     data = jsonable(data)
     path.write_text(json.dumps(data, indent=1))
     return data

@@ -3,7 +3,8 @@
     swarm-region train --config configs/train/smoke.yaml --seed 0 --out runs/smoke
     python -m baselines.train --config configs/train/level1_ppo.yaml --seed 3 --out runs/l1/ppo/seed3
 
-Writes ``model.zip``, ``train_config.yaml`` (the config it was trained on, with the seed),
+Writes ``model.zip``, ``train_config.yaml`` (the config it was trained on, with the seed), ``provenance.json``
+(the commit, command line, package versions and the first seed of the training split it reset with),
 ``obs_rms.npz`` (the VecNormalize statistics, when normalising), ``curve.csv`` (one row per swarm
 episode: the agent-steps so far and the episode's metrics), ``checkpoints/`` and ``tb/`` (tensorboard).
 Timesteps count agent-steps: one step of K swarms of N robots is K·N timesteps. ``env`` holds the
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import math
 import sys
 from pathlib import Path
@@ -247,9 +249,13 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
     from stable_baselines3.common.vec_env import VecNormalize
 
+    from baselines.results import provenance  # scipy.stats, after torch (so that a missing torch is named)
+
     torch.set_num_threads(1)  # small MLPs: threads cost more than they give, and workers need the cores
     out.mkdir(parents=True, exist_ok=True)
     (out / "train_config.yaml").write_text(yaml.safe_dump(cfg.model_dump(), sort_keys=False))
+    (out / "provenance.json").write_text(json.dumps({**provenance(), "training_seeds": training_seeds(cfg.seed)},
+                                                    indent=1))
     curve = out / "curve.csv"
     curve.unlink(missing_ok=True)
     if cfg.algo == "imitation":

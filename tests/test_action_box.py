@@ -60,7 +60,7 @@ def test_aec_env_clips_as_the_parallel_env():
     aec.reset(seed=1)
     par.reset(seed=1)
     wild, clipped = _pair(6, 1.0)
-    for agent, a in zip(list(aec.agents), wild, strict=True):
+    for a in wild:  # one action per agent, in the AEC env's turn order
         aec.step(a.astype(np.float32))
     obs = par.step_arrays(clipped.astype(np.float32).astype(float)).observations
     for row, agent in enumerate(par.agents):

@@ -1,0 +1,130 @@
+"""The benchmark's primary score, formation_score, and the seed splits, against hand-computed cases."""
+
+import numpy as np
+import pytest
+
+from baselines.splits import TEST, TRAINING_BASE, VALIDATION, check_split, split_of, split_seeds, training_seeds
+from swarm_region_env import load_config, make
+from swarm_region_env.errors import UsageError
+from swarm_region_env.metrics import _COL, SCORE_KEYS, STEP_KEYS, EpisodeMetrics, manoeuvre_window, phase_masks
+from tests import oracles
+
+
+def _placed(positions):
+    """door_circle's region at t = 0 (a circle of 1.5 m, r = 0.3 m) with robots at ``positions`` (m), and the
+    step metrics of that state from the kernel and from the numpy reference."""
+    env = make("door_circle", num_robots=len(positions))
+    env.reset_arrays(seed=0, options={"positions": np.asarray(positions, dtype=float)})
+    core, cfg = env.core, env.config
+    args = (core.snapshot, np.zeros((len(positions), 2)), cfg.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
+            True, core.wall_far_side, np.zeros(1), np.zeros(1), np.zeros(1), core._formation_d2)
+    return core.backend.step_metrics(*args)[0], oracles.step_metrics(*args)[0]
+
+
+def test_the_in_formation_fraction_at_each_spacing_threshold_by_hand():
+    r = 0.3
+    # robots 0 and 1 are 0.87 r apart; 2 and 3 have no neighbour within r; 4 is outside the region
+    positions = [(0.0, 0.0), (0.87 * r, 0.0), (-1.0, 0.0), (0.0, 1.0), (3.0, 0.0)]
+    kernel, reference = _placed(positions)
+    np.testing.assert_array_equal(kernel, reference)
+    expected = {"fraction_in_formation_80": 4 / 5, "fraction_in_formation_85": 4 / 5,
+                "fraction_in_formation_90": 2 / 5, "fraction_in_formation_95": 2 / 5, "fraction_in_formation_100": 2 / 5}
+    for key, value in expected.items():
+        assert kernel[STEP_KEYS.index(key)] == pytest.approx(value), key
+    assert kernel[STEP_KEYS.index("fraction_in_formation")] == pytest.approx(2 / 5)  # formation_spacing 0.9
+    # 0.97 r apart: in formation at every threshold but 1.00
+    kernel, _ = _placed([(0.0, 0.0), (0.97 * r, 0.0)])
+    assert [kernel[STEP_KEYS.index(k)] for k in SCORE_KEYS] == [1.0, 1.0, 1.0, 1.0, 0.0]
+
+
+def test_formation_score_is_the_mean_over_thresholds_and_phases_partition_the_steps():
+    times = np.array([1.0, 2.0, 3.0, 5.0, 14.0, 15.0])
+    data = np.zeros((len(times), len(STEP_KEYS)))
+    data[:, _COL["time"]] = times
+    columns = np.array([[1.0, 1.0, 0.5, 0.5, 0.0]] * 3 + [[1.0, 0.8, 0.6, 0.4, 0.2]] * 3)
+    for c, key in enumerate(SCORE_KEYS):
+        data[:, _COL[key]] = columns[:, c]
+    scores = EpisodeMetrics(data, manoeuvre=(4.0, 14.0)).formation_scores()
+    per_step = columns.mean(axis=1)  # 0.6, 0.6, 0.6, 0.6, 0.6, 0.6 by construction
+    assert scores["formation_score"] == pytest.approx(per_step.mean())
+    assert scores["time_avg_fraction_in_formation_85"] == pytest.approx(0.9)
+    assert scores["time_avg_fraction_in_formation_100"] == pytest.approx(0.1)
+    masks = phase_masks(times, (4.0, 14.0))
+    assert masks["gathering"].tolist() == [True, True, False, False, False, False]
+    assert masks["manoeuvre"].tolist() == [False, False, False, True, True, False]
+    assert masks["holding"].tolist() == [False, False, True, False, False, True]
+    assert sum(m.astype(int) for m in masks.values()).tolist() == [1] * 6
+    data[3:, [_COL[k] for k in SCORE_KEYS]] = 0.0  # nothing in formation from 5 s on
+    scores = EpisodeMetrics(data, manoeuvre=(4.0, 14.0)).formation_scores()
+    assert scores["formation_score_gathering"] == pytest.approx(0.6)
+    assert scores["formation_score_manoeuvre"] == 0.0
+    assert scores["formation_score_holding"] == pytest.approx(0.3)  # 3 s (0.6) and 15 s (0)
+    assert "formation_score_manoeuvre" not in EpisodeMetrics(data).formation_scores()  # no manoeuvre: no phase
+
+
+def test_the_levels_manoeuvres_are_their_schedules():
+    assert manoeuvre_window(load_config("level3_door").motion) == (4.0, 14.0)    # the door's squeeze
+    assert manoeuvre_window(load_config("level4_tunnel").motion) == (2.0, 10.0)  # the tunnel's turn
+    assert manoeuvre_window(load_config("level1_translating").motion) is None
+
+
+def test_an_episode_summary_carries_the_score_and_its_parts():
+    env = make("level3_door", duration=2.4)
+    env.reset_arrays(seed=500)
+    while env.agents:
+        env.step_arrays(np.zeros((len(env.agents), 2)))
+    summary = env.summary()
+    parts = [summary[f"time_avg_{k}"] for k in SCORE_KEYS]
+    assert summary["formation_score"] == pytest.approx(np.mean(parts))
+    assert summary["time_avg_fraction_in_formation_90"] == pytest.approx(summary["time_avg_fraction_in_formation"])
+    assert parts == sorted(parts, reverse=True)  # a wider spacing can only take robots out
+    assert {"formation_score_gathering", "formation_score_holding"} <= set(summary)
+
+
+def test_the_seed_splits_are_disjoint_and_the_tuning_tools_refuse_test_seeds():
+    assert set(VALIDATION).isdisjoint(TEST)
+    assert split_of(500) == "validation" and split_of(1019) == "test" and split_of(training_seeds(0)) == "training"
+    assert split_seeds("test") == list(TEST) and split_seeds("validation", 3) == [500, 501, 502]
+    with pytest.raises(UsageError, match="test split has seeds 1000–1019"):
+        split_seeds("test", 21)
+    # every slot of a training run resets from the training split, apart from every other run's
+    for seed in (0, 4, 99):
+        assert training_seeds(seed) >= TRAINING_BASE and training_seeds(seed) + 100_000 <= training_seeds(seed + 1)
+    with pytest.raises(UsageError, match="tuning: seeds \\[1000\\] are not in the validation split"):
+        check_split([500, 1000], ("validation",), "tuning")
+
+    from baselines import tuning
+
+    with pytest.raises(UsageError, match="not in the validation split"):
+        tuning.validation_seeds(4, first=1000)
+    with pytest.raises(UsageError, match="not in the validation split"):
+        tuning.score_episodes(lambda: None, load_config("level0_static"), [1003])
+    with pytest.raises(UsageError, match="not in the validation split"):
+        tuning.validation_seeds(120)  # runs past 599
+
+
+def test_a_training_run_resets_its_swarms_from_the_training_split(tmp_path):
+    pytest.importorskip("stable_baselines3", reason="SB3 is in the 'rl' extra")
+    import json
+
+    from baselines.train import TrainConfig, train
+
+    seen = []
+    from baselines import sb3_vec_env
+
+    original = sb3_vec_env.SwarmVecEnv.reset
+
+    def spy(self):
+        seen.extend(self._seeds[int(self.offsets[k])] for k in range(len(self.runners)))
+        return original(self)
+
+    sb3_vec_env.SwarmVecEnv.reset = spy
+    try:
+        cfg = TrainConfig.from_sources(None, scenario="level0_static", total_timesteps=400, seed=3,
+                                       overrides={"num_swarms": 2, "hyperparams.n_steps": 10})
+        train(cfg, tmp_path / "run", progress=False)
+    finally:
+        sb3_vec_env.SwarmVecEnv.reset = original
+    assert seen and all(split_of(s) == "training" for s in seen), seen
+    record = json.loads((tmp_path / "run" / "provenance.json").read_text())
+    assert record["training_seeds"] == training_seeds(3) and "numpy" in record["packages"]
