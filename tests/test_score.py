@@ -27,8 +27,7 @@ def test_the_in_formation_fraction_at_each_spacing_threshold_by_hand():
     positions = [(0.0, 0.0), (0.87 * r, 0.0), (-1.0, 0.0), (0.0, 1.0), (3.0, 0.0)]
     kernel, reference = _placed(positions)
     np.testing.assert_array_equal(kernel, reference)
-    expected = {"fraction_in_formation_80": 4 / 5, "fraction_in_formation_85": 4 / 5,
-                "fraction_in_formation_90": 2 / 5, "fraction_in_formation_95": 2 / 5, "fraction_in_formation_100": 2 / 5}
+    expected = dict(zip(SCORE_KEYS, (4 / 5, 4 / 5, 2 / 5, 2 / 5, 2 / 5), strict=True))  # 0.80 … 1.00 r·s
     for key, value in expected.items():
         assert kernel[STEP_KEYS.index(key)] == pytest.approx(value), key
     assert kernel[STEP_KEYS.index("fraction_in_formation")] == pytest.approx(2 / 5)  # formation_spacing 0.9
