@@ -11,7 +11,11 @@ train_num_robots, eval_num_robots) aggregates its runs (training seeds): the IQM
 Reference policies (analytic, analytic-velocity, zero, random) are evaluated once per task on the
 same seeds and aggregate over their episodes instead. Beside the IQM, every metric has ``worst``
 (the worst episode of the row) and ``tail`` (over the row's episodes, the 10th percentile of a score,
-the 90th of a count such as collisions). The primary score is ``time_avg_fraction_in_formation``.
+the 90th of a count such as collisions). The primary score is ``formation_score`` (the in-formation
+fraction averaged over the spacings 0.80–1.00 r·s), with ``time_avg_fraction_in_formation`` (0.9 r·s), each
+threshold's value and each phase's score beside it. Rows are kept apart by their seeds' ``split``
+(validation or test; :mod:`baselines.splits`) and say the search that chose them (``tuning``) and the
+expert labels they learnt from (``expert_labels``).
 Writes ``leaderboard.md``, ``leaderboard.json`` (a list of those rows) and ``curves.png`` (learning
 curves: IQM over seeds with the 95 % band). With ``ceiling.json`` (``python -m baselines.ceiling``)
 in ``--runs`` or ``--out``, each task's kinematic ceiling is printed beside its rows.
@@ -29,20 +33,25 @@ from typing import Any
 import numpy as np
 
 from baselines.results import fmt, jsonable
+from baselines.splits import split_of
 from swarm_region_env.errors import UsageError
+from swarm_region_env.metrics import PHASES, SCORE_KEYS
 
 # (key, column head, format, higher is better)
 METRICS = [
-    ("time_avg_fraction_in_formation", "in formation (time-avg)", "{:.3f}", True),
+    ("formation_score", "formation score", "{:.3f}", True),
+    ("time_avg_fraction_in_formation", "in formation at 0.9 (time-avg)", "{:.3f}", True),
     ("time_avg_fraction_inside", "within 2 cm (time-avg)", "{:.3f}", True),
     ("min_pair_distance_over_rs", "min dist/(r·s)", "{:.2f}", True),
     ("collisions_per_robot", "collisions/robot", "{:.2f}", False),
     ("lost_per_robot", "lost/robot", "{:.2f}", False),
     ("paper_return_per_robot", "paper return/robot", "{:.3g}", True),
 ]
-PRIMARY = "time_avg_fraction_in_formation"
-REFERENCES = ("analytic", "analytic-velocity", "zero", "random")
-CURVE_METRIC = "time_avg_fraction_in_formation"
+# in leaderboard.json beside METRICS: the score at each spacing threshold and in each phase
+PARTS = [*(f"time_avg_{k}" for k in SCORE_KEYS), *(f"formation_score_{p}" for p in PHASES)]
+PRIMARY = "formation_score"
+REFERENCES = ("analytic", "analytic-tuned", "analytic-velocity", "analytic-velocity-tuned", "zero", "random")
+CURVE_METRIC = "formation_score"
 
 
 def iqm_interval(scores: np.ndarray, reps: int = 2000, seed: int = 0) -> tuple[float, float, float]:
@@ -94,6 +103,37 @@ def agent_steps(train_config: dict[str, Any], runs: Path | None = None) -> int |
         return None
     before = _init_config(train_config, runs)
     return int(own) + ((agent_steps(before, runs) or 0) if before else 0)
+
+
+def expert_labels(train_config: dict[str, Any], runs: Path | None = None) -> int | None:
+    """The controller's labels a run learnt from: every agent-step of an imitation stage (its own, or that of
+    the model it started from) is one; None for a run that never saw one."""
+    before = _init_config(train_config, runs)
+    own = int(train_config.get("total_timesteps") or 0) if train_config.get("algo") == "imitation" else 0
+    earlier = (expert_labels(before, runs) or 0) if before else 0
+    return (own + earlier) or None
+
+
+def learner_tuning(train_config: dict[str, Any], runs: Path | None = None) -> dict[str, Any] | None:
+    """The search that chose a run's config (``tuning`` in its training config: trials, agent-steps per trial),
+    or that of the run it started from; None for a config chosen without one on validation seeds."""
+    own = train_config.get("tuning")
+    if own:
+        return {"trials": own.get("trials"), "agent_steps_per_trial": own.get("agent_steps_per_trial")}
+    before = _init_config(train_config, runs)
+    return learner_tuning(before, runs) if before else None
+
+
+def reference_tuning(episode: dict[str, Any]) -> dict[str, Any] | None:
+    """A tuned reference's search (its file in configs/tuned/: trials, validation episodes per trial); None for
+    the others."""
+    from baselines.tuned import TUNED, read_tuned
+
+    if episode["policy"] not in TUNED:
+        return None
+    entry = read_tuned(episode["scenario"], int(episode["num_robots"]), TUNED[episode["policy"]])
+    return {"trials": entry["tuning"]["trials"], "agent_steps_per_trial": None,
+            "episodes_per_trial": entry["tuning"]["episodes"]}
 
 
 def policy_family(train_config: dict[str, Any], folder: str, runs: Path | None = None) -> str:
@@ -152,6 +192,9 @@ def collect(runs: Path) -> list[dict[str, Any]]:
             ep["algo"] = ep["policy"] if reference else policy_family(train_config, run.parent.name, runs)
             ep["train_num_robots"] = None if reference else _train_size(train_config, sizes)
             ep["agent_steps"] = None if reference else agent_steps(train_config, runs)
+            ep["split"] = ep.get("split") or split_of(int(ep["seed"]))
+            ep["expert_labels"] = None if reference else expert_labels(train_config, runs)
+            ep["tuning"] = reference_tuning(ep) if reference else learner_tuning(train_config, runs)
             rows.append(ep)
     return rows
 
@@ -168,21 +211,24 @@ def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """One row per (scenario, policy, train_num_robots, eval_num_robots, agent-step budget): per metric the
     IQM and 95 % CI over
     runs (or, for the reference policies, over their episodes, deduplicated by seed), the worst episode and
-    the tail; with the runs, the episodes and the agent-step budget (None for references)."""
+    the tail; with the runs, the episodes, the agent-step budget (None for references), the seed split, the
+    search that chose the config (``tuning``) and the expert labels learnt from."""
     groups: dict[tuple, dict[str, list[dict]]] = defaultdict(lambda: defaultdict(list))
     for r in rows:
-        key = (r["scenario"], r["algo"], r.get("train_num_robots"), r["num_robots"], r.get("agent_steps"))
+        key = (r["scenario"], r["algo"], r.get("train_num_robots"), r["num_robots"], r.get("agent_steps"),
+               r.get("split"))
         if _is_reference(r["algo"]):
             groups[key][f"seed{r['seed']}"] = [r]  # the same episode evaluated beside several runs: once
         else:
             groups[key][r["run"]].append(r)
     out = []
-    for (scenario, algo, train_n, n, budget), runs in groups.items():
+    for (scenario, algo, train_n, n, budget, split), runs in groups.items():
         episodes = [e for eps in runs.values() for e in eps]
         entry: dict[str, Any] = {"scenario": scenario, "policy": algo, "train_num_robots": train_n,
                                  "eval_num_robots": n, "agent_steps": budget, "runs": len(runs),
-                                 "episodes": len(episodes)}
-        for key, _, _, higher in METRICS:
+                                 "episodes": len(episodes), "split": split,
+                                 "tuning": episodes[0].get("tuning"), "expert_labels": episodes[0].get("expert_labels")}
+        for key, higher in [(k, h) for k, _, _, h in METRICS] + [(k, True) for k in PARTS]:
             scores = [np.mean([e[key] for e in eps if e.get(key) is not None]) for eps in runs.values()
                       if any(e.get(key) is not None for e in eps)]
             scores = [s for s in scores if np.isfinite(s)]
@@ -195,7 +241,7 @@ def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
 
     def sort_key(e):
         t = e["train_num_robots"]
-        return (e["scenario"], e["eval_num_robots"], order.get(e["policy"].split("@")[0], 9),
+        return (e["split"] != "test", e["scenario"], e["eval_num_robots"], order.get(e["policy"].split("@")[0], 9),
                 -1 if t is None else (10**9 if t == "mixed" else t), e["policy"], e["agent_steps"] or 0)
 
     out.sort(key=sort_key)
@@ -225,9 +271,9 @@ def table(entries: list[dict[str, Any]], num_robots: int | None = None, policies
     heads.insert(1, "formation: worst, p10")
     heads.insert(5, "collisions p90")
     extra = ["ceiling (within 2 cm)"] if ceilings else []
-    head = ("| scenario | N | policy | trained at N | agent-steps | runs × episodes | " + " | ".join(heads + extra)
-            + " |")
-    lines = [head, "|" + "---|" * (len(heads) + len(extra) + 6)]
+    head = ("| split | scenario | N | policy | trained at N | agent-steps | runs × episodes | "
+            + " | ".join(heads + extra) + " |")
+    lines = [head, "|" + "---|" * (len(heads) + len(extra) + 7)]
     for e in entries:
         if num_robots is not None and e["eval_num_robots"] != num_robots:
             continue
@@ -243,16 +289,18 @@ def table(entries: list[dict[str, Any]], num_robots: int | None = None, policies
         runs = f"{e['runs']} × {e['episodes'] // max(e['runs'], 1)}" if not _is_reference(e["policy"]) else \
             f"{e['episodes']} episodes"
         trained = "–" if e["train_num_robots"] is None else e["train_num_robots"]
-        lines.append(f"| {e['scenario']} | {e['eval_num_robots']} | {e['policy']} | {trained} | "
+        lines.append(f"| {e['split']} | {e['scenario']} | {e['eval_num_robots']} | {e['policy']} | {trained} | "
                      f"{_steps(e['agent_steps'])} | {runs} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
 def headline(entries: list[dict[str, Any]], n: int, ceilings: dict[tuple[str, int], float] | None = None) -> str:
-    """Markdown: one row per scenario evaluated at N = ``n``, one column per policy (the references, then
+    """Markdown: one row per scenario evaluated at N = ``n`` on the test seeds, one column per policy (the
+    references, then
     the families trained at ``n``, each at its largest budget): the formation score's IQM, with collisions
     per robot (IQM) in brackets; the kinematic ceiling last."""
-    rows = [e for e in entries if e["eval_num_robots"] == n and e["train_num_robots"] in (None, n)]
+    rows = [e for e in entries if e["eval_num_robots"] == n and e["train_num_robots"] in (None, n)
+            and e["split"] == "test"]
     best: dict[tuple[str, str], dict[str, Any]] = {}
     for e in rows:
         key = (e["scenario"], e["policy"])

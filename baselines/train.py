@@ -31,7 +31,7 @@ from baselines.imitation import ImitationSettings
 from baselines.splits import training_seeds
 from swarm_region_env.config import ConfigError, deep_merge, load_config, load_yaml, scenario_names
 
-CURVE_KEYS = ("time_avg_fraction_in_formation", "time_avg_fraction_inside", "return_per_robot",
+CURVE_KEYS = ("formation_score", "time_avg_fraction_in_formation", "time_avg_fraction_inside", "return_per_robot",
               "paper_return_per_robot", "collisions_per_robot",
               "lost_per_robot", "min_pair_distance_over_rs")
 
@@ -82,6 +82,9 @@ class TrainConfig(BaseModel):
         "path, relative to the training YAML's folder or the current one")
     init_log_std: float | None = Field(None, description="with init_from: set the policy's log std to this (a "
                                        "cloned policy's std is 1, which would bury what it learnt in noise)")
+    tuning: dict[str, Any] | None = Field(
+        None, description="the search on validation seeds that chose this config (baselines.tuning writes it: "
+        "trials, agent_steps_per_trial, validation_seeds, score, study); recorded in the run's rows, not used")
 
     @classmethod
     def from_sources(cls, path: Path | None = None, overrides: dict[str, Any] | None = None,

@@ -238,11 +238,13 @@ def tune_learner(family: str, level: str, trials: int, trial_steps: int, episode
     data = cfg.model_dump(exclude_none=True)
     data.pop("seed", None)
     data.pop("checkpoint_every", None)
-    data["tuning"] = {"trials": _finished(study), "agent_steps_per_trial": trial_steps, "validation_seeds":
-                      [seeds[0], seeds[-1]], "score": round(best.value, 6), "trial": best.number, "study": name}
+    tuning = {"trials": _finished(study), "agent_steps_per_trial": trial_steps, "validation_seeds":
+              [seeds[0], seeds[-1]], "score": round(best.value, 6), "trial": best.number, "study": name}
+    data["tuning"] = tuning
     folder.mkdir(parents=True, exist_ok=True)
-    tuning = data.pop("tuning")
-    (folder / "best.yaml").write_text(f"# {json.dumps(tuning)}\n" + yaml.safe_dump(data, sort_keys=False))
+    (folder / "best.yaml").write_text(f"# the best of {family}'s search on {level} (python -m baselines.tuning "
+                                      f"learner); set total_timesteps for the record runs\n"
+                                      + yaml.safe_dump(data, sort_keys=False))
     (folder / "trials.json").write_text(json.dumps(
         [{"number": t.number, "value": t.value, "params": t.params, **t.user_attrs} for t in study.trials
          if t.value is not None], indent=1))

@@ -221,7 +221,7 @@ def _evaluation(folder, policy, scores, n, scenario="level3_door"):
     from baselines.results import write_metrics
 
     rows = [{"scenario": scenario, "policy": policy, "seed": 1000 + i, "num_robots": n,
-             "time_avg_fraction_in_formation": f, "time_avg_fraction_inside": f + 0.05,
+             "formation_score": f - 0.1, "time_avg_fraction_in_formation": f, "time_avg_fraction_inside": f + 0.05,
              "min_pair_distance_over_rs": 0.5, "collisions_per_robot": c, "lost_per_robot": 0.0,
              "paper_return_per_robot": -1.0} for i, (f, c) in enumerate(scores)]
     folder.mkdir(parents=True)
@@ -251,6 +251,8 @@ def test_leaderboard_rows_carry_sizes_budget_and_tails(tmp_path):
     by = {(r["policy"], r["train_num_robots"], r["eval_num_robots"]): r for r in rows}
     learned = by[("ppo-set", 100, 100)]
     assert learned["agent_steps"] == 5_000_000 and learned["runs"] == 5 and learned["episodes"] == 15
+    assert learned["split"] == "test" and learned["tuning"] is None and learned["expert_labels"] is None
+    assert learned["formation_score"]["iqm"] == pytest.approx(learned["time_avg_fraction_in_formation"]["iqm"] - 0.1)
     formation = learned["time_avg_fraction_in_formation"]
     assert set(formation) == {"iqm", "ci_low", "ci_high", "worst", "tail"}
     episodes = np.array([[b, b + 0.02, b - 0.5] for b in (0.80, 0.82, 0.84, 0.86, 0.88)]).ravel()
@@ -263,7 +265,7 @@ def test_leaderboard_rows_carry_sizes_budget_and_tails(tmp_path):
     assert "0.997" in text and "ppo-set" in text
     assert (tmp_path / "board" / "transfer.png").is_file()
     transfer = (tmp_path / "board" / "transfer.md").read_text()  # the families with a mixed row, whatever algorithm
-    assert "| ppo, N = mixed | – | 0.700 |" in transfer and "| analytic (2 ms) | 0.925 | – |" in transfer
+    assert "| ppo, N = mixed | – | 0.600 |" in transfer and "| analytic (2 ms) | 0.825 | – |" in transfer
     assert (tmp_path / "board" / "profiles_n100.png").is_file()
 
 

@@ -127,3 +127,16 @@ def test_a_training_run_resets_its_swarms_from_the_training_split(tmp_path):
     assert seen and all(split_of(s) == "training" for s in seen), seen
     record = json.loads((tmp_path / "run" / "provenance.json").read_text())
     assert record["training_seeds"] == training_seeds(3) and "numpy" in record["packages"]
+
+
+def test_rows_say_the_expert_labels_and_the_search_behind_them(tmp_path):
+    from baselines.leaderboard import expert_labels, learner_tuning
+
+    first = tmp_path / "level3_door_n100_imitation_half" / "seed0"
+    first.mkdir(parents=True)
+    (first / "train_config.yaml").write_text("algo: imitation\ntotal_timesteps: 2500000\n")
+    second = {"algo": "ppo", "total_timesteps": 2_500_000, "init_from": str(first / "model.zip"),
+              "tuning": {"trials": 30, "agent_steps_per_trial": 2_000_000}}
+    assert expert_labels(second) == 2_500_000 and expert_labels({"algo": "ppo", "total_timesteps": 5}) is None
+    assert learner_tuning(second) == {"trials": 30, "agent_steps_per_trial": 2_000_000}
+    assert learner_tuning({"algo": "ppo"}) is None
