@@ -10,7 +10,8 @@ has its first stage trained and evaluated under OUT first), then ``swarm-region 
 on the held-out seeds
 1000..1000+episodes−1 at each ``--sizes`` N (``eval_n<N>/``; the model's own task, with num_robots
 set). ``--references LEVEL``: the reference rows of a level (analytic at 2 ms and at the level's
-period, analytic-velocity, zero, random) at each N, in ``OUT/<level>/reference/eval_n<N>/``. Jobs run
+period, analytic-velocity, zero, random, and analytic-tuned and analytic-velocity-tuned where
+configs/tuned/ has gains for the level and N) at each N, in ``OUT/<level>/reference/eval_n<N>/``. Jobs run
 ``--parallel`` at a time, each its own process; a model or an evaluation already in place is kept,
 so an interrupted batch resumes where it stopped.
 """
@@ -32,12 +33,14 @@ def run_job(job: tuple) -> str:
     kind, name, seed, out, episodes, sizes = job
     from baselines.evaluate import evaluate
     from baselines.train import TrainConfig, train
+    from baselines.tuned import available
 
     start = time.perf_counter()
     if kind == "reference":
         for n in sizes:
             if not (out / f"eval_n{n}" / "metrics.json").is_file():
-                evaluate([], REFERENCE_POLICIES, name, episodes, out / f"eval_n{n}", seed=1000,
+                tuned = [p for p in available(name, n) if p not in REFERENCE_POLICIES]
+                evaluate([], [*REFERENCE_POLICIES, *tuned], name, episodes, out / f"eval_n{n}", seed=1000,
                          overrides={"num_robots": n})
         return f"reference {name}: {time.perf_counter() - start:.0f} s"
     model = out / "model.zip"
