@@ -161,19 +161,29 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from baselines.evaluate import evaluate, format_table
+    from baselines.external import TORCH_SUFFIXES
+    from baselines.policies import POLICIES
     from baselines.splits import split_seeds
 
     for model in args.model:
         if not Path(model).is_file():
             raise UsageError(f"--model: file {model!r} not found")
-    if not args.model and args.scenario is None:
-        raise UsageError("evaluate needs --model PATH (the task is the model's) or --scenario NAME")
+    zips = [m for m in args.model if not m.endswith(TORCH_SUFFIXES)]
+    modules = [m for m in args.model if m.endswith(TORCH_SUFFIXES)]
+    for policy in args.policy:
+        if ":" not in policy and policy not in POLICIES:
+            raise UsageError(f"--policy: {policy!r} is not one of {', '.join(POLICIES)} nor MODULE:ATTR or "
+                             "path/to/file.py:ATTR")
+    if not zips and args.scenario is None:
+        raise UsageError("evaluate needs --model PATH.zip (the task is the model's) or --scenario NAME")
     if args.scenario is not None:
         scenario_names(args.scenario)
     out = _free_folder(args.out)
     seed = args.seed if args.seed is not None else split_seeds(args.split, args.episodes)[0]
-    rows = evaluate(args.model, args.policy, args.scenario, args.episodes, out, seed=seed,
-                    overrides=_overrides(args), gif=args.gif, workers=args.workers)
+    budget = {"agent_steps": args.agent_steps, "expert_labels": args.expert_labels}
+    rows = evaluate(zips, [*args.policy, *modules], args.scenario, args.episodes, out, seed=seed,
+                    overrides=_overrides(args), gif=args.gif, workers=args.workers, analytic=not args.no_analytic,
+                    name=args.name, external_budget=budget, progress=not args.quiet)
     print(format_table(rows))
     print(f"wrote {out / 'metrics.json'}, {out / 'table.md'}")
     return 0
@@ -259,12 +269,21 @@ def build_parser() -> Parser:
     quiet(p)
     p.set_defaults(func=cmd_train)
 
-    p = sub.add_parser("evaluate", help="saved models and reference policies on the same held-out seeds")
-    p.add_argument("--model", action="append", default=[], metavar="PATH", help="a saved model .zip, repeatable")
-    p.add_argument("--policy", action="append", default=[],
-                   choices=("analytic-velocity", "analytic-velocity-tuned", "zero", "random"),
-                   help="also a reference policy, repeatable (the analytic rows, and analytic-tuned where the level "
-                   "and N have tuned gains, are always there)")
+    p = sub.add_parser("evaluate", help="saved models, reference and outside policies on the same held-out seeds")
+    p.add_argument("--model", action="append", default=[], metavar="PATH",
+                   help="a saved SB3 model .zip (the task is its own), or a torch module .pt/.pth/.ts (TorchScript "
+                   "or torch.save'd) whose forward maps observations (N, D) to actions (N, 2); repeatable")
+    p.add_argument("--policy", action="append", default=[], metavar="NAME|MODULE:ATTR|FILE.py:ATTR",
+                   help="a reference policy (analytic-velocity, analytic-velocity-tuned, zero, random), or an outside "
+                   "one: a Policy subclass or instance, or a callable observations (N, D) -> actions (N, 2); "
+                   "repeatable (the analytic rows, and analytic-tuned where the level and N have tuned gains, are "
+                   "always there)")
+    p.add_argument("--name", default=None, help="the row's name for the one outside policy (default its ATTR)")
+    p.add_argument("--agent-steps", type=POSITIVE, default=None,
+                   help="an outside policy's training budget in agent-steps, stated in its row")
+    p.add_argument("--expert-labels", type=POSITIVE, default=None,
+                   help="an outside policy's expert labels (imitation), stated in its row")
+    p.add_argument("--no-analytic", action="store_true", help="leave out the analytic rows")
     scenario(p, None)
     p.add_argument("--episodes", type=POSITIVE, default=20, help="episodes, seeds seed..seed+episodes−1 (default 20)")
     p.add_argument("--split", choices=("validation", "test"), default="test",
@@ -275,6 +294,7 @@ def build_parser() -> Parser:
     p.add_argument("--gif", action="store_true", help="GIF of the first episode of each row")
     p.add_argument("--workers", type=POSITIVE, default=1, help="processes running episodes (default 1)")
     overrides(p)
+    quiet(p)
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("leaderboard", help="IQM and 95 %% CIs over training runs, with learning curves")

@@ -18,14 +18,19 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
+from tqdm.auto import tqdm
+
+from baselines.external import CallablePolicy, is_external, load_policy
 from baselines.learned import LearnedPolicy
 from baselines.policies import make_policy
+from baselines.policy import Policy
 from baselines.results import markdown_table, median, write_gif, write_metrics
 from baselines.rollout import frame_stride, run_episode
-from baselines.splits import split_of
+from baselines.splits import split_of, split_seeds
 from baselines.tuned import TUNED, available, read_tuned
 from swarm_region_env import SwarmRegionEnv
 from swarm_region_env.config import ConfigError, SwarmConfig, load_config
+from swarm_region_env.errors import UsageError
 
 COLUMNS = [
     ("formation_score", "formation score", "{:.3f}"),
@@ -74,16 +79,19 @@ def entries(task: SwarmConfig, models: list[str], policies: list[str], analytic:
     return rows
 
 
-def episode(job: tuple[str, str, dict[str, Any], int, str | None]) -> dict[str, Any]:
-    """One evaluation episode; ``job`` = (row name, policy spec, config dump, seed, GIF path or None)."""
+def episode(job: tuple[str, Any, dict[str, Any], int, str | None]) -> dict[str, Any]:
+    """One evaluation episode; ``job`` = (row name, policy spec or Policy, config dump, seed, GIF path or None)."""
     name, spec, config, seed, gif = job
     env = SwarmRegionEnv(None, config=config, render_mode="rgb_array" if gif else None)
-    policy = make_policy(spec)
+    policy = spec if isinstance(spec, Policy) else make_policy(spec)
     roll = run_episode(env, policy, seed=seed, gif_every=frame_stride(env) if gif else 0)
     if gif:
         write_gif(roll.frames, Path(gif))
     env.close()
-    return episode_row(env.config, name, seed, roll.summary)
+    row = episode_row(env.config, name, seed, roll.summary)
+    if isinstance(spec, Policy) or is_external(spec):
+        row["external"] = True
+    return row
 
 
 def episode_row(cfg: SwarmConfig, policy: str, seed: int, summary: dict[str, Any]) -> dict[str, Any]:
@@ -95,9 +103,14 @@ def episode_row(cfg: SwarmConfig, policy: str, seed: int, summary: dict[str, Any
 
 def evaluate(models: list[str], policies: list[str], scenario: str | None, episodes: int, out: Path,
              seed: int = 1000, overrides: dict[str, Any] | None = None, gif: bool = False, workers: int = 1,
-             analytic: bool = True) -> list[dict[str, Any]]:
+             analytic: bool = True, external: list[Policy] | None = None, name: str | None = None,
+             external_budget: dict[str, Any] | None = None, progress: bool = False) -> list[dict[str, Any]]:
     """Run every row on seeds seed..seed+episodes−1; write ``metrics.json`` and ``table.md``; the episode rows.
-    ``analytic=False`` leaves the analytic rows out (a batch that evaluated them once already)."""
+    ``analytic=False`` leaves the analytic rows out (a batch that evaluated them once already). ``policies``
+    may name outside policies (``MODULE:ATTR``, ``file.py:ATTR``, a torch module ``.pt``;
+    :mod:`baselines.external`), whose row is ``name`` (one of them) or their own; ``external`` adds
+    :class:`Policy` objects (run in this process). Their rows are marked ``external`` and carry
+    ``external_budget`` (``agent_steps``, ``expert_labels``: what the method used, as its authors state it)."""
     if episodes < 1:
         raise ConfigError(f"--episodes: expected at least 1 episode, got {episodes}")
     overrides = overrides or {}
@@ -111,13 +124,31 @@ def evaluate(models: list[str], policies: list[str], scenario: str | None, episo
     else:
         task = load_config(scenario or "door_circle", **overrides)
     out.mkdir(parents=True, exist_ok=True)
-    jobs = [(name, spec, cfg.model_dump(), seed + k, str(out / f"{name}.gif") if gif and k == 0 else None)
-            for name, spec, cfg in entries(task, models, policies, analytic) for k in range(episodes)]
-    if workers > 1:
+    outside = [p for p in policies if is_external(p)]
+    if name is not None and len(outside) + len(external or []) != 1:
+        raise UsageError(f"--name: names one outside policy, got {len(outside) + len(external or [])}")
+    listed = entries(task, models, [p for p in policies if not is_external(p)], analytic)
+    listed += [(load_policy(p, name).name, p, task) for p in outside] + [(p.name, p, task) for p in external or []]
+    jobs = [(row, spec, cfg.model_dump(), seed + k, str(out / f"{row}.gif") if gif and k == 0 else None)
+            for row, spec, cfg in listed for k in range(episodes)]
+    bar = tqdm(total=len(jobs), desc=f"evaluate {task.name} N={task.num_robots}", unit="episode",
+               disable=not progress, mininterval=1.0)
+    if workers > 1 and not external:
         with ProcessPoolExecutor(workers) as pool:
-            rows = list(pool.map(episode, jobs))
+            rows = []
+            for row in pool.map(episode, jobs):
+                rows.append(row)
+                bar.update(1)
     else:
-        rows = [episode(job) for job in jobs]
+        rows = []
+        for job in jobs:
+            rows.append(episode(job))
+            bar.set_postfix_str(job[0])
+            bar.update(1)
+    bar.close()
+    for row in rows:
+        if row.get("external"):
+            row.update({k: v for k, v in (external_budget or {}).items() if v is not None})
     write_metrics(out / "metrics.json", "evaluate", rows, KEYS, overrides)
     (out / "table.md").write_text(format_table(rows) + "\n")
     return rows
@@ -129,3 +160,42 @@ def format_table(rows: list[dict[str, Any]]) -> str:
     values = [(p, {k: median(r.get(k) for r in rows if r["policy"] == p) for k in KEYS})
               for p in policies]
     return markdown_table("policy (median of episodes)", values, COLUMNS)
+
+
+def evaluate_policy(policy: Policy | Any, scenario: str, num_robots: int | None = None, split: str = "test",
+                    episodes: int | None = None, name: str | None = None, out: Path | None = None,
+                    agent_steps: int | None = None, expert_labels: int | None = None,
+                    overrides: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Evaluate any policy on a level at ``num_robots`` over a seed split and return its row in
+    ``leaderboard.json``'s schema (one run: every metric as ``{iqm, ci_low, ci_high, worst, tail}`` over the
+    episodes), marked ``external``.
+
+    Args:
+        policy: a :class:`Policy`, a callable ``observations (N, D) float32 → actions (N, 2)``, or a spec for
+            :func:`load_policy`.
+        split: ``test`` (1000–1019) for a final row, ``validation`` (500–599) for every choice before it.
+        episodes: the first this many seeds of the split (all by default).
+        out: where to write the evaluation's ``metrics.json`` (a folder ``swarm-region leaderboard`` reads);
+            None writes nothing.
+        agent_steps, expert_labels: the budget to state with the row (environment agent-steps, labels of
+            an expert), as the board's own rows do.
+    """
+    import tempfile
+
+    from baselines.leaderboard import aggregate, collect
+
+    seeds = split_seeds(split, episodes)
+    if isinstance(policy, str):
+        policy = load_policy(policy, name)
+    elif not isinstance(policy, Policy):
+        policy = CallablePolicy(policy, name or getattr(policy, "__name__", "external"))
+    elif name is not None:
+        policy.name = name
+    overrides = {**(overrides or {}), **({} if num_robots is None else {"num_robots": num_robots})}
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(out) if out is not None else Path(tmp) / "eval"
+        evaluate([], [], scenario, len(seeds), folder, seed=seeds[0], overrides=overrides, analytic=False,
+                 external=[policy], external_budget={"agent_steps": agent_steps, "expert_labels": expert_labels})
+        rows = collect(folder)
+    entries = [e for e in aggregate(rows) if e["policy"] == policy.name]
+    return entries[0]

@@ -187,12 +187,18 @@ def collect(runs: Path) -> list[dict[str, Any]]:
         train_config = load_yaml(cfg_path.read_text()) if cfg_path.is_file() else {}
         for ep in data["episodes"]:
             ep = dict(ep)
+            ep["split"] = ep.get("split") or split_of(int(ep["seed"]))
+            if ep.get("external"):  # an outside method's evaluation: one run per metrics.json, its budget as stated
+                ep.update(run=str(path.parent.relative_to(runs)), algo=ep["policy"])
+                for key in ("train_num_robots", "agent_steps", "expert_labels", "tuning"):
+                    ep.setdefault(key, None)
+                rows.append(ep)
+                continue
             reference = _is_reference(ep["policy"])
             ep["run"] = "reference" if reference else str(run.relative_to(runs))
             ep["algo"] = ep["policy"] if reference else policy_family(train_config, run.parent.name, runs)
             ep["train_num_robots"] = None if reference else _train_size(train_config, sizes)
             ep["agent_steps"] = None if reference else agent_steps(train_config, runs)
-            ep["split"] = ep.get("split") or split_of(int(ep["seed"]))
             ep["expert_labels"] = None if reference else expert_labels(train_config, runs)
             ep["tuning"] = reference_tuning(ep) if reference else learner_tuning(train_config, runs)
             rows.append(ep)
@@ -217,7 +223,7 @@ def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     for r in rows:
         key = (r["scenario"], r["algo"], r.get("train_num_robots"), r["num_robots"], r.get("agent_steps"),
                r.get("split"))
-        if _is_reference(r["algo"]):
+        if _is_reference(r["algo"]) and not r.get("external"):
             groups[key][f"seed{r['seed']}"] = [r]  # the same episode evaluated beside several runs: once
         else:
             groups[key][r["run"]].append(r)
@@ -227,7 +233,8 @@ def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
         entry: dict[str, Any] = {"scenario": scenario, "policy": algo, "train_num_robots": train_n,
                                  "eval_num_robots": n, "agent_steps": budget, "runs": len(runs),
                                  "episodes": len(episodes), "split": split,
-                                 "tuning": episodes[0].get("tuning"), "expert_labels": episodes[0].get("expert_labels")}
+                                 "tuning": episodes[0].get("tuning"), "expert_labels": episodes[0].get("expert_labels"),
+                                 "external": bool(episodes[0].get("external"))}
         for key, higher in [(k, h) for k, _, _, h in METRICS] + [(k, True) for k in PARTS]:
             scores = [np.mean([e[key] for e in eps if e.get(key) is not None]) for eps in runs.values()
                       if any(e.get(key) is not None for e in eps)]

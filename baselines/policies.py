@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from baselines.analytic import AnalyticController, ReferenceVelocityPolicy
+from baselines.external import is_external, load_policy
 from baselines.learned import LearnedPolicy
 from baselines.policy import Policy
 from baselines.tuned import TunedController, TunedVelocityPolicy
@@ -64,8 +65,11 @@ def make_policy(name: str) -> Policy:
         return ZeroPolicy()
     if name == "random":
         return RandomPolicy()
+    if is_external(name):
+        return load_policy(name)
     if name.endswith(".zip"):
         if not Path(name).is_file():
             raise UsageError(f"model file {name!r} not found")
         return LearnedPolicy.load(name)
-    raise UsageError(f"unknown policy {name!r}; allowed: {', '.join(POLICIES)} or a saved model .zip")
+    raise UsageError(f"unknown policy {name!r}; allowed: {', '.join(POLICIES)}, a saved model .zip, a torch module "
+                     "(.pt, .pth, .ts) or an outside policy MODULE:ATTR / file.py:ATTR")

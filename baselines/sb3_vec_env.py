@@ -79,8 +79,12 @@ class SwarmRunner:
         self._lengths += res.active | res.terminated | res.truncated
         dones = res.terminated | res.truncated
         if self.info_terms:
-            columns = [(key, v.tolist()) for key, v in res.infos.items()]
-            infos: list[dict[str, Any]] = [{key: v[k] for key, v in columns} for k in range(self.slots)]
+            columns = [(key, v.tolist()) for key, v in res.infos.items() if key != "reward_terms"]
+            terms = venv.core.reward_terms
+            rows = res.infos["reward_terms"].tolist()
+            infos: list[dict[str, Any]] = [{**{key: v[k] for key, v in columns},
+                                            "reward_terms": dict(zip(terms, rows[k], strict=True))}
+                                           for k in range(self.slots)]
         else:
             infos = [{} for _ in range(self.slots)]
         P = venv.slots

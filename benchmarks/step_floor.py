@@ -53,6 +53,7 @@ def floor_step(env, actions: np.ndarray | None = None):
     state = {"steps": clock.steps}
     score_d2 = (np.asarray(SCORE_SPACINGS) * cfg.spacing_radius) ** 2
     box = float(act.bound(cfg.action))
+    no_terms = np.empty((0, 4))
 
     def step():
         u, _ = kernels.force_command(held, box, factor, float(cfg.action.u_max))
@@ -71,7 +72,7 @@ def floor_step(env, actions: np.ndarray | None = None):
         state["steps"], t, up, _ = kernels.tick(state["steps"], clock.done, clock.t0, dt, 10**9)
         states, a, _, obs = fused(t, world)
         reward = kernels.paper_reward(a.region_penalty, a.spacing_penalty, u, counts[0], counts[1], w.w_region,
-                                      w.w_spacing, w.w_effort, w.w_collision, dt)
+                                      w.w_spacing, w.w_effort, w.w_collision, dt, no_terms)
         kernels.account(reward, reward.copy(), world.swarm, core.slot, core.episodes.returns,
                         core.episodes.paper_returns, up, counts[0], counts[1], a.outside, cfg.inside_tolerance)
         kernels._step_metrics(world.swarm, a.outside, a.f, a.neighbor_distance, a.spacing_pairs, a.spacing_d2,

@@ -71,12 +71,23 @@ class Backend:
                                     observation_size(k))
 
     def paper_reward(self, region: np.ndarray, spacing: np.ndarray, forces: np.ndarray, contacts_robot: np.ndarray,
-                     contacts_wall: np.ndarray, weights, dt: float) -> np.ndarray:
+                     contacts_wall: np.ndarray, weights, dt: float, terms: np.ndarray | None = None) -> np.ndarray:
         """(R,) r = −dt (w_region·region + w_spacing·spacing + w_effort ‖u‖² + w_collision·contacts) of the
-        penalties (R,), forces (R, 2) and contacts (R,)."""
+        penalties (R,), forces (R, 2) and contacts (R,); with ``terms`` (R, 4), each product's share is written
+        there (:data:`kernels.PAPER_TERMS` order)."""
         return kernels.paper_reward(region, spacing, forces, contacts_robot, contacts_wall, float(weights.w_region),
                                     float(weights.w_spacing), float(weights.w_effort), float(weights.w_collision),
-                                    float(dt))
+                                    float(dt), _NO_TERMS if terms is None else terms)
+
+    def learner_reward(self, snap, prev_potential: np.ndarray, forces: np.ndarray,
+                       constants: kernels.LearnerRewardConstants) -> tuple[np.ndarray, np.ndarray]:
+        """The learner's reward (R,) and its terms (R, 8) (:data:`kernels.LEARNER_TERMS`) of a snapshot, the
+        forces (R, 2) of the period, Φ before it (``prev_potential`` (R,), or empty for no shaping)."""
+        terms = np.empty((snap.num_rows, len(kernels.LEARNER_TERMS)))
+        total = kernels.learner_reward(snap.outside, snap.spacing_penalty, forces, snap.contacts_robot,
+                                       snap.contacts_wall, prev_potential, snap.spacing_pairs, snap.spacing_d2,
+                                       constants, terms)
+        return total, terms
 
     # out = v + dt/M (u − β v): the semi-implicit velocity step (rows (P, 2); β, dt/M (P, 1))
     velocity_update = staticmethod(kernels.semi_implicit_velocity)
@@ -149,6 +160,9 @@ class Backend:
                               r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits, lost,
                               snap.contacts_robot, float(formation_d2), _score_d2(r), out)
         return out
+
+
+_NO_TERMS = np.empty((0, 4))  # the paper reward without its terms (writable: numba types a read-only array apart)
 
 
 @functools.lru_cache(maxsize=8)

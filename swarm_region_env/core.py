@@ -16,7 +16,6 @@ join events, lost robots and episode record; a swarm whose episode ended waits f
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from functools import cached_property
 
 import gymnasium
@@ -33,33 +32,15 @@ from swarm_region_env.global_state import global_state, state_bounds
 from swarm_region_env.interfaces import make_interface
 from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics, manoeuvre_window
 from swarm_region_env.motion import RegionMotion, flow_velocity, to_world
+from swarm_region_env.phases import INFO_KEYS, NO_ARRIVALS, Arrivals, CoreStep, Ends, Paid
 from swarm_region_env.physics import Contacts, World
 from swarm_region_env.placement import start_positions
+from swarm_region_env.rewards import Reward
 from swarm_region_env.snapshot import NonFiniteState, Observer, Snapshot
 
-INFO_KEYS = ("region_violation", "spacing_violation", "contacts", "wall_contacts", "inside", "outside_distance",
-             "paper_reward")
 # Room between two swarms' bands in the one pymunk space, m: swarms k and j collide only if k ≡ j (mod 31), so
 # a robot that strays into a neighbouring band meets nothing there; sensing is per swarm too.
 _SWARM_GAP = 1.0
-
-
-@dataclass
-class CoreStep:
-    """One step of the core; rows are the robots acted on plus any that joined, before any left."""
-
-    swarm: np.ndarray  # (R,) swarm of each row
-    slot: np.ndarray  # (R,) robot index within the swarm
-    observations: np.ndarray  # (R, D) float64: a robot that stays sees the swarm without those that left
-    rewards: np.ndarray  # (R,)
-    terminated: np.ndarray  # (R,) bool: the robot left (an event) or was lost
-    truncated: np.ndarray  # (R,) bool: the swarm's time is up
-    lost: np.ndarray  # (R,) bool: terminated because it was lost
-    ended: np.ndarray  # (K,) bool: the swarm's episode ended in this step
-    infos: dict[str, np.ndarray] = field(default_factory=dict)  # per-row columns, INFO_KEYS
-    any_left: bool = False  # terminated.any()
-    any_ended: bool = False  # ended.any()
-    any_truncated: bool = False  # truncated.any()
 
 
 def scenario_view(cfg: SwarmConfig) -> tuple[float, float, float, float]:
@@ -113,6 +94,7 @@ class SwarmBatch:
         self.episodes = Episodes.empty(K, self.slots)
         self.last_forces = np.zeros((0, 2))
         self._shaping = bool(getattr(self.interface, "shaping", 0.0))
+        self.reward_terms: tuple[str, ...] = ()  # the names of infos["reward_terms"]' columns, once stepped
         self._contacts = self._no_contacts(0)
         self._paper = None
 
@@ -245,87 +227,110 @@ class SwarmBatch:
     def step(self, actions: np.ndarray) -> CoreStep:
         """Act for one control period with actions (R, 2) in row order; see :class:`CoreStep`.
 
+        The step is its phases in order, each a method below that says the state it changes:
+        act → integrate → tick → events → observe → reward → account → view.
+
         Raises:
             ValueError: wrong shape, non-numeric or non-finite actions (the state is left untouched).
             NonFiniteStateError: (a FloatingPointError) the simulation produced a non-finite state (names robot
                 and step).
         """
-        cfg = self.config
-        world = self.world
-        interface = self.interface
-        command = self.command(actions)
-        shaping = self._shaping
-        prev_potential = interface.potential(self.snapshot) if shaping else None
-        contacts = world.step(command, cfg.substeps)
-        self.clock, time, time_up, any_up = self.clock.tick(self.backend)
-        forces = contacts.mean_force
+        command = self.command(actions)  # act: nothing changes before the actions are checked
+        potential = self.interface.potential(self.snapshot) if self._shaping else None
+        contacts = self.world.step(command, self.config.substeps)  # integrate: the world
+        self.clock, time, time_up, any_up = self.clock.tick(self.backend)  # tick: the clocks
+        arrivals = self._arrive(time)  # events: joins (the world, the slots), due leaves
+        contacts, potential = arrivals.spread(contacts, potential)
+        self.last_forces, self._contacts = contacts.mean_force, contacts
+        snap = self._observe(time)  # observe: the snapshot
+        paid = self._pay(snap, potential, contacts, arrivals)  # reward: lost robots counted
+        ends = self._account(snap, paid, contacts, time_up, any_up)  # account: returns, record, clocks, finals
+        return self._view(snap, paid, ends)  # view: observations; the robots that left removed
+
+    def _arrive(self, time: np.ndarray) -> Arrivals:
+        """The events phase: the joins due now placed (changes the world, :attr:`slot` and the episodes'
+        pending events), and the leaves due now marked (taken off the pending events)."""
+        if not self._has_events:
+            return NO_ARRIVALS
+        due = ~self.done & (time + 1e-9 >= self.episodes.next_event)  # swarms with a leave or join due now
+        if not due.any():
+            return NO_ARRIVALS
         acted = None
-        events = None
-        if self._has_events:
-            events = ~self.done & (time + 1e-9 >= self.episodes.next_event)  # swarms with a leave or join due now
-            if not events.any():
-                events = None
-        if self.joins and events is not None:
-            prev_keys = world.swarm * self.slots + self.slot
-            if self._apply_joins(np.flatnonzero(events)):
-                acted = np.isin(world.swarm * self.slots + self.slot, prev_keys)
-                forces = _spread(forces, acted)
-                contacts = Contacts(_spread(contacts.robot, acted), _spread(contacts.wall, acted),
-                                    contacts.new_robot_pairs, contacts.new_wall_hits, forces)
-                if shaping:
-                    prev_potential = _spread(prev_potential, acted)
-        self.last_forces = forces
-        self._contacts = contacts
-        snap = self._observe(time)
-        rewards = interface.reward(snap, prev_potential, forces)
+        if self.joins:
+            before = self.world.swarm * self.slots + self.slot
+            if self._apply_joins(np.flatnonzero(due)):
+                acted = np.isin(self.world.swarm * self.slots + self.slot, before)
+        return Arrivals(acted, self._due_leaves(np.flatnonzero(due), self.world.swarm, self.slot))
+
+    def _pay(self, snap: Snapshot, potential: np.ndarray | None, contacts: Contacts, arrivals: Arrivals) -> Paid:
+        """The reward phase: the interface's reward and its terms, the paper's cost beside it, the lost robots and
+        their penalty, and who leaves (changes the episodes' lost counts)."""
+        interface, forces = self.interface, contacts.mean_force
+        reward = interface.reward(snap, potential, forces)
+        reward = reward if isinstance(reward, Reward) else Reward.unnamed(reward)
+        rewards = reward.total
         if interface.reward_is_paper:
             paper = rewards.copy()
         else:
             paper = self.backend.paper_reward(snap.region_penalty, snap.spacing_penalty, forces, snap.contacts_robot,
-                                              snap.contacts_wall, cfg.reward, self.control_dt)
-        if acted is not None:
-            rewards[~acted] = 0.0
-            paper[~acted] = 0.0
-        swarm, slot = world.swarm.copy(), self.slot.copy()
+                                              snap.contacts_wall, self.config.reward, self.control_dt)
+        if arrivals.acted is not None:  # a robot that joined in this step did not act in it
+            rewards[~arrivals.acted] = 0.0
+            paper[~arrivals.acted] = 0.0
+            reward.terms[~arrivals.acted] = 0.0
         lost = interface.lost(snap)
         any_lost = interface.can_lose and lost.any()
-        leaving = self._due_leaves(np.flatnonzero(events), swarm, slot) if events is not None else lost
+        leaving = arrivals.leaving if arrivals.leaving is not None else lost
         if any_lost:
             rewards[lost] -= interface.lost_penalty
+            if "lost" in reward.names:
+                reward.terms[lost, reward.names.index("lost")] -= interface.lost_penalty
             leaving = leaving | lost
-            self.episodes.lost += np.bincount(swarm[lost], minlength=self.num_swarms)
+            self.episodes.lost += np.bincount(self.world.swarm[lost], minlength=self.num_swarms)
+        any_leaving = any_lost or (arrivals.leaving is not None and bool(leaving.any()))
+        return Paid(reward, paper, lost, leaving, any_leaving)
+
+    def _account(self, snap: Snapshot, paid: Paid, contacts: Contacts, time_up: np.ndarray, any_up: bool) -> Ends:
+        """The account phase: returns, the step's metrics row, which episodes ended (changes the episodes'
+        returns and final metrics, the record and the clocks)."""
+        cfg, world = self.config, self.world
         truncated, contacts_all, inside = self.backend.account(
-            rewards, paper, swarm, slot, self.episodes.returns, self.episodes.paper_returns, time_up,
-            snap.contacts_robot, snap.contacts_wall, snap.outside, cfg.inside_tolerance)
-        row = self.backend.step_metrics(snap, forces, self.control_dt, cfg.spacing_radius, cfg.inside_tolerance,
-                                        bool(self.walls), self.wall_far_side, contacts.new_robot_pairs,
-                                        contacts.new_wall_hits, self.episodes.lost, self._formation_d2)
-        self.record.add(row)
-        any_leaving = any_lost or (events is not None and leaving.any())
-        if any_leaving:
-            truncated &= ~leaving
-            stays = np.bincount(swarm[~leaving], minlength=self.num_swarms)
+            paid.reward.total, paid.paper, world.swarm, self.slot, self.episodes.returns, self.episodes.paper_returns,
+            time_up, snap.contacts_robot, snap.contacts_wall, snap.outside, cfg.inside_tolerance)
+        self.record.add(self.backend.step_metrics(snap, contacts.mean_force, self.control_dt, cfg.spacing_radius,
+                                                  cfg.inside_tolerance, bool(self.walls), self.wall_far_side,
+                                                  contacts.new_robot_pairs, contacts.new_wall_hits, self.episodes.lost,
+                                                  self._formation_d2))
+        if paid.any_leaving:
+            truncated &= ~paid.leaving
+            stays = np.bincount(world.swarm[~paid.leaving], minlength=self.num_swarms)
             ended = time_up | (~self.done & (stays == 0))
             any_ended = bool(ended.any())
         else:
             ended, any_ended = time_up, any_up
-        any_truncated = bool(any_up and truncated.any())
         if any_ended:
             for k in np.flatnonzero(ended):
                 self.episodes.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance,
-                                                      self.episodes.lost[k],
-                                             self._formation_d2)
+                                                      self.episodes.lost[k], self._formation_d2)
             self.clock = self.clock.ended(ended)
+        return Ends(truncated, ended, any_ended, bool(any_up and truncated.any()), contacts_all, inside)
+
+    def _view(self, snap: Snapshot, paid: Paid, ends: Ends) -> CoreStep:
+        """The view phase: the observations and infos of the step's rows; the robots that left are removed
+        (changes the world, :attr:`slot` and the snapshot), and those who stay see the swarm without them."""
+        interface = self.interface
+        swarm, slot = self.world.swarm.copy(), self.slot.copy()
         obs = interface.observe(snap)
-        infos = dict(zip(INFO_KEYS, (snap.region_penalty, snap.spacing_penalty, contacts_all, snap.contacts_wall,
-                                     inside, snap.outside, paper), strict=True))
-        if any_leaving:
-            self._remove(leaving)
-            # Those who stay see the swarm without the robots that left, from this step on.
+        infos = dict(zip(INFO_KEYS, (snap.region_penalty, snap.spacing_penalty, ends.contacts, snap.contacts_wall,
+                                     ends.inside, snap.outside, paid.paper), strict=True))
+        infos["reward_terms"] = paid.reward.terms
+        self.reward_terms = paid.reward.names
+        if paid.any_leaving:
+            self._remove(paid.leaving)
             obs = obs.copy()
-            obs[~leaving] = interface.observe(self.snapshot)
-        return CoreStep(swarm, slot, obs, rewards, leaving, truncated, lost, ended, infos, bool(any_leaving), any_ended,
-                        any_truncated)
+            obs[~paid.leaving] = interface.observe(self.snapshot)
+        return CoreStep(swarm, slot, obs, paid.reward.total, paid.leaving, ends.truncated, paid.lost, ends.ended,
+                        infos, paid.any_leaving, ends.any_ended, ends.any_truncated)
 
     def _non_finite(self, row: int) -> NonFiniteStateError:
         k = int(self.world.swarm[row])
@@ -426,10 +431,3 @@ class SwarmBatch:
         if self.walls:
             m["robots_before_obstacle"] = int(np.count_nonzero(x[:, 0] < self.wall_far_side))
         return m
-
-
-def _spread(values: np.ndarray, acted: np.ndarray) -> np.ndarray:
-    """Rows of ``values`` placed at the True entries of ``acted`` (R_new,), zeros elsewhere."""
-    out = np.zeros((len(acted), *values.shape[1:]), dtype=values.dtype)
-    out[acted] = values
-    return out

@@ -25,13 +25,16 @@ from swarm_region_env.metrics import EpisodeMetrics
 from swarm_region_env.motion import PUBLISHED_FIELDS, RegionState, to_world
 
 
-def _info_dicts(names: list[str], columns: dict[str, np.ndarray]) -> dict[str, dict[str, Any]]:
+def _info_dicts(names: list[str], columns: dict[str, np.ndarray], terms: tuple[str, ...]
+                ) -> dict[str, dict[str, Any]]:
     """A fresh info dict per agent from the per-robot columns (a dict literal per agent, the cheapest way
-    to build them)."""
+    to build them), with ``reward_terms``: its reward's terms by name (``terms``), which sum to the reward."""
     k0, k1, k2, k3, k4, k5, k6 = INFO_KEYS
     c0, c1, c2, c3, c4, c5, c6 = (columns[k].tolist() for k in INFO_KEYS)
-    return {a: {k0: v0, k1: v1, k2: v2, k3: v3, k4: v4, k5: v5, k6: v6}
-            for a, v0, v1, v2, v3, v4, v5, v6 in zip(names, c0, c1, c2, c3, c4, c5, c6, strict=True)}
+    rows = columns["reward_terms"].tolist()
+    return {a: {k0: v0, k1: v1, k2: v2, k3: v3, k4: v4, k5: v5, k6: v6,
+                "reward_terms": dict(zip(terms, t, strict=True))}
+            for a, v0, v1, v2, v3, v4, v5, v6, t in zip(names, c0, c1, c2, c3, c4, c5, c6, rows, strict=True)}
 
 
 def _filled(method):
@@ -49,16 +52,17 @@ class LazyInfos(dict):
     building; every read of a value, every write and every copy builds them all first, after which
     it is an ordinary dict. It pickles as a plain dict."""
 
-    __slots__ = ("_columns", "_names")
+    __slots__ = ("_columns", "_names", "_terms")
 
-    def __init__(self, names: list[str], columns: dict[str, np.ndarray], blank: dict | None = None) -> None:
+    def __init__(self, names: list[str], columns: dict[str, np.ndarray], blank: dict | None = None,
+                 terms: tuple[str, ...] = ()) -> None:
         dict.__init__(self, dict.fromkeys(names) if blank is None else blank)  # blank: names → None, copied
-        self._names, self._columns = names, columns
+        self._names, self._columns, self._terms = names, columns, terms
 
     def _fill(self) -> None:
         if self._columns is not None:
             columns, self._columns = self._columns, None
-            dict.update(self, _info_dicts(self._names, columns))
+            dict.update(self, _info_dicts(self._names, columns, self._terms))
 
     __getitem__ = _filled(dict.__getitem__)
     get = _filled(dict.get)
@@ -206,7 +210,7 @@ class SwarmRegionEnv(ParallelEnv, EzPickle):
         no_one, blank = self._blank_dicts(names)
         term = dict(zip(names, res.terminated.tolist(), strict=True)) if any_term else no_one.copy()
         trunc = dict(zip(names, res.truncated.tolist(), strict=True)) if any_trunc else no_one.copy()
-        infos = LazyInfos(names, res.infos, blank)
+        infos = LazyInfos(names, res.infos, blank, self.core.reward_terms)
         if any_trunc or (any_term and res.terminated.all()):
             summary = self.summary()
             for a in names:

@@ -365,6 +365,10 @@ class SwarmVectorEnv(VectorEnv):
         active = before | res.active
         infos: dict[str, Any] = {}
         for key, column in res.infos.items():
+            if key == "reward_terms":  # a nested dict of columns, one per term, as Gymnasium nests infos
+                column = {name: column[:, j] for j, name in enumerate(self.core.reward_terms)}
+                for name in self.core.reward_terms:
+                    column[f"_{name}"] = active
             infos[key], infos[f"_{key}"] = column, active
         return infos
 

@@ -461,7 +461,12 @@ class NumpyBackend(Backend):
     def observations(self, rel, v, published, swarm, index, wall_vec, wall_dist):
         return build_observations(rel, v, published, swarm, index, wall_vec, wall_dist)
 
-    def paper_reward(self, region, spacing, forces, contacts_robot, contacts_wall, weights, dt):
+    def paper_reward(self, region, spacing, forces, contacts_robot, contacts_wall, weights, dt, terms=None):
+        if terms is not None:
+            effort = np.einsum("ni,ni->n", forces, forces)
+            terms[:] = -dt * np.column_stack([weights.w_region * region, weights.w_spacing * spacing,
+                                              weights.w_effort * effort,
+                                              weights.w_collision * (contacts_robot + contacts_wall)])
         return reward(region, spacing, forces, contacts_robot + contacts_wall, weights, dt)
 
     def account(self, rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot, contacts_wall,

@@ -33,4 +33,4 @@ def test_ppo_from_scratch_moves_the_metric_on_level0(tmp_path):
     after = _score(LearnedPolicy.load(train(cfg, tmp_path / "trained", progress=False)))
     assert after > 0.7 and after - before > 0.25, (before, after)
     rows = (tmp_path / "trained" / "curve.csv").read_text().splitlines()
-    assert len(rows) > 20 and rows[0].startswith("timesteps,time_avg_fraction_in_formation,time_avg_fraction_inside")
+    assert len(rows) > 20 and rows[0].startswith("timesteps,formation_score,time_avg_fraction_in_formation")

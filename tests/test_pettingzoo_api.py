@@ -228,7 +228,7 @@ def test_infos_are_built_when_read_and_are_an_ordinary_dict():
     assert isinstance(infos, dict) and list(infos) == env.agents and len(infos) == 6 and "robot_5" in infos
     assert dict.__getitem__(infos, "robot_0") is None  # not built by keys, len or in
     built = dict(infos)
-    assert type(built) is dict and all(set(v) == set(INFO_KEYS) for v in built.values())
+    assert type(built) is dict and all(set(v) == {*INFO_KEYS, "reward_terms"} for v in built.values())
     assert {**infos} == built == infos and json.loads(json.dumps(infos)) == built
     assert type(pickle.loads(pickle.dumps(infos))) is dict and copy.deepcopy(infos) == built
     twin = make("door_circle", num_robots=6)
@@ -238,5 +238,5 @@ def test_infos_are_built_when_read_and_are_an_ordinary_dict():
     assert [infos.get(a)["paper_reward"] for a in env.agents] == cols["paper_reward"].tolist()
     later = env.step(acts)[4]
     later["robot_0"] = {"mine": 1}
-    assert later["robot_0"] == {"mine": 1} and set(later["robot_1"]) == set(INFO_KEYS)
+    assert later["robot_0"] == {"mine": 1} and set(later["robot_1"]) == {*INFO_KEYS, "reward_terms"}
     assert all(isinstance(v, dict) for _, v in env.step(acts)[4].items())

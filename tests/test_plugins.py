@@ -126,7 +126,7 @@ class LearnerVariant(LearnerInterface):
     name = "learner_variant"
 
     def reward(self, snap, prev_potential, forces):
-        return 2.0 * super().reward(snap, prev_potential, forces)
+        return super().reward(snap, prev_potential, forces).scaled(2.0)
 
 
 def test_a_subclass_of_the_learner_interface_takes_the_learners_settings_under_its_own_name():

@@ -75,3 +75,48 @@ def test_learner_rewards_stay_in_the_interfaces_reward_range_and_sum_to_the_epis
         seen_low = min(seen_low, res.rewards[kept].min(initial=np.inf))
     assert seen_low < -2.0  # the test reached the reward's lower terms, not only its edge near zero
     np.testing.assert_allclose(env.episode_returns(), total, rtol=1e-12)
+
+
+def _sums_to_the_reward(terms: dict, reward: float) -> None:
+    import pytest
+
+    assert sum(terms.values()) == pytest.approx(reward, rel=1e-12, abs=1e-12)
+
+
+def test_the_named_reward_terms_sum_to_the_reward_in_every_api():
+    """infos["reward_terms"]: the learner's eight terms (with shaping, a crowding indicator and a lost robot's
+    penalty) and the paper's four, each robot's summing to its reward; the vector env's as columns."""
+    from swarm_region_env import make_vector, swarm_region_v0
+    from swarm_region_env.kernels import LEARNER_TERMS, PAPER_TERMS
+
+    env = swarm_region_v0.parallel_env(scenario="level3_door", interface={"reward": {"shaping": 0.5}})
+    env.reset(seed=0)
+    positions = env.positions.copy()
+    positions[0] = (positions[:, 0].mean() + 40.0, 0.0)  # far outside: lost at once
+    positions[2] = positions[1] + (0.5 * env.config.spacing_radius, 0.0)  # crowded: the formation term
+    env.reset(seed=0, options={"positions": positions})
+    rng = np.random.default_rng(0)
+    seen = set()
+    for step in range(30):
+        _, rew, term, _, infos = env.step({a: rng.uniform(-1, 1, 2) for a in env.agents})
+        for a, info in infos.items():
+            terms = info["reward_terms"]
+            assert tuple(terms) == LEARNER_TERMS
+            _sums_to_the_reward(terms, rew[a])
+            seen |= {k for k, v in terms.items() if v != 0.0}
+        if step == 0:
+            assert term["robot_0"] and infos["robot_0"]["reward_terms"]["lost"] == -env.core.interface.lost_penalty
+    assert {"region", "outside", "spacing", "formation", "shaping", "lost"} <= seen
+    paper = swarm_region_v0.parallel_env(scenario="door_circle", num_robots=30, region={"radius": 0.8})
+    paper.reset(seed=1)
+    for _ in range(5):
+        _, rew, _, _, infos = paper.step({a: rng.uniform(-1, 1, 2) for a in paper.agents})
+    for a, info in infos.items():
+        assert tuple(info["reward_terms"]) == PAPER_TERMS
+        _sums_to_the_reward(info["reward_terms"], rew[a])
+    venv = make_vector("level1_translating", num_swarms=2, num_robots=10)
+    venv.reset(seed=0)
+    _, rew, _, _, infos = venv.step(rng.uniform(-1, 1, (20, 2)))
+    columns = infos["reward_terms"]
+    np.testing.assert_allclose(sum(columns[name] for name in LEARNER_TERMS), rew, rtol=1e-12, atol=1e-12)
+    assert columns["_region"].all()

@@ -21,6 +21,7 @@ from swarm_region_env.backend import Backend
 from swarm_region_env.config import InterfaceSettings, SwarmConfig
 from swarm_region_env.interfaces.learner import LearnerInterface
 from swarm_region_env.interfaces.paper import PaperInterface
+from swarm_region_env.rewards import Reward
 
 
 @runtime_checkable
@@ -48,8 +49,9 @@ class Interface(Protocol):
     def potential(self, snap) -> np.ndarray:
         """(R,) the shaping potential Φ (zeros when the interface has no shaping)."""
 
-    def reward(self, snap, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
-        """(R,) each robot's reward for the control period that ended at the snapshot."""
+    def reward(self, snap, prev_potential: np.ndarray | None, forces: np.ndarray) -> Reward | np.ndarray:
+        """Each robot's reward for the control period that ended at the snapshot: a :class:`Reward` (the total
+        (R,) and its named terms), or the total alone (R,) (then the infos' terms are one ``total``)."""
 
     def lost(self, snap) -> np.ndarray:
         """(R,) bool: robots the interface ends (terminated) at the snapshot."""

@@ -19,7 +19,8 @@ L is the region's half extent in its own frame, r the spacing radius, v the velo
     speed                1    with ``observe_speed``: r / (10 v_max dt), the control periods (in tens) a robot
                               needs to cross one spacing at full speed; smaller at larger N, where v_max grows
 
-Reward per robot and step, every term in [0, 1] and the total in [−Σ w, 0] (−4 by default). The two
+Reward per robot and step, every term in [0, 1] and the total in [−Σ w, 0] (−4 by default); each weighted
+term is in the infos (``reward_terms``: region, outside, spacing, collision, effort, formation, shaping, lost). The two
 indicator terms are the two halves of the benchmark's formation score (beyond the tolerance; a
 neighbour too close), with equal weights; sat(z) = z / (1 + z); d the distance outside (m); g_ij = r² − ‖y_i − y_j‖²:
 
@@ -46,8 +47,12 @@ import numpy as np
 from swarm_region_env import kernels
 from swarm_region_env.backend import Backend
 from swarm_region_env.config import LearnerConfig, SwarmConfig
+from swarm_region_env.kernels import LEARNER_TERMS, LearnerRewardConstants
 from swarm_region_env.observations import field_starts, layout_from_sizes
+from swarm_region_env.rewards import Reward
 from swarm_region_env.snapshot import Snapshot
+
+_NO_POTENTIAL = np.empty(0)  # no shaping this step
 
 
 @cache
@@ -105,6 +110,12 @@ class LearnerInterface:
         self._spacing_unit = max(cfg.k_spacing, 1e-12) * cfg.spacing_radius**2 * cfg.spacing_radius**2
         self._effort_unit = cfg.action.u_max**2
         self._formation_d2 = (cfg.formation_spacing * cfg.spacing_radius) ** 2
+        w = self.settings.reward
+        self._constants = LearnerRewardConstants(
+            float(cfg.inside_tolerance), float(w.region_scale), float(self._spacing_unit), float(w.spacing_scale),
+            float(self._effort_unit), float(w.w_region), float(w.w_outside), float(w.w_spacing),
+            float(w.w_collision), float(w.w_effort), float(w.shaping), float(w.gamma), float(self._formation_d2),
+            float(w.w_formation), w.formation == "out_of_formation")
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Low and high (D,): ±clip, [0, clip] for the outside distance, [0, 1] for mask and wall distance."""
@@ -137,17 +148,12 @@ class LearnerInterface:
         """Φ (R,) = −sat(d / d0) of the shaping term."""
         return -saturate(snap.outside / self.settings.reward.region_scale)
 
-    def reward(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
-        """(R,) the bounded reward of the last control period (see the module docstring; one kernel pass);
-        ``prev_potential`` (R,) is Φ of each row before the step (None: no shaping this step)."""
-        cfg, w = self.cfg, self.settings.reward
-        prev = prev_potential if (w.shaping and prev_potential is not None) else np.empty(0)
-        return kernels.learner_reward(
-            snap.outside, snap.spacing_penalty, forces, snap.contacts_robot, snap.contacts_wall, prev,
-            float(cfg.inside_tolerance), float(w.region_scale), float(self._spacing_unit),
-            float(w.spacing_scale), float(self._effort_unit), float(w.w_region), float(w.w_outside), float(w.w_spacing),
-            float(w.w_collision), float(w.w_effort), float(w.shaping), float(w.gamma), snap.spacing_pairs,
-            snap.spacing_d2, float(self._formation_d2), float(w.w_formation), w.formation == "out_of_formation")
+    def reward(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> Reward:
+        """The bounded reward (R,) of the last control period and its terms (see the module docstring; one kernel
+        pass); ``prev_potential`` (R,) is Φ of each row before the step (None: no shaping this step)."""
+        prev = prev_potential if (self._constants.shaping and prev_potential is not None) else _NO_POTENTIAL
+        total, terms = self.backend.learner_reward(snap, prev, forces, self._constants)
+        return Reward(total, terms, LEARNER_TERMS)
 
     def lost(self, snap: Snapshot) -> np.ndarray:
         """(R,) robots more than ``lost_distance`` outside the region."""

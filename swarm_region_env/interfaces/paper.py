@@ -14,7 +14,9 @@ import numpy as np
 
 from swarm_region_env.backend import Backend
 from swarm_region_env.config import PaperSettings, SwarmConfig
+from swarm_region_env.kernels import PAPER_TERMS
 from swarm_region_env.observations import observation_layout, observation_size
+from swarm_region_env.rewards import Reward
 from swarm_region_env.snapshot import Snapshot
 
 # Fields the optional clip applies to: the only ones without a bound of their own.
@@ -99,10 +101,12 @@ class PaperInterface:
         """(R,) zeros: the paper's reward has no shaping."""
         return np.zeros(snap.num_rows)
 
-    def reward(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> np.ndarray:
-        """(R,) the paper's cost over the last control period, negated."""
-        return self.backend.paper_reward(snap.region_penalty, snap.spacing_penalty, forces, snap.contacts_robot,
-                                         snap.contacts_wall, self.cfg.reward, self._dt)
+    def reward(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> Reward:
+        """The paper's cost (R,) over the last control period, negated, and its four terms."""
+        terms = np.empty((snap.num_rows, len(PAPER_TERMS)))
+        total = self.backend.paper_reward(snap.region_penalty, snap.spacing_penalty, forces, snap.contacts_robot,
+                                          snap.contacts_wall, self.cfg.reward, self._dt, terms)
+        return Reward(total, terms, PAPER_TERMS)
 
     def lost(self, snap: Snapshot) -> np.ndarray:
         """(R,) False: the paper ends no robot."""

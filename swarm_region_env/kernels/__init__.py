@@ -69,6 +69,9 @@ from swarm_region_env.kernels.regions import (  # noqa: F401 (the kernels' one n
     region_terms,
 )
 from swarm_region_env.kernels.rewards import (  # noqa: F401 (the kernels' one namespace)
+    LEARNER_TERMS,
+    PAPER_TERMS,
+    LearnerRewardConstants,
     account,
     learner_reward,
     paper_reward,

@@ -2,22 +2,35 @@
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from swarm_region_env.kernels._jit import jit
 
+PAPER_TERMS = ("region", "spacing", "effort", "collision")
+LEARNER_TERMS = ("region", "outside", "spacing", "collision", "effort", "formation", "shaping", "lost")
+
 
 @jit
 def paper_reward(region, spacing, forces, contacts_robot, contacts_wall, w_region, w_spacing, w_effort, w_collision,
-                 dt):
-    """The paper's reward (tests/oracles.py's ``reward``) row by row, the same operations in the same order."""
+                 dt, terms):
+    """The paper's reward (tests/oracles.py's ``reward``) row by row, the same operations in the same order;
+    with ``terms`` (R, 4) (or (0, 4) for none) each row's signed shares of it: region, spacing, effort,
+    collision (PAPER_TERMS)."""
     n = region.shape[0]
     out = np.empty(n)
+    named = terms.shape[0] == n
     for i in range(n):
         effort = forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]
         contacts = contacts_robot[i] + contacts_wall[i]
         cost = w_region * region[i] + w_spacing * spacing[i] + w_effort * effort + w_collision * contacts
         out[i] = -dt * cost
+        if named:
+            terms[i, 0] = -dt * (w_region * region[i])
+            terms[i, 1] = -dt * (w_spacing * spacing[i])
+            terms[i, 2] = -dt * (w_effort * effort)
+            terms[i, 3] = -dt * (w_collision * contacts)
     return out
 
 
@@ -53,36 +66,66 @@ def account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contac
     return truncated, contacts, inside
 
 
+class LearnerRewardConstants(NamedTuple):
+    """The learner reward's per-scenario constants (:class:`~swarm_region_env.interfaces.learner.LearnerInterface`
+    builds them once): the inside tolerance (m), the terms' scales, the weights, the shaping and its γ, the
+    squared region-frame spacing below which a robot is crowded, and whether ``w_formation`` pays for being out
+    of formation (not only crowded)."""
+
+    tolerance: float
+    region_scale: float
+    spacing_denominator: float
+    spacing_scale: float
+    u_max2: float
+    w_region: float
+    w_outside: float
+    w_spacing: float
+    w_collision: float
+    w_effort: float
+    shaping: float
+    gamma: float
+    formation_d2: float
+    w_formation: float
+    formation_any: bool
+
+
 @jit
-def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wall, prev_potential, tolerance,
-                   region_scale, spacing_denominator, spacing_scale, u_max2, w_region, w_outside, w_spacing,
-                   w_collision, w_effort, shaping, gamma, pairs, d2, formation_d2, w_formation, formation_any):
+def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wall, prev_potential, pairs, d2, c,
+                   terms):
     """:meth:`interfaces.learner.LearnerInterface.reward` in one pass, term by term in the same order;
     ``prev_potential`` (R,) or empty for no shaping this step; ``pairs`` (Q, 2) and ``d2`` (Q,) the
-    spacing pairs, a robot in one closer than √formation_d2 is crowded."""
+    spacing pairs, a robot in one closer than √c.formation_d2 is crowded; ``c`` the
+    :class:`LearnerRewardConstants`. ``terms`` (R, 8) receives each row's signed terms (LEARNER_TERMS: region,
+    outside, spacing, collision, effort, formation, shaping, and 0 for lost, which the engine pays)."""
     n = outside.shape[0]
     out = np.empty(n)
     crowded = np.zeros(n, np.bool_)
-    if w_formation != 0.0:
+    if c.w_formation != 0.0:
         for p in range(pairs.shape[0]):
-            if d2[p] < formation_d2:
+            if d2[p] < c.formation_d2:
                 crowded[pairs[p, 0]] = True
                 crowded[pairs[p, 1]] = True
-    shaped = shaping != 0.0 and prev_potential.shape[0] == n
+    shaped = c.shaping != 0.0 and prev_potential.shape[0] == n
     for i in range(n):
-        z = outside[i] / region_scale
+        z = outside[i] / c.region_scale
         t_region = z / (1.0 + z)
-        t_outside = 1.0 if outside[i] > tolerance else 0.0
-        zs = (spacing_penalty[i] / spacing_denominator) / spacing_scale
+        t_outside = 1.0 if outside[i] > c.tolerance else 0.0
+        zs = (spacing_penalty[i] / c.spacing_denominator) / c.spacing_scale
         t_spacing = zs / (1.0 + zs)
         t_collision = 1.0 if contacts_robot[i] + contacts_wall[i] > 0 else 0.0
-        t_effort = min((forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]) / u_max2, 1.0)
-        r = -(w_region * t_region + w_outside * t_outside + w_spacing * t_spacing + w_collision * t_collision
-              + w_effort * t_effort)
-        if w_formation != 0.0:
-            out_of = crowded[i] or (formation_any and (outside[i] > tolerance or contacts_robot[i] > 0))
-            r -= w_formation * (1.0 if out_of else 0.0)
+        t_effort = min((forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]) / c.u_max2, 1.0)
+        r = -(c.w_region * t_region + c.w_outside * t_outside + c.w_spacing * t_spacing + c.w_collision * t_collision
+              + c.w_effort * t_effort)
+        terms[i, 0], terms[i, 1] = -(c.w_region * t_region), -(c.w_outside * t_outside)
+        terms[i, 2], terms[i, 3] = -(c.w_spacing * t_spacing), -(c.w_collision * t_collision)
+        terms[i, 4], terms[i, 5], terms[i, 6], terms[i, 7] = -(c.w_effort * t_effort), 0.0, 0.0, 0.0
+        if c.w_formation != 0.0:
+            out_of = crowded[i] or (c.formation_any and (outside[i] > c.tolerance or contacts_robot[i] > 0))
+            r -= c.w_formation * (1.0 if out_of else 0.0)
+            terms[i, 5] = -(c.w_formation * (1.0 if out_of else 0.0))
         if shaped:
-            r += shaping * (gamma * -t_region - prev_potential[i])
+            shaping = c.shaping * (c.gamma * -t_region - prev_potential[i])
+            r += shaping
+            terms[i, 6] = shaping
         out[i] = r
     return out
