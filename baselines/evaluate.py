@@ -22,7 +22,7 @@ from tqdm.auto import tqdm
 
 from baselines.external import CallablePolicy, is_external, load_policy
 from baselines.learned import LearnedPolicy
-from baselines.policies import make_policy
+from baselines.policies import POLICIES, make_policy
 from baselines.policy import Policy
 from baselines.results import markdown_table, median, write_gif, write_metrics
 from baselines.rollout import frame_stride, run_episode
@@ -128,7 +128,13 @@ def evaluate(models: list[str], policies: list[str], scenario: str | None, episo
     if name is not None and len(outside) + len(external or []) != 1:
         raise UsageError(f"--name: names one outside policy, got {len(outside) + len(external or [])}")
     listed = entries(task, models, [p for p in policies if not is_external(p)], analytic)
+    own = [row for row, _, _ in listed]
     listed += [(load_policy(p, name).name, p, task) for p in outside] + [(p.name, p, task) for p in external or []]
+    names = [row for row, _, _ in listed]
+    for row in names[len(own):]:
+        if row in POLICIES or row in own or names.count(row) > 1:
+            raise UsageError(f"--name: the row name {row!r} is taken (a built-in policy or another row); name the "
+                             "outside policy with --name")
     jobs = [(row, spec, cfg.model_dump(), seed + k, str(out / f"{row}.gif") if gif and k == 0 else None)
             for row, spec, cfg in listed for k in range(episodes)]
     bar = tqdm(total=len(jobs), desc=f"evaluate {task.name} N={task.num_robots}", unit="episode",

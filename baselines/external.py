@@ -58,19 +58,22 @@ class CallablePolicy(Policy):
 
 
 class TorchModule:
-    """A saved torch module as a callable: TorchScript (``torch.jit.save``) or a whole module saved with
-    ``torch.save``; its forward maps (N, D) float32 observations to (N, 2) actions (evaluated without
-    gradients, on one thread)."""
+    """A saved torch module as a callable: a whole module saved with ``torch.save`` (``.pt``, ``.pth``) or
+    TorchScript (``.ts``, or a TorchScript archive under the others); its forward maps (N, D) float32
+    observations to (N, 2) actions (evaluated without gradients, on one thread)."""
 
     def __init__(self, path: str | Path) -> None:
         import torch
 
         torch.set_num_threads(1)
         path = Path(path)
-        try:
+        if path.suffix == ".ts":
             self.module = torch.jit.load(str(path), map_location="cpu")
-        except (RuntimeError, ValueError):  # not TorchScript: a pickled module
-            self.module = torch.load(str(path), map_location="cpu", weights_only=False)
+        else:
+            try:  # a whole module saved by torch.save: trusted code, as the user's own file
+                self.module = torch.load(str(path), map_location="cpu", weights_only=False)
+            except RuntimeError:  # a TorchScript archive under another suffix
+                self.module = torch.jit.load(str(path), map_location="cpu")
         if not callable(self.module):
             raise UsageError(f"--model: {str(path)!r} holds a {type(self.module).__name__}, not a torch module; "
                              "save the module itself (torch.save(module, path) or torch.jit.save)")

@@ -1,6 +1,11 @@
 """A CleanRL-style PPO over make_vector as a Gymnasium VectorEnv (every robot slot a sub-environment).
 
-    python examples/cleanrl_ppo.py --level level0_static --updates 40
+    python examples/cleanrl_ppo.py --level level0_static --updates 40 --save actor.pt
+    swarm-region evaluate --scenario level0_static --model actor.pt --split validation   # its row
+
+``--save`` writes the actor (observations (N, D) → mean actions (N, 2)) with ``torch.save``, which
+``swarm-region evaluate --model`` ranks beside the board's rows (docs/compare.md). The swarms reset from the
+training split's seeds (baselines.splits), apart from every validation and test seed.
 """
 
 import argparse
@@ -9,16 +14,21 @@ import numpy as np
 import torch
 from torch import nn
 
+from baselines.splits import training_seeds
 from swarm_region_env import make_vector
 
 p = argparse.ArgumentParser()
 p.add_argument("--level", default="level0_static")
 p.add_argument("--updates", type=int, default=40)
-p.add_argument("--steps", type=int, default=32, help="steps per rollout, of 32 swarms × 10 slots")
+p.add_argument("--steps", type=int, default=32, help="steps per rollout, of 32 swarms × N slots")
+p.add_argument("--num-robots", type=int, default=None, help="robots per swarm (default the level's, 10)")
+p.add_argument("--seed", type=int, default=0, help="the run's seed (torch, and the training split's swarms)")
+p.add_argument("--save", default=None, help="write the actor here (torch.save; for swarm-region evaluate --model)")
 args = p.parse_args()
-torch.manual_seed(0)
+torch.manual_seed(args.seed)
 torch.set_num_threads(1)
-env = make_vector(args.level, num_swarms=32, duration=4.0)
+size = {} if args.num_robots is None else {"num_robots": args.num_robots}
+env = make_vector(args.level, num_swarms=32, duration=4.0, autoreset_mode="SameStep", **size)
 n, d, gamma, lam = env.num_envs, env.single_observation_space.shape[0], 0.98, 0.95
 
 
@@ -28,7 +38,7 @@ def mlp(out):
 
 actor, critic, log_std = mlp(2), mlp(1), nn.Parameter(torch.zeros(2))
 opt = torch.optim.Adam([*actor.parameters(), *critic.parameters(), log_std], lr=3e-4)
-obs = torch.as_tensor(env.reset(seed=0)[0])
+obs = torch.as_tensor(env.reset(seed=training_seeds(args.seed))[0])
 for update in range(args.updates):
     rollout, inside = [], []
     for _ in range(args.steps):
@@ -66,3 +76,6 @@ for update in range(args.updates):
             opt.step()
     print(f"update {update + 1}: {(update + 1) * args.steps * n} agent-steps, mean reward {r.mean():.3f}, "
           f"within 2 cm {np.mean(inside):.3f}", flush=True)
+if args.save:
+    torch.save(actor, args.save)
+    print(f"wrote {args.save}")

@@ -69,7 +69,7 @@ def vector_digest(steps: int = 40) -> str:
 
     h = hashlib.sha256()
     for level in ("level1_translating", "level3_door"):
-        venv = make_vector(level, num_swarms=3, num_robots=10, events=EVENTS)
+        venv = make_vector(level, num_swarms=3, num_robots=10, events=EVENTS, autoreset_mode="SameStep")
         venv.reset(seed=7)
         rng = np.random.default_rng(7)
         for i in range(2 * steps):

@@ -49,3 +49,18 @@ def _register_with_pettingzoo() -> None:
 
 
 _register_with_pettingzoo()
+
+
+GYMNASIUM_ID = "swarm_region/SwarmRegion-v0"
+
+
+def _register_with_gymnasium() -> None:
+    """Register :data:`GYMNASIUM_ID` for ``gymnasium.make_vec``: its ``num_envs`` robot slots are whole swarms
+    (:func:`vector.make_vec`), so it has a vector entry point only (a single robot is no environment)."""
+    import gymnasium
+
+    if GYMNASIUM_ID not in gymnasium.registry:
+        gymnasium.register(GYMNASIUM_ID, entry_point=None, vector_entry_point="swarm_region_env.vector:make_vec")
+
+
+_register_with_gymnasium()

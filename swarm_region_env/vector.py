@@ -17,13 +17,14 @@ A swarm whose episode ends (its time is up, or every robot left) is reset at onc
 
 It is also a :class:`gymnasium.vector.VectorEnv` whose sub-environments are the K·P robot slots
 (``num_envs``, ``single_observation_space``, ``single_action_space``; ``reset`` and ``step`` in
-Gymnasium's types: float32 observations, infos as arrays with their ``_key`` masks), with
-``metadata["autoreset_mode"]`` = SAME_STEP: a slot done in a step (its robot left, was lost, or its
-swarm's time is up) returns the next episode's first observation, the last one in
-``infos["final_obs"]``. ``autoreset_mode=NEXT_STEP`` (what Gymnasium's observation wrappers need)
-returns the last observation in the step itself, and spends the slot's next step on its reset (action
-ignored, reward 0, the next episode's first observation); a swarm whose episode ended is not stepped
-then. ``DISABLED`` returns it too and waits for ``reset(options={"reset_mask": ...})``. A slot without
+Gymnasium's types: float32 observations, infos as arrays with their ``_key`` masks), whose
+``metadata["autoreset_mode"]`` is Gymnasium's own default, NEXT_STEP (``gymnasium.vector.SyncVectorEnv``'s,
+and what its observation wrappers need): a slot done in a step (its robot left, was lost, or its swarm's
+time is up) returns its last observation in the step itself, and spends its next step on its reset
+(action ignored, reward 0, the next episode's first observation); a swarm whose episode ended is not
+stepped then. ``autoreset_mode="SameStep"`` returns the next episode's first observation in the step that
+ends one, the last one in ``infos["final_obs"]``. ``DISABLED`` returns the last observation and waits for
+``reset(options={"reset_mask": ...})``. A slot without
 a robot (it left, or has not joined yet) runs an empty episode of zero observations and rewards,
 which ends (truncated) when its swarm's episode ends or a robot joins into it, so that every real
 episode of a slot starts at a boundary Gymnasium can see.
@@ -76,13 +77,14 @@ class SwarmVectorEnv(VectorEnv):
 
     Args:
         config: the validated scenario. num_swarms: K. auto_reset: :meth:`step_arrays` resets a swarm when
-            its episode ends. autoreset_mode: Gymnasium's :meth:`step`'s, SAME_STEP, NEXT_STEP or DISABLED.
+            its episode ends. autoreset_mode: Gymnasium's :meth:`step`'s, NEXT_STEP (Gymnasium's default),
+            SAME_STEP or DISABLED.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
+    metadata: ClassVar[dict[str, Any]] = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
 
     def __init__(self, config: SwarmConfig, num_swarms: int, auto_reset: bool = True,
-                 autoreset_mode: AutoresetMode | str = AutoresetMode.SAME_STEP) -> None:
+                 autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP) -> None:
         if not isinstance(auto_reset, (bool, np.bool_)):
             raise TypeError(f"auto_reset: expected True or False, got {auto_reset!r}")
         mode = _autoreset_mode(autoreset_mode)
@@ -390,11 +392,30 @@ class SwarmVectorEnv(VectorEnv):
 
 
 def make_vector(scenario: str = "door_circle", num_swarms: int = 16, config: Any = None, auto_reset: bool = True,
-                autoreset_mode: AutoresetMode | str = AutoresetMode.SAME_STEP, **overrides: Any) -> SwarmVectorEnv:
+                autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP, **overrides: Any) -> SwarmVectorEnv:
     """K swarms of a scenario stepped as one array program; same config keywords as ``parallel_env``.
-    ``autoreset_mode`` is Gymnasium's (``step``): SAME_STEP, NEXT_STEP (which Gymnasium's observation
-    wrappers need) or DISABLED."""
+    ``autoreset_mode`` is Gymnasium's (``step``): NEXT_STEP (Gymnasium's default, which its observation
+    wrappers need), SAME_STEP or DISABLED. ``step_arrays`` resets as ``auto_reset`` says, whatever the mode."""
     return SwarmVectorEnv(load_config(scenario, config, **overrides), num_swarms, auto_reset, autoreset_mode)
+
+
+def make_vec(num_envs: int, scenario: str = "door_circle", **kwargs: Any) -> SwarmVectorEnv:
+    """``gymnasium.make_vec("swarm_region/SwarmRegion-v0", num_envs=K·P, scenario=..., **overrides)``: the
+    ``num_envs`` sub-environments are robot slots, so they must fill whole swarms of P slots (the scenario's
+    robots plus its joining ones); the other keywords are :func:`make_vector`'s.
+
+    Raises:
+        ValueError: a ``num_envs`` that is not a positive multiple of P, naming P and the nearest counts.
+    """
+    config = load_config(scenario, kwargs.pop("config", None), **{k: v for k, v in kwargs.items()
+                                                                  if k not in ("auto_reset", "autoreset_mode")})
+    slots = config.num_robots + sum(e.kind == "join" for e in config.events)
+    if not isinstance(num_envs, (int, np.integer)) or num_envs < slots or num_envs % slots:
+        low = max(slots, (int(num_envs) // slots) * slots) if isinstance(num_envs, (int, np.integer)) else slots
+        raise ValueError(f"num_envs: the sub-environments are robot slots, {slots} per swarm of {scenario}; "
+                         f"expected a positive multiple of {slots} (e.g. {low} or {low + slots}), got {num_envs!r}")
+    return SwarmVectorEnv(config, int(num_envs) // slots, kwargs.get("auto_reset", True),
+                          kwargs.get("autoreset_mode", AutoresetMode.NEXT_STEP))
 
 
 def _autoreset_mode(value: AutoresetMode | str) -> AutoresetMode:
@@ -410,4 +431,4 @@ def _autoreset_mode(value: AutoresetMode | str) -> AutoresetMode:
     return mode
 
 
-__all__ = ["INFO_KEYS", "SwarmVectorEnv", "VectorStep", "make_vector"]
+__all__ = ["INFO_KEYS", "SwarmVectorEnv", "VectorStep", "make_vec", "make_vector"]

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from baselines.analytic import AnalyticController
-from swarm_region_env import ConfigError, make, make_vector
+from swarm_region_env import ConfigError, SwarmVectorEnv, make, make_vector
 
 SMALL = {"num_robots": 20, "scale_geometry": True}
 
@@ -153,7 +153,9 @@ def test_make_vector_is_a_gymnasium_vector_env_over_robot_slots():
     import gymnasium
     from gymnasium.vector import AutoresetMode, VectorEnv
 
-    venv = make_vector("level0_static", num_swarms=2, duration=0.1, events=[
+    default = make_vector("level0_static", num_swarms=1).metadata["autoreset_mode"]
+    assert default == AutoresetMode.NEXT_STEP  # Gymnasium's own default
+    venv = make_vector("level0_static", num_swarms=2, duration=0.1, autoreset_mode="SameStep", events=[
         {"time": 0.04, "kind": "leave", "robot": 3}, {"time": 0.06, "kind": "join", "position": [0.0, 0.0]}])
     assert isinstance(venv, VectorEnv) and venv.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP
     assert venv.num_envs == 2 * 11 and venv.single_action_space == gymnasium.spaces.Box(-1, 1, (2,), np.float32)
@@ -249,7 +251,8 @@ def test_next_step_autoreset_is_same_step_with_one_reset_step_between_episodes(c
 def test_next_step_autoreset_through_a_departure_and_a_join():
     venv = make_vector("level0_static", num_swarms=2, duration=0.1, autoreset_mode="NextStep", events=[
         {"time": 0.04, "kind": "leave", "robot": 3}, {"time": 0.06, "kind": "join", "position": [0.0, 0.0]}])
-    twin = make_vector("level0_static", num_swarms=2, duration=0.1, events=venv.config.events)
+    twin = make_vector("level0_static", num_swarms=2, duration=0.1, events=venv.config.events,
+                       autoreset_mode="SameStep")
     venv.reset(seed=0), twin.reset(seed=0)
     zeros = np.zeros((22, 2), np.float32)
     flags = []
@@ -278,7 +281,7 @@ def test_disabled_autoreset_with_a_masked_reset_after_each_step_is_same_step():
     bit, what SAME_STEP's step returned (through a departure, a join and the time limit)."""
     events = [{"time": 0.04, "kind": "leave", "robot": 3}, {"time": 0.06, "kind": "join", "position": [0.0, 0.0]}]
     kw = dict(scenario="level1_translating", num_swarms=2, duration=0.1, events=events)
-    disabled, same = make_vector(autoreset_mode="Disabled", **kw), make_vector(**kw)
+    disabled, same = make_vector(autoreset_mode="Disabled", **kw), make_vector(autoreset_mode="SameStep", **kw)
     disabled.reset(seed=0), same.reset(seed=0)
     rng = np.random.default_rng(1)
     resets = 0
@@ -401,3 +404,20 @@ def test_reset_options_and_auto_reset_are_checked_by_name():
             reset(options=5)
         np.testing.assert_array_equal(venv.state(), before)
     venv.reset(seed=0, options={"not_a_key": 1})  # unknown keys are ignored, as Gymnasium's envs do
+
+
+def test_gymnasium_make_vec_maps_num_envs_to_whole_swarms_and_takes_observation_wrappers_by_default():
+    import gymnasium
+    from gymnasium.wrappers.vector import NormalizeObservation
+
+    from swarm_region_env import GYMNASIUM_ID
+
+    venv = gymnasium.make_vec(GYMNASIUM_ID, num_envs=30, scenario="level1_translating", num_robots=10)
+    assert isinstance(venv, SwarmVectorEnv) and venv.num_swarms == 3 and venv.num_envs == 30
+    wrapped = NormalizeObservation(venv)  # NEXT_STEP, Gymnasium's default: its observation wrappers run over it
+    obs, _ = wrapped.reset(seed=0)
+    assert obs.shape == (30, venv.single_observation_space.shape[0])
+    wrapped.step(np.zeros((30, 2), np.float32))
+    for bad in (25, 0, 5):
+        with pytest.raises(ValueError, match="num_envs: the sub-environments are robot slots, 10 per swarm"):
+            gymnasium.make_vec(GYMNASIUM_ID, num_envs=bad, scenario="level1_translating", num_robots=10)
