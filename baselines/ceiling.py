@@ -86,18 +86,27 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--episodes", type=int, default=20, help="the held-out seeds 1000.. (default 20)")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", type=Path, default=Path("runs/ceiling.json"))
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
     args = p.parse_args(argv)
+    from tqdm.auto import tqdm
+
     cases = [(lv, n) for lv in args.levels for n in args.sizes]
     seeds = list(range(1000, 1000 + args.episodes))
+    bar = tqdm(total=len(cases) * len(seeds), desc="ceiling", unit="episode", disable=args.quiet, mininterval=1.0)
     with ProcessPoolExecutor(args.workers) as pool:
         futures = {c: [pool.submit(ceiling_episode, c[0], s, num_robots=c[1]) for s in seeds] for c in cases}
+        for parts in futures.values():
+            for f in parts:
+                f.add_done_callback(lambda _: bar.update(1))
         rows = []
         for (level, n), parts in futures.items():
+            bar.set_postfix_str(f"{level} N={n}")
             values = np.array([f.result() for f in parts])
             rows.append({"scenario": level, "num_robots": n, "episodes": len(values), "mean": float(values.mean()),
                          "min": float(values.min()), "max": float(values.max())})
             print(f"{level:20s} N = {n:4d}: ceiling {values.mean():.4f} [{values.min():.4f}, {values.max():.4f}]",
                   flush=True)
+    bar.close()
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(rows, indent=1) + "\n")
     return 0

@@ -194,7 +194,7 @@ def cmd_leaderboard(args: argparse.Namespace) -> int:
 
     if not args.runs.is_dir():
         raise UsageError(f"--runs: {str(args.runs)!r} is not a folder")
-    print(build(args.runs, _free_folder(args.out)))
+    print(build(args.runs, _free_folder(args.out), progress=not args.quiet))
     return 0
 
 
@@ -302,6 +302,7 @@ def build_parser() -> Parser:
                    help="folder holding the runs' evaluate output (default runs/leaderboard)")
     p.add_argument("--out", type=Path, default=Path("runs/leaderboard/board"),
                    help="output folder (default runs/leaderboard/board)")
+    quiet(p)
     p.set_defaults(func=cmd_leaderboard)
 
     p = sub.add_parser("bench", help="performance benchmark: steps/s against N and swarms, VMAS, PPO")

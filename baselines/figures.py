@@ -12,6 +12,7 @@ import numpy as np
 from matplotlib.collections import EllipseCollection, LineCollection
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
+from matplotlib.ticker import NullFormatter
 
 from baselines.rollout import Rollout
 
@@ -41,16 +42,24 @@ def draw_frame(ax, frame, view: tuple[float, float, float, float], title: str | 
     ax.tick_params(labelsize=7)
 
 
-def _legend_handles() -> list:
+def _legend_handles(radius: float) -> list:
     return [Line2D([], [], color=REGION, lw=1.0, label="region boundary"),
-            Line2D([], [], ls="", marker="o", color=INSIDE, label="robot within tolerance"),
+            Line2D([], [], ls="", marker="o", color=INSIDE,
+                   label=f"robot within tolerance (drawn at its radius, {radius * 100:g} cm)"),
             Line2D([], [], ls="", marker="o", color=OUTSIDE, label="robot outside"),
             Line2D([], [], color=CLOSE, lw=1.0, label="pair closer than 0.9 r·s"),
             Patch(color=WALL, label="wall")]
 
 
+def _title(scenario: str, rollout: Rollout) -> str:
+    """What a figure shows: the scenario, the policy, the seed and the swarm's size."""
+    seed = "" if rollout.seed is None else f", seed {rollout.seed}"
+    return f"{scenario}: {rollout.policy}{seed}, N = {rollout.num_robots}"
+
+
 def snapshot_figure(rollout: Rollout, path: Path, scenario: str) -> Path:
-    """The paper's snapshot panels at the scenario's snapshot times, over the episode's whole view."""
+    """The paper's snapshot panels at the scenario's snapshot times, over the episode's whole view (robots
+    drawn at their radius)."""
     times = sorted(rollout.snapshots)
     view = rollout.view
     cols = 2
@@ -61,8 +70,9 @@ def snapshot_figure(rollout: Rollout, path: Path, scenario: str) -> Path:
         draw_frame(ax, rollout.snapshots[t], view, title=f"t = {t:g} s")
     for ax in axes.ravel()[len(times):]:
         ax.axis("off")
-    fig.suptitle(f"{scenario}: {rollout.policy}", fontsize=11)
-    fig.legend(handles=_legend_handles(), loc="lower center", ncol=5, fontsize=8, frameon=False)
+    fig.suptitle(_title(scenario, rollout), fontsize=11)
+    radius = rollout.snapshots[times[0]].radius if times else 0.0
+    fig.legend(handles=_legend_handles(float(radius)), loc="lower center", ncol=5, fontsize=8, frameon=False)
     fig.tight_layout(rect=(0, 0.05, 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -71,12 +81,12 @@ def snapshot_figure(rollout: Rollout, path: Path, scenario: str) -> Path:
 
 # (title, [(series key, label)], log scale, x axis: "env" step times or "control" times)
 PANELS = [
-    ("fraction inside", [("fraction_inside", "within tolerance"), ("fraction_strictly_inside", "strictly")], False,
-     "env"),
+    ("fraction of robots inside", [("fraction_inside", "within tolerance"),
+                                   ("fraction_strictly_inside", "strictly")], False, "env"),
     ("min distance / (r·s)", [("min_pair_distance_over_rs", None)], False, "env"),
-    ("max ‖Δε_i‖", [("max_delta_eps", "max"), ("mean_delta_eps", "mean")], True, "control"),
+    ("‖Δε_i‖ (m/s: ẋ_r's pull, eq. 11)", [("max_delta_eps", "max"), ("mean_delta_eps", "mean")], True, "control"),
     ("‖s_i‖ (m/s)", [("max_s", "max"), ("mean_s", "mean")], True, "control"),
-    ("V (eq. 19)", [("V", None)], True, "control"),
+    ("V of eq. 19 (J)", [("V", None)], True, "control"),
     ("‖u_i‖ (N)", [("max_force", "max"), ("mean_force", "mean")], False, "env"),
 ]
 
@@ -100,8 +110,12 @@ def timeseries_figure(rollout: Rollout, path: Path, scenario: str) -> Path:
             if key in ser:
                 ax.plot(x, ser[key], lw=1, label=label)
                 labelled |= label is not None
-        if log:
+        values = np.concatenate([ser[key] for key, _ in keys if key in ser])
+        positive = values[values > 0]
+        if log and positive.size and positive.max() > 10 * positive.min():
             ax.set_yscale("log")
+            ax.yaxis.set_minor_formatter(NullFormatter())  # matplotlib labels minor ticks in a larger font
+        # under a decade (V once the swarm has gathered) a log axis shows only crowded minor labels: linear
         ax.set_title(title, fontsize=9)
         if labelled:
             ax.legend(fontsize=7)
@@ -110,14 +124,14 @@ def timeseries_figure(rollout: Rollout, path: Path, scenario: str) -> Path:
         for i in range(theta.shape[1]):
             ax_m.plot(tc, theta[:, i, 0], lw=1)
             ax_b.plot(tc, theta[:, i, 1], lw=1)
-        ax_m.set_title("M̂_i of a few robots (true 1 kg)", fontsize=9)
-        ax_b.set_title("β̂_i of a few robots (true 0.5 N·s/m)", fontsize=9)
+        ax_m.set_title("M̂_i of a few robots (kg; true 1 kg)", fontsize=9)
+        ax_b.set_title("β̂_i of a few robots (N·s/m; true 0.5)", fontsize=9)
     for ax in axes[count:]:
         ax.axis("off")
     for ax in axes[:count]:
         ax.set_xlabel("t (s)", fontsize=8)
-        ax.tick_params(labelsize=7)
-    fig.suptitle(f"{scenario}: {rollout.policy}", fontsize=11)
+        ax.tick_params(which="both", labelsize=7)
+    fig.suptitle(_title(scenario, rollout), fontsize=11)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)

@@ -24,6 +24,7 @@ in ``--runs`` or ``--out``, each task's kinematic ceiling is printed beside its 
 from __future__ import annotations
 
 import csv
+import functools
 import itertools
 import json
 from collections import defaultdict
@@ -32,7 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from baselines.results import fmt, jsonable
+from baselines.results import fmt, jsonable, statistics
 from baselines.splits import split_of
 from swarm_region_env.errors import UsageError
 from swarm_region_env.metrics import PHASES, SCORE_KEYS
@@ -127,11 +128,18 @@ def learner_tuning(train_config: dict[str, Any], runs: Path | None = None) -> di
 def reference_tuning(episode: dict[str, Any]) -> dict[str, Any] | None:
     """A tuned reference's search (its file in configs/tuned/: trials, validation episodes per trial); None for
     the others."""
-    from baselines.tuned import TUNED, read_tuned
+    from baselines.tuned import TUNED
 
     if episode["policy"] not in TUNED:
         return None
-    entry = read_tuned(episode["scenario"], int(episode["num_robots"]), TUNED[episode["policy"]])
+    return _tuned_search(episode["policy"], episode["scenario"], int(episode["num_robots"]))
+
+
+@functools.lru_cache(maxsize=64)
+def _tuned_search(policy: str, scenario: str, num_robots: int) -> dict[str, Any]:
+    from baselines.tuned import TUNED, read_tuned
+
+    entry = read_tuned(scenario, num_robots, TUNED[policy])
     return {"trials": entry["tuning"]["trials"], "agent_steps_per_trial": None,
             "episodes_per_trial": entry["tuning"]["episodes"]}
 
@@ -185,6 +193,7 @@ def collect(runs: Path) -> list[dict[str, Any]]:
         run = path.parent.parent if path.parent.name.startswith("eval") else path.parent
         cfg_path = run / "train_config.yaml"
         train_config = load_yaml(cfg_path.read_text()) if cfg_path.is_file() else {}
+        learned = None
         for ep in data["episodes"]:
             ep = dict(ep)
             ep["split"] = ep.get("split") or split_of(int(ep["seed"]))
@@ -194,13 +203,18 @@ def collect(runs: Path) -> list[dict[str, Any]]:
                     ep.setdefault(key, None)
                 rows.append(ep)
                 continue
-            reference = _is_reference(ep["policy"])
-            ep["run"] = "reference" if reference else str(run.relative_to(runs))
-            ep["algo"] = ep["policy"] if reference else policy_family(train_config, run.parent.name, runs)
-            ep["train_num_robots"] = None if reference else _train_size(train_config, sizes)
-            ep["agent_steps"] = None if reference else agent_steps(train_config, runs)
-            ep["expert_labels"] = None if reference else expert_labels(train_config, runs)
-            ep["tuning"] = reference_tuning(ep) if reference else learner_tuning(train_config, runs)
+            if _is_reference(ep["policy"]):
+                ep.update(run="reference", algo=ep["policy"], train_num_robots=None, agent_steps=None,
+                          expert_labels=None, tuning=reference_tuning(ep))
+            else:
+                if learned is None:  # once per file: each reads the configs of the run and those it started from
+                    learned = {"run": str(run.relative_to(runs)),
+                               "algo": policy_family(train_config, run.parent.name, runs),
+                               "train_num_robots": _train_size(train_config, sizes),
+                               "agent_steps": agent_steps(train_config, runs),
+                               "expert_labels": expert_labels(train_config, runs),
+                               "tuning": learner_tuning(train_config, runs)}
+                ep.update(learned)
             rows.append(ep)
     return rows
 
@@ -213,7 +227,7 @@ def tail(values: np.ndarray, higher_is_better: bool) -> tuple[float, float]:
     return float(values.max()), float(np.percentile(values, 90))
 
 
-def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+def aggregate(rows: list[dict[str, Any]], progress: bool = False) -> list[dict[str, Any]]:
     """One row per (scenario, policy, train_num_robots, eval_num_robots, agent-step budget): per metric the
     IQM and 95 % CI over
     runs (or, for the reference policies, over their episodes, deduplicated by seed), the worst episode and
@@ -228,7 +242,10 @@ def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
         else:
             groups[key][r["run"]].append(r)
     out = []
-    for (scenario, algo, train_n, n, budget, split), runs in groups.items():
+    from tqdm.auto import tqdm
+
+    for (scenario, algo, train_n, n, budget, split), runs in tqdm(groups.items(), desc="leaderboard: rows",
+                                                                   unit="row", disable=not progress, mininterval=1.0):
         episodes = [e for eps in runs.values() for e in eps]
         entry: dict[str, Any] = {"scenario": scenario, "policy": algo, "train_num_robots": train_n,
                                  "eval_num_robots": n, "agent_steps": budget, "runs": len(runs),
@@ -239,7 +256,13 @@ def aggregate(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
             scores = [np.mean([e[key] for e in eps if e.get(key) is not None]) for eps in runs.values()
                       if any(e.get(key) is not None for e in eps)]
             scores = [s for s in scores if np.isfinite(s)]
-            est, lo, hi = iqm_interval(np.array(scores)) if scores else (np.nan, np.nan, np.nan)
+            if not scores:
+                est, lo, hi = np.nan, np.nan, np.nan
+            elif key in PARTS:  # the same IQM and percentile interval, vectorised (rliable's takes ~1 s a call)
+                st = statistics(scores)
+                est, lo, hi = st["iqm"], st["ci_low"], st["ci_high"]
+            else:
+                est, lo, hi = iqm_interval(np.array(scores))
             values = [e[key] for e in episodes if e.get(key) is not None and np.isfinite(e[key])]
             worst, low_tail = tail(values, higher) if values else (np.nan, np.nan)
             entry[key] = {"iqm": est, "ci_low": lo, "ci_high": hi, "worst": worst, "tail": low_tail}
@@ -394,11 +417,11 @@ def plot_curves(found: dict, path: Path, bins: int = 25) -> None:
                     hi.append(high)
             # marked points where a run logs few training episodes (a residual run of 1 M steps logs one batch)
             ax.plot(centres, est, marker="o" if len(centres) < 5 else None, markersize=4,
-                    label=f"{algo} ({len(per_run)} seeds)")
+                    label=f"{algo} ({len(per_run)} seed{'s' if len(per_run) != 1 else ''})")
             ax.fill_between(centres, lo, hi, alpha=0.25)
         ax.set_title(scenario, fontsize=9)
         ax.set_xlabel("agent-steps", fontsize=8)
-        ax.set_ylabel("time-avg in formation (training episodes)", fontsize=8)
+        ax.set_ylabel(f"{CURVE_METRIC} (training episodes)", fontsize=8)
         ax.set_ylim(0, 1.02)
         ax.tick_params(labelsize=7)
         ax.legend(fontsize=7)
@@ -531,13 +554,16 @@ def plot_profiles(rows: list[dict[str, Any]], scenarios: list[str], n: int, path
     return sorted(scores)
 
 
-def build(runs: Path, out: Path) -> str:
+def build(runs: Path, out: Path, progress: bool = False) -> str:
     """Collect, aggregate, write the tables (all rows, and one per evaluation size), JSON and curves;
     return the table of all rows."""
+    say = print if progress else (lambda *_a, **_k: None)
+    say(f"leaderboard: reading the evaluations under {runs}", flush=True)
     rows = collect(runs)
     if not rows:
         raise UsageError(f"--runs: no evaluation metrics.json under {runs} (run swarm-region evaluate first)")
-    entries = aggregate(rows)
+    say(f"leaderboard: {len(rows)} episodes", flush=True)
+    entries = aggregate(rows, progress)
     out.mkdir(parents=True, exist_ok=True)
     ceilings = read_ceilings(runs, out)
     text = table(entries, ceilings=ceilings)
@@ -553,6 +579,7 @@ def build(runs: Path, out: Path) -> str:
     at_100 = sorted({e["scenario"] for e in entries if e["eval_num_robots"] == 100 and e["train_num_robots"] == 100})
     if at_100:
         plot_profiles(rows, at_100, 100, out / "profiles_n100.png")
+    say("leaderboard: transfer, profiles and learning curves", flush=True)
     found = curves(runs)
     if found:
         plot_curves(found, out / "curves.png")

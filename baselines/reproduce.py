@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from tqdm.auto import tqdm
 
 from baselines.analytic import AnalyticController
 from baselines.figures import snapshot_figure, timeseries_figure
@@ -76,12 +77,19 @@ def _quiet_episode(job: tuple[str, int, dict[str, Any]]) -> dict[str, Any]:
 def reproduce(scenario: str, out: Path, seeds: int = 20, gif: bool = False, progress: bool = True,
               workers: int = 2, **overrides: Any) -> list[dict[str, Any]]:
     """One scenario over seeds 0..seeds−1: figures of seed 0 in ``out``, ``metrics.json``; the rows."""
+    bar = tqdm(total=seeds, desc=f"reproduce {scenario}", unit="seed", disable=not progress, mininterval=1.0)
+    bar.set_postfix_str("seed 0, with its figures")
     first, per_step = episode(scenario, 0, overrides, out, gif, progress)
+    bar.update(1)
     rows = [first]
     if seeds > 1:
         jobs = [(scenario, s, overrides) for s in range(1, seeds)]
+        bar.set_postfix_str(f"seeds 1–{seeds - 1} on {max(1, workers)} processes")
         with ProcessPoolExecutor(max(1, workers)) as pool:
-            rows += list(pool.map(_quiet_episode, jobs))
+            for row in pool.map(_quiet_episode, jobs):
+                rows.append(row)
+                bar.update(1)
+    bar.close()
     write_metrics(out / "metrics.json", "reproduce", rows, KEYS, overrides, per_step)
     return rows
 

@@ -24,6 +24,8 @@ class Rollout:
     summary: dict[str, Any] = field(default_factory=dict)
     policy: str = ""
     view: tuple[float, float, float, float] = (-5.0, 15.0, -5.0, 5.0)  # what the figures show, m
+    seed: int | None = None  # the episode's seed (the figures' titles say it)
+    num_robots: int = 0
 
     def add(self, key: str, value: float) -> None:
         self.series.setdefault(key, []).append(float(value))
@@ -63,7 +65,7 @@ def run_episode(
     """
     obs = env.reset_arrays(seed=seed)
     policy.reset(env, seed=seed)
-    out = Rollout(policy=policy.name, view=env.view)
+    out = Rollout(policy=policy.name, view=env.view, seed=seed, num_robots=env.config.num_robots)
     pending = sorted(snapshot_times)
     dt = env.config.control_dt
     bar = tqdm(total=env.max_cycles, desc=f"{env.config.name} · {policy.name}", disable=not progress, leave=False,
