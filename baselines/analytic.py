@@ -9,6 +9,7 @@ adapts its own estimate θ̂_i = (M̂_i, β̂_i) by eq. 17 at the control rate.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -16,12 +17,23 @@ from baselines.analytic_kernel import control_arrays
 from baselines.policy import Policy
 from swarm_region_env.actions import force_to_action
 from swarm_region_env.backend import make_backend
-from swarm_region_env.config import ControllerConfig, SwarmConfig
+from swarm_region_env.config import ControllerConfig, SwarmConfig, load_config
 from swarm_region_env.errors import ConfigError
 from swarm_region_env.metrics import lyapunov
 from swarm_region_env.motion import RegionState, inverse2
 from swarm_region_env.observations import observation_layout, split
 from swarm_region_env.regions import Region
+
+PAPER_PERIOD = {"physics_dt": 0.002, "substeps": 1}  # the paper's own step, at which its controller runs
+
+
+def analytic_config(task: SwarmConfig, period: dict[str, Any] | None) -> SwarmConfig:
+    """The task for the analytic controller: the paper's interface and force actions, at ``period``
+    (physics_dt, substeps) or the task's own."""
+    data = task.model_dump()
+    data.update(interface="paper", action={**data["action"], "kind": "force"}, **(period or {}))
+    return load_config(None, config=data)
+
 
 
 @dataclass
@@ -243,8 +255,6 @@ class ReferenceVelocityPolicy(Policy):
         self.gain = gain
 
     def reset(self, env, seed: int | None = None) -> None:
-        from baselines.evaluate import analytic_config
-
         if env.config.action.kind != "flow_velocity":
             raise ConfigError(f"the reference-velocity policy commands flow_velocity actions: action.kind must be "
                               f"'flow_velocity', got {env.config.action.kind!r}")

@@ -20,6 +20,7 @@ from typing import Any
 
 from tqdm.auto import tqdm
 
+from baselines.analytic import PAPER_PERIOD, analytic_config
 from baselines.external import CallablePolicy, is_external, load_policy
 from baselines.learned import LearnedPolicy
 from baselines.policies import POLICIES, make_policy
@@ -45,16 +46,7 @@ COLUMNS = [
     ("return_per_robot", "own return/robot", "{:.4g}"),
 ]
 KEYS = [k for k, _, _ in COLUMNS]
-PAPER_PERIOD = {"physics_dt": 0.002, "substeps": 1}
 PAPER_POLICIES = ("analytic", "analytic-tuned")  # they run on the paper's interface at its period
-
-
-def analytic_config(task: SwarmConfig, period: dict[str, Any] | None) -> SwarmConfig:
-    """The task for the analytic controller: the paper's interface and force actions, at ``period``
-    (physics_dt, substeps) or the task's own."""
-    data = task.model_dump()
-    data.update(interface="paper", action={**data["action"], "kind": "force"}, **(period or {}))
-    return load_config(None, config=data)
 
 
 def entries(task: SwarmConfig, models: list[str], policies: list[str], analytic: bool = True

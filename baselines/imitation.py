@@ -47,7 +47,7 @@ class Expert:
     """The reference-velocity expert over one :class:`~swarm_region_env.vector.SwarmVectorEnv`'s slots."""
 
     def __init__(self, venv) -> None:
-        from baselines.evaluate import analytic_config
+        from baselines.analytic import analytic_config
 
         self.venv = venv
         self.controller = AnalyticController()
@@ -104,8 +104,8 @@ def train_imitation(cfg, out: Path, venv, model, progress: bool = False) -> dict
     import torch
     from tqdm import tqdm
 
+    from baselines.results import CURVE_KEYS
     from baselines.splits import training_seeds
-    from baselines.train import CURVE_KEYS
 
     settings: ImitationSettings = cfg.imitation
     rng = np.random.default_rng(cfg.seed)

@@ -38,9 +38,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from scipy.stats import trim_mean
 
 SCHEMA = "swarm-region-metrics/1"
+# a training run's curve.csv: one row per finished swarm episode, the agent-steps so far, then these
+CURVE_KEYS = ("formation_score", "time_avg_fraction_in_formation", "time_avg_fraction_inside", "return_per_robot",
+              "paper_return_per_robot", "collisions_per_robot",
+              "lost_per_robot", "min_pair_distance_over_rs")
 PACKAGES = ("swarm-region-env", "numpy", "numba", "scipy", "pymunk", "gymnasium", "pettingzoo", "torch",
             "stable-baselines3", "torchrl", "benchmarl", "optuna")
 
@@ -93,6 +96,7 @@ def jsonable(value: Any) -> Any:
 
 def iqm(values: np.ndarray) -> float:
     """Interquartile mean: the mean of the middle 50 % (scipy's trimmed mean at 25 %)."""
+    from scipy.stats import trim_mean  # here: scipy.stats probes for torch when imported
     return float(trim_mean(values, 0.25))
 
 
@@ -109,6 +113,8 @@ def median(values: Iterable[float]) -> float | None:
 
 def statistics(values: Iterable[float], bootstrap: int = 2000, seed: int = 0) -> dict[str, float | None]:
     """mean, median, min, max, IQM and its 95 % bootstrap interval of the finite values (None if none)."""
+    from scipy.stats import trim_mean
+
     v = finite(values)
     if v.size == 0:
         return dict.fromkeys(("mean", "median", "min", "max", "iqm", "ci_low", "ci_high"))

@@ -28,12 +28,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from baselines.algorithms import ALGORITHMS, algorithm
 from baselines.imitation import ImitationSettings
+from baselines.results import CURVE_KEYS
 from baselines.splits import training_seeds
 from swarm_region_env.config import ConfigError, deep_merge, load_config, load_yaml, scenario_names
-
-CURVE_KEYS = ("formation_score", "time_avg_fraction_in_formation", "time_avg_fraction_inside", "return_per_robot",
-              "paper_return_per_robot", "collisions_per_robot",
-              "lost_per_robot", "min_pair_distance_over_rs")
 
 
 class Stage(BaseModel):
@@ -252,7 +249,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from baselines.results import provenance  # scipy.stats, after torch (so that a missing torch is named)
+    from baselines.results import provenance
 
     torch.set_num_threads(1)  # small MLPs: threads cost more than they give, and workers need the cores
     out.mkdir(parents=True, exist_ok=True)
