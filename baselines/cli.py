@@ -153,8 +153,18 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 def cmd_train(args: argparse.Namespace) -> int:
     from baselines.train import TrainConfig, train
 
-    cfg = TrainConfig.from_sources(args.config, overrides=_overrides(args), scenario=args.scenario,
-                                   total_timesteps=args.timesteps, seed=args.seed, algo=args.algo)
+    if args.family is not None:
+        if args.config is not None:
+            raise UsageError("train: give --config FILE or --family NAME --level LEVEL --size N, not both")
+        if args.scenario is None or args.size is None:
+            raise UsageError("train --family: also give --scenario (the level) and --size (N, or mixed)")
+        cfg = TrainConfig.from_family(args.family, args.scenario, args.size, args.seed or 0, runs=args.runs,
+                                      overrides={**_overrides(args), **({"total_timesteps": args.timesteps}
+                                                                        if args.timesteps else {}),
+                                                 **({"algo": args.algo} if args.algo else {})})
+    else:
+        cfg = TrainConfig.from_sources(args.config, overrides=_overrides(args), scenario=args.scenario,
+                                       total_timesteps=args.timesteps, seed=args.seed, algo=args.algo)
     print(f"wrote {train(cfg, _free_folder(args.out), progress=not args.quiet)}")
     return 0
 
@@ -260,6 +270,11 @@ def build_parser() -> Parser:
 
     p = sub.add_parser("train", help="train a shared policy with Stable-Baselines3 (the 'rl' extra)")
     p.add_argument("--config", type=Path, default=None, help="training YAML (configs/train/)")
+    p.add_argument("--family", default=None, help="a family of configs/train/families/ instead of --config: composed "
+                   "with --scenario (the level) and --size (baselines.families)")
+    p.add_argument("--size", default=None, help="with --family: the swarm size N to train at, or mixed")
+    p.add_argument("--runs", type=Path, default=Path("runs/scale"),
+                   help="with --family: where a second stage finds its first stage's run (default runs/scale)")
     scenario(p, None)
     p.add_argument("--timesteps", type=POSITIVE, default=None, help="total agent-steps (overrides the config)")
     p.add_argument("--seed", type=SEED, default=None, help="seed of the run (overrides the config)")

@@ -145,12 +145,15 @@ def _tuned_search(policy: str, scenario: str, num_robots: int) -> dict[str, Any]
 
 
 def policy_family(train_config: dict[str, Any], folder: str, runs: Path | None = None) -> str:
-    """A trained run's row name: its algorithm, ``-set`` for the Deep Sets extractor, ``-speed`` for a
-    policy that observes its speed (``learner.observe_speed``), ``residual`` for
-    residual PPO, ``<first>+ppo`` for PPO started from another run's model (``init_from``); the folder's
-    name when there is no training config (BenchMARL's runs: mappo, ippo)."""
+    """A trained run's row name: its family (composed from configs/train/families/), or else its algorithm,
+    ``-set`` for the Deep Sets extractor, ``-speed`` for a policy that observes its speed
+    (``learner.observe_speed``), ``residual`` for residual PPO, ``<first>+ppo`` for PPO started from another
+    run's model (``init_from``); the folder's name when there is no training config (BenchMARL's runs: mappo,
+    ippo)."""
     if not train_config:
         return folder
+    if train_config.get("family"):  # composed from configs/train/families/: the family file names it
+        return str(train_config["family"])
     algo = train_config.get("algo", "ppo")
     before = _init_config(train_config, runs)
     if before:

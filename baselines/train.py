@@ -79,9 +79,26 @@ class TrainConfig(BaseModel):
         "path, relative to the training YAML's folder or the current one")
     init_log_std: float | None = Field(None, description="with init_from: set the policy's log std to this (a "
                                        "cloned policy's std is 1, which would bury what it learnt in noise)")
+    family: str | None = Field(None, description="the family file this config was composed from "
+                               "(configs/train/families/; baselines.families), which names its rows")
     tuning: dict[str, Any] | None = Field(
         None, description="the search on validation seeds that chose this config (baselines.tuning writes it: "
         "trials, agent_steps_per_trial, validation_seeds, score, study); recorded in the run's rows, not used")
+
+    @classmethod
+    def from_family(cls, family: str, level: str, size: int | str, seed: int = 0, runs: Path | None = None,
+                    overrides: dict[str, Any] | None = None) -> TrainConfig:
+        """A family's config on a level at a size (:func:`baselines.families.compose`); a second stage starts
+        from its first stage's run of the same level, size and seed under ``runs``
+        (``runs/<level>_n<size>_<first>/seed<S>/model.zip``)."""
+        from baselines.families import compose, run_name
+
+        data, first = compose(family, level, size, seed)
+        if first is not None:
+            if runs is None:
+                raise ConfigError(f"family {family!r} starts from {first!r}'s run: give the folder of runs it is in")
+            data["init_from"] = str(Path(runs) / run_name(first, level, size) / f"seed{seed}" / "model.zip")
+        return cls.from_sources(None, overrides, **data)
 
     @classmethod
     def from_sources(cls, path: Path | None = None, overrides: dict[str, Any] | None = None,

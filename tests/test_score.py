@@ -140,3 +140,29 @@ def test_rows_say_the_expert_labels_and_the_search_behind_them(tmp_path):
     assert expert_labels(second) == 2_500_000 and expert_labels({"algo": "ppo", "total_timesteps": 5}) is None
     assert learner_tuning(second) == {"trials": 30, "agent_steps_per_trial": 2_000_000}
     assert learner_tuning({"algo": "ppo"}) is None
+
+
+@pytest.mark.parametrize("family, level, size, old", [
+    ("ppo", "level3_door", 100, "level3_door_n100_ppo"), ("ppo", "level4_tunnel", 100, "level4_tunnel_n100_ppo"),
+    ("ppo", "level1_translating", 100, "level1_translating_n100_ppo"), ("ppo", "level3_door", 10, "level3_door_ppo"),
+    ("ppo-set", "level3_door", 100, "level3_door_n100_set"),
+    ("imitation_half", "level3_door", 100, "level3_door_n100_imitation_half"),
+    ("imitation", "level4_tunnel", 100, "level4_tunnel_n100_imitation"),
+    ("imitation+ppo", "level3_door", 100, "level3_door_n100_imitation_ppo"),
+    ("imitation+ppo", "level3_door", "mixed", "level3_door_mixed_large_imitation_ppo"),
+    ("ppo", "level3_door", "mixed", "level3_door_mixed_ppo")])
+def test_a_family_file_composed_with_a_level_and_size_is_the_experiments_own_config(family, level, size, old):
+    """configs/train/families/ × a level × N gives, key for key, the one-file-per-experiment config it replaces
+    (its family name, and the first stage's folder, aside)."""
+    pytest.importorskip("stable_baselines3", reason="TrainConfig lives with the trainer ('rl' extra)")
+    from pathlib import Path
+
+    from baselines.train import TrainConfig
+
+    composed = TrainConfig.from_family(family, level, size, seed=3, runs=Path("runs/scale")).model_dump()
+    recorded = TrainConfig.from_sources(Path(f"configs/train/{old}.yaml"), seed=3).model_dump()
+    assert composed.pop("family") == family and recorded.pop("family") is None
+    recorded["env"].setdefault("num_robots", load_config(level).num_robots)  # the level's own size, said
+    if composed["init_from"]:
+        assert composed.pop("init_from").endswith("_imitation_half/seed3/model.zip") and recorded.pop("init_from")
+    assert composed == recorded
