@@ -1,4 +1,5 @@
-"""A permutation-invariant policy input for Stable-Baselines3: Deep Sets over the neighbour slots.
+"""Permutation-invariant policy inputs for Stable-Baselines3: Deep Sets, and one round of graph attention,
+over the neighbour slots.
 
 The learner's observation holds the robot's own fields and K neighbour slots (relative position,
 relative velocity, a mask; :func:`swarm_region_env.interfaces.learner.learner_layout`). An MLP over
@@ -84,6 +85,51 @@ class NeighborSetExtractor(BaseFeaturesExtractor):
         return torch.cat([own, mean, maximum], dim=1)
 
 
-EXTRACTORS = {"flat": None, "neighbor_set": NeighborSetExtractor}
+class NeighborGraphExtractor(NeighborSetExtractor):
+    """One round of message passing over the robot's neighbour graph (a graph-attention layer on the star
+    of edges the observation holds): the robot's own fields are embedded, h_i = ψ(own); each occupied slot j
+    sends m_ij = φ(h_i ⊕ slot_j), weighted by a softmax over the occupied slots of a learned score a(m_ij);
+    the features are h_i ⊕ Σ_j α_ij m_ij ⊕ max_j m_ij (3·``hidden``).
 
-__all__ = ["EXTRACTORS", "NeighborSetExtractor", "slots_of"]
+    A robot observes only its own neighbours, so one hop is what a per-robot policy can compute; what it
+    adds to Deep Sets is messages conditioned on the receiver (where it stands in the region, how fast the
+    region turns) and attention, as GNN swarm policies use (Gama et al. 2020; Khan et al. 2019).
+
+    Args:
+        observation_space: the learner interface's Box (13 + 5K,).
+        hidden: the width of ψ, φ and the messages.
+        layers: φ's depth (Linear + Tanh each).
+    """
+
+    def __init__(self, observation_space: gymnasium.spaces.Box, hidden: int = 64, layers: int = 2) -> None:
+        super().__init__(observation_space, hidden, layers)
+        self._features_dim = 3 * hidden
+        own = own_size(self.k)
+        self.psi = nn.Sequential(nn.Linear(own, hidden), nn.Tanh())
+        blocks, width = [], hidden + SLOT_FEATURES
+        for _ in range(layers):
+            blocks += [nn.Linear(width, hidden), nn.Tanh()]
+            width = hidden
+        self.phi = nn.Sequential(*blocks)
+        self.score = nn.Linear(hidden, 1)
+
+    def forward(self, observations: torch.Tensor) -> torch.Tensor:
+        n = observations.shape[0]
+        h = self.psi(observations.index_select(1, self.own_index))  # (n, hidden)
+        pos = observations[:, self.positions].reshape(n, self.k, 2)
+        vel = observations[:, self.velocities].reshape(n, self.k, 2)
+        mask = observations[:, self.mask] > 0.5  # (n, K)
+        slots = torch.cat([pos, vel, mask[..., None].to(observations.dtype)], dim=-1)
+        messages = self.phi(torch.cat([h[:, None, :].expand(n, self.k, h.shape[1]), slots], dim=-1))
+        scores = self.score(messages).squeeze(-1).masked_fill(~mask, float("-inf"))
+        alpha = torch.softmax(scores, dim=1)
+        alpha = torch.where(mask, alpha, torch.zeros_like(alpha))  # a robot with no neighbour: all-NaN rows → 0
+        pooled = (alpha[..., None] * messages).sum(dim=1)
+        masked = messages.masked_fill(~mask[..., None], float("-inf")).amax(dim=1)
+        maximum = torch.where(torch.isfinite(masked), masked, torch.zeros_like(masked))
+        return torch.cat([h, pooled, maximum], dim=1)
+
+
+EXTRACTORS = {"flat": None, "neighbor_set": NeighborSetExtractor, "neighbor_graph": NeighborGraphExtractor}
+
+__all__ = ["EXTRACTORS", "NeighborGraphExtractor", "NeighborSetExtractor", "slots_of"]

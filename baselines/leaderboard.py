@@ -160,7 +160,7 @@ def policy_family(train_config: dict[str, Any], folder: str, runs: Path | None =
         return f"{policy_family(before, folder, runs)}+{algo}"
     if train_config.get("residual"):
         return "residual"
-    name = f"{algo}-set" if train_config.get("extractor", "flat") == "neighbor_set" else algo
+    name = algo + {"neighbor_set": "-set", "neighbor_graph": "-gnn"}.get(train_config.get("extractor", "flat"), "")
     if ((train_config.get("env") or {}).get("learner") or {}).get("observe_speed"):
         name += "-speed"  # the policy sees how far its action carries (learner.observe_speed)
     return name

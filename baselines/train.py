@@ -63,9 +63,10 @@ class TrainConfig(BaseModel):
     normalize: bool = Field(True, description="VecNormalize observations and rewards")
     normalize_obs: bool | None = Field(None, description="VecNormalize the observations (None: as normalize); "
                                        "false for the neighbor_set extractor, which reads the mask as 0/1")
-    extractor: Literal["flat", "neighbor_set"] = Field(
-        "flat", description="the policy's input: the flat observation (an MLP), or Deep Sets over the neighbour "
-        "slots (baselines.extractors.NeighborSetExtractor), then the MLP of policy_net")
+    extractor: Literal["flat", "neighbor_set", "neighbor_graph"] = Field(
+        "flat", description="the policy's input: the flat observation (an MLP), Deep Sets over the neighbour "
+        "slots (baselines.extractors.NeighborSetExtractor), or one round of graph attention over them "
+        "(NeighborGraphExtractor), then the MLP of policy_net")
     extractor_kwargs: dict[str, Any] = Field(default_factory=dict, description="keywords of the extractor")
     residual: bool = Field(False, description="learn a correction added to the analytic controller's force")
     residual_scale: float = Field(0.25, gt=0, description="the learned action's share of the force bound")

@@ -13,7 +13,8 @@ the validation split (:mod:`baselines.splits`); no test seed is read (:func:`bas
   velocity field's gain κ; the first trial is the paper's own (κ = 5). The best trial is written to
   ``configs/tuned/<level>_n<N>.yaml`` (:mod:`baselines.tuned`), which the ``analytic-tuned`` and
   ``analytic-velocity-tuned`` rows read.
-- ``learner``: a family's training YAML (:data:`FAMILIES`) with the sampled keys set, trained for
+- ``learner``: a family's config (configs/train/families/, at N = 100) with the sampled keys
+  (:data:`SPACES`, by the family's algorithm) set, trained for
   ``--trial-steps`` agent-steps (training seed = the trial number + 100, apart from the record runs' 0–9)
   and evaluated on the validation seeds. Every family has the same trial count and budget per trial when
   run with the same flags; the best configuration is written to ``<out>/<study>/best.yaml``, a training
@@ -36,11 +37,6 @@ from baselines.splits import VALIDATION, check_split
 from swarm_region_env.config import SwarmConfig, load_config
 from swarm_region_env.errors import NonFiniteStateError, SwarmRegionError
 
-# The learned families the search knows: a training YAML per level (N = 100), and what it may sample.
-FAMILIES = {
-    "ppo": "configs/train/{level}_n100_ppo.yaml",
-    "ppo-set": "configs/train/{level}_n100_set.yaml",
-}
 LEARNER_SEED_BASE = 100  # a trial's training seed: LEARNER_SEED_BASE + trial number
 
 
@@ -85,6 +81,43 @@ def ppo_space(trial) -> dict[str, Any]:
             "policy_kwargs": {"log_std_init": trial.suggest_float("log_std_init", -2.5, 0.0)},
         },
     }
+
+
+def imitation_space(trial) -> dict[str, Any]:
+    """DAgger's keys: its learning rate, rounds, β (the expert's share at the first round), epochs per round,
+    network width, swarms per batch and training window."""
+    width = trial.suggest_categorical("width", [64, 128, 256])
+    return {
+        "num_swarms": trial.suggest_categorical("num_swarms", [2, 4, 8, 16]),
+        "policy_net": [width, width],
+        "train_env": {"duration": trial.suggest_categorical("window", [2.0, 4.0, 8.0, 16.0])},
+        "imitation": {"learning_rate": trial.suggest_float("learning_rate", 1e-4, 3e-3, log=True),
+                      "rounds": trial.suggest_categorical("rounds", [5, 10, 20]),
+                      "beta": trial.suggest_float("beta", 0.0, 1.0),
+                      "epochs": trial.suggest_categorical("epochs", [1, 2, 4])},
+    }
+
+
+def sac_space(trial) -> dict[str, Any]:
+    """SAC's keys: learning rate, batch, buffer, τ, update ratio, network width, swarms per batch, window and
+    the initial entropy coefficient."""
+    width = trial.suggest_categorical("width", [64, 128, 256])
+    return {
+        "num_swarms": trial.suggest_categorical("num_swarms", [1, 2, 4, 8]),
+        "policy_net": [width, width],
+        "train_env": {"duration": trial.suggest_categorical("window", [2.0, 4.0, 8.0, 16.0])},
+        "hyperparams": {
+            "learning_rate": trial.suggest_float("learning_rate", 3e-5, 1e-3, log=True),
+            "batch_size": trial.suggest_categorical("batch_size", [256, 1024, 4096]),
+            "buffer_size": trial.suggest_categorical("buffer_size", [200_000, 1_000_000]),
+            "tau": trial.suggest_categorical("tau", [0.005, 0.02]),
+            "gradient_steps": trial.suggest_categorical("gradient_steps", [1, 4, 16]),
+            "ent_coef": f"auto_{trial.suggest_float('ent_coef_init', 0.01, 1.0, log=True):.4g}",
+        },
+    }
+
+
+SPACES = {"ppo": ppo_space, "imitation": imitation_space, "sac": sac_space}  # by the family's algo
 
 
 def validation_seeds(episodes: int, first: int = VALIDATION.start) -> list[int]:
@@ -186,14 +219,19 @@ def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes
 
 
 def learner_config(family: str, level: str, params: dict[str, Any], trial_steps: int, seed: int):
-    """The family's training config for ``level`` with the sampled ``params`` merged, at ``trial_steps``."""
+    """The family's training config for ``level`` at N = 100 (configs/train/families/) with the sampled
+    ``params`` merged, at ``trial_steps`` agent-steps."""
+    from baselines.families import compose
     from baselines.train import TrainConfig
-    from swarm_region_env.config import deep_merge, load_yaml
+    from swarm_region_env.config import deep_merge
 
-    base = load_yaml(Path(FAMILIES[family].format(level=level)).read_text())
-    data = deep_merge(base, params)
-    duration = data.get("train_env", {}).get("duration")
-    if duration is not None:  # windows start anywhere in the episode they fit in
+    data, first = compose(family, level, 100, seed)
+    if first is not None:
+        raise SwarmRegionError(f"--family: {family!r} starts from {first!r}'s runs; search the two stages' family "
+                               "first (a two-stage search is not built)")
+    data = deep_merge(data, params)
+    duration = (params.get("train_env") or {}).get("duration")
+    if duration is not None:  # the sampled window starts anywhere in the episode it fits in
         length = load_config(level).duration
         duration = min(float(duration), length)
         data["train_env"].update(duration=duration, start_time=[0.0, length - duration])
@@ -208,15 +246,17 @@ def tune_learner(family: str, level: str, trials: int, trial_steps: int, episode
     import yaml
 
     from baselines.evaluate import evaluate
+    from baselines.families import family_file
     from baselines.train import train
 
-    if family not in FAMILIES:
-        raise SwarmRegionError(f"--family: expected one of {', '.join(FAMILIES)}, got {family!r}")
+    algo = family_file(family).get("algo", "ppo")
+    if algo not in SPACES:
+        raise SwarmRegionError(f"--family: {family!r} trains with {algo!r}; the searches know {', '.join(SPACES)}")
     seeds = validation_seeds(episodes)
     name = f"{family}_{level}_n100_{trial_steps // 1000}k"
     study = _study(name, storage, seed)
     folder = out / name
-    space = ppo_space
+    space = SPACES[algo]
 
     def objective(trial) -> float:
         cfg = learner_config(family, level, space(trial), trial_steps, LEARNER_SEED_BASE + trial.number)
@@ -258,7 +298,7 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--kind", choices=("analytic", "analytic-velocity"), default="analytic")
     r.add_argument("--no-write", action="store_true", help="do not write configs/tuned/")
     lr = sub.add_parser("learner", help="a learned family's hyperparameters")
-    lr.add_argument("--family", choices=sorted(FAMILIES), default="ppo")
+    lr.add_argument("--family", default="ppo", help="a family of configs/train/families/ (default ppo)")
     lr.add_argument("--trial-steps", type=int, default=2_000_000, help="agent-steps per trial (default 2 M)")
     lr.add_argument("--out", type=Path, default=Path("runs/tune"))
     for q in (r, lr):

@@ -148,15 +148,16 @@ def test_mixed_size_batches_are_the_single_size_batches_row_for_row():
             np.testing.assert_array_equal(got[i], np.concatenate([w[i] for w in want]))
 
 
-def test_the_neighbor_set_extractor_ignores_slot_order_and_empty_slots():
+@pytest.mark.parametrize("kind, features", [("neighbor_set", 13 + 32), ("neighbor_graph", 3 * 16)])
+def test_the_neighbor_extractors_ignore_slot_order_and_empty_slots(kind, features):
     torch = pytest.importorskip("torch", reason="the extractor is in the 'rl' extra")
-    from baselines.extractors import NeighborSetExtractor
+    from baselines.extractors import EXTRACTORS
     from swarm_region_env.interfaces.learner import learner_layout
 
     env = make("level1_translating")
     space = env.observation_space("robot_0")
     torch.manual_seed(0)
-    ex = NeighborSetExtractor(space, hidden=16)
+    ex = EXTRACTORS[kind](space, hidden=16)
     obs = env.reset_arrays(seed=0).astype(np.float32)
     layout = learner_layout(12)
     k = 12
@@ -175,7 +176,7 @@ def test_the_neighbor_set_extractor_ignores_slot_order_and_empty_slots():
     slot = int(np.flatnonzero(obs[row, layout["neighbor_mask"][0]] == 0)[0])
     junk[row, layout["neighbor_position"][0].start + 2 * slot] = 3.0
     torch.testing.assert_close(ex(torch.as_tensor(junk)), a, rtol=0, atol=0)
-    assert a.shape == (len(obs), 13 + 32)
+    assert a.shape == (len(obs), features) and ex.features_dim == features and torch.isfinite(a).all()
 
 
 def test_imitation_loss_falls_and_the_model_evaluates(tmp_path):
