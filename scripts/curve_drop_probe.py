@@ -9,9 +9,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from baselines.learned import LearnedPolicy  # noqa: E402
-from baselines.rollout import run_episode  # noqa: E402
-from swarm_region_env import SwarmRegionEnv, load_config  # noqa: E402
+from baselines.learned import LearnedPolicy
+from baselines.rollout import run_episode
+from swarm_region_env import SwarmRegionEnv, load_config
+
 
 class Noisy:
     """The policy's deterministic action plus Gaussian noise of ``std`` (PPO's sampled action), clipped."""
