@@ -2,7 +2,7 @@
 and a learned model, from the same start (the same seed), one frame per 0.1 s of the episode.
 
     python scripts/side_by_side.py --model docs/leaderboard/models/level3_door_n100_imitation.zip \\
-        --num-robots 100 --seed 1000 --out docs/leaderboard/level3_door_n100.gif
+        --num-robots 100 --seed 500 --out docs/leaderboard/level3_door_n100.gif
 
 Prints each side's formation score and collisions per robot for the episode drawn.
 """
@@ -40,7 +40,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--model", required=True, help="a saved model .zip (its task is the level)")
     p.add_argument("--num-robots", type=int, default=None, help="robots (default: the model's task)")
-    p.add_argument("--seed", type=int, default=1000)
+    p.add_argument("--seed", type=int, default=500, help="the episode (default 500, a validation seed: a picture is a choice)")
     p.add_argument("--label", default=None, help="the learned side's label (default: the model's folder)")
     p.add_argument("--out", type=Path, required=True)
     args = p.parse_args()
