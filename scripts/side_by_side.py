@@ -40,7 +40,8 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--model", required=True, help="a saved model .zip (its task is the level)")
     p.add_argument("--num-robots", type=int, default=None, help="robots (default: the model's task)")
-    p.add_argument("--seed", type=int, default=500, help="the episode (default 500, a validation seed: a picture is a choice)")
+    p.add_argument("--seed", type=int, default=500,
+                   help="the episode (default 500, a validation seed: a picture is a choice)")
     p.add_argument("--label", default=None, help="the learned side's label (default: the model's folder)")
     p.add_argument("--out", type=Path, required=True)
     args = p.parse_args()
