@@ -18,11 +18,11 @@ import functools
 import numpy as np
 
 from swarm_region_env import kernels, neighbors
-from swarm_region_env.errors import ConfigError
 from swarm_region_env.metrics import SCORE_SPACINGS, STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import layout_offsets, observation_size
 from swarm_region_env.regions import Region
+from swarm_region_env.registry import BACKENDS, backend_class
 
 
 class Backend:
@@ -173,26 +173,13 @@ def _score_d2(r: float) -> np.ndarray:
     return out
 
 
-BACKENDS: dict[str, type[Backend]] = {"numba": Backend}
+BACKENDS["numba"] = Backend
 
 
 def register_backend(name: str, cls: type[Backend]) -> None:
     """Make ``kernels: <name>`` run the step on ``cls`` (a :class:`Backend` subclass; the tests register
     their numpy references as ``numpy``)."""
     BACKENDS[name] = cls
-
-
-def backend_class(choice: str) -> type[Backend]:
-    """The class the config's ``kernels`` names: ``numba`` (also ``auto``, the old default) or a registered one.
-
-    Raises:
-        ConfigError: a name that is not registered (naming the registered ones).
-    """
-    cls = BACKENDS.get("numba" if choice == "auto" else choice)
-    if cls is None:
-        raise ConfigError(f"kernels: {choice!r} is not one of {sorted(BACKENDS)} (numba is the package's; "
-                          "the numpy references live in tests/oracles.py)")
-    return cls
 
 
 def make_backend(choice: str = "numba") -> Backend:

@@ -11,6 +11,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, create_model, field_validator, model_validator
 
 from swarm_region_env import regions
+from swarm_region_env.registry import INTERFACES
 from swarm_region_env.schedules import RampKind, Schedule
 
 
@@ -122,8 +123,6 @@ def union_member(field: str, name: Any) -> type[BaseModel] | None:
     if not isinstance(name, str):
         return None
     if field == "interface":
-        from swarm_region_env.interfaces import INTERFACES  # the registry imports the config
-
         return INTERFACES[name].Settings if name in INTERFACES else None
     return region_model(name) if name in regions.SHAPES else None
 

@@ -30,6 +30,8 @@ from swarm_region_env.config.sections import (
     union_member,
     union_tag,
 )
+from swarm_region_env.errors import ConfigError
+from swarm_region_env.registry import INTERFACES, backend_class
 
 
 class SwarmConfig(_Strict):
@@ -118,9 +120,6 @@ class SwarmConfig(_Strict):
     @field_validator("kernels")
     @classmethod
     def _registered_kernels(cls, v: str) -> str:
-        from swarm_region_env.backend import backend_class
-        from swarm_region_env.errors import ConfigError
-
         try:
             backend_class(v)
         except ConfigError as err:  # pydantic names the field itself: keep the rest of the message
@@ -135,8 +134,6 @@ class SwarmConfig(_Strict):
         name = union_tag("interface", v)
         model = union_member("interface", name)
         if model is None:
-            from swarm_region_env.interfaces import INTERFACES  # the registry imports this module
-
             raise ValueError(f"unknown interface {name!r}; allowed: {', '.join(sorted(INTERFACES))}")
         if isinstance(v, model):
             return v

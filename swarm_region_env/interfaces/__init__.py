@@ -21,6 +21,7 @@ from swarm_region_env.backend import Backend
 from swarm_region_env.config import InterfaceSettings, SwarmConfig
 from swarm_region_env.interfaces.learner import LearnerInterface
 from swarm_region_env.interfaces.paper import PaperInterface
+from swarm_region_env.registry import INTERFACES
 from swarm_region_env.rewards import Reward
 
 
@@ -57,7 +58,7 @@ class Interface(Protocol):
         """(R,) bool: robots the interface ends (terminated) at the snapshot."""
 
 
-INTERFACES: dict[str, type[Interface]] = {"paper": PaperInterface, "learner": LearnerInterface}
+INTERFACES.update(paper=PaperInterface, learner=LearnerInterface)
 
 
 def register_interface(name: str, cls: type[Interface]) -> None:
