@@ -200,7 +200,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def cmd_leaderboard(args: argparse.Namespace) -> int:
-    from baselines.leaderboard import build
+    from baselines.board import build
 
     if not args.runs.is_dir():
         raise UsageError(f"--runs: {str(args.runs)!r} is not a folder")

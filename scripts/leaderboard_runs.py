@@ -22,7 +22,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from baselines import leaderboard
+from baselines import board
 from baselines.evaluate import evaluate
 from baselines.train import TrainConfig, train
 from swarm_region_env import list_scenarios
@@ -71,7 +71,7 @@ def main(argv: list[str] | None = None) -> int:
     with ProcessPoolExecutor(args.parallel) as pool:
         for done in as_completed([pool.submit(run_job, j) for j in jobs]):
             print(done.result(), flush=True)
-    print(leaderboard.build(args.out, args.out / "board"))
+    print(board.build(args.out, args.out / "board"))
     return 0
 
 

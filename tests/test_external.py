@@ -74,7 +74,7 @@ def test_evaluate_policy_returns_a_leaderboard_row_marked_external(tmp_path):
 
 def test_outside_rows_join_the_board_with_their_runs(tmp_path):
     pytest.importorskip("rliable", reason="the leaderboard's intervals use rliable ('rl' extra)")
-    from baselines.leaderboard import build
+    from baselines.board import build
 
     runs = tmp_path / "runs"
     for seed in range(3):  # three training seeds of one outside method: three runs of one row

@@ -233,7 +233,7 @@ def test_leaderboard_rows_carry_sizes_budget_and_tails(tmp_path):
     pytest.importorskip("rliable", reason="the leaderboard's intervals use rliable ('rl' extra)")
     import json
 
-    from baselines.leaderboard import build
+    from baselines.board import build
 
     runs = tmp_path / "runs"
     for seed, base in enumerate((0.80, 0.82, 0.84, 0.86, 0.88)):
