@@ -343,15 +343,3 @@ class World:
     def wall_boxes(self) -> tuple[np.ndarray, np.ndarray]:
         """Lower and upper corners (W, 2) of the wall rectangles, m (each swarm's frame)."""
         return self._box_lo, self._box_hi
-
-    def inside_walls(self, positions: np.ndarray) -> np.ndarray:
-        """Boolean (N,): robot centre strictly inside a wall rectangle (positions in a swarm's frame)."""
-        inside = np.zeros(positions.shape[0], dtype=bool)
-        for x0, x1, y0, y1 in self.walls:
-            inside |= (positions[:, 0] > x0) & (positions[:, 0] < x1) & (positions[:, 1] > y0) & (positions[:, 1] < y1)
-        return inside
-
-    def wall_vectors(self, positions: np.ndarray, max_range: float) -> tuple[np.ndarray, np.ndarray]:
-        """Vector (N, 2) from each position (a swarm's frame) to its nearest wall point and its length (N,),
-        m; walls farther than ``max_range`` (or none) read as a zero vector at distance ``max_range``."""
-        return kernels.wall_vectors(positions, self._box_lo, self._box_hi, max_range)

@@ -17,12 +17,13 @@ BACKENDS: dict[str, Any] = {}  # name → a Backend class (swarm_region_env.back
 
 
 def backend_class(choice: str) -> Any:
-    """The class the config's ``kernels`` names: ``numba`` (also ``auto``, the old default) or a registered one.
+    """The class the config's ``kernels`` names: ``numba`` or a registered one (``auto``, the old default, is
+    read as ``numba`` by :func:`config.legacy.migrate` before it gets here).
 
     Raises:
         ConfigError: a name that is not registered (naming the registered ones).
     """
-    cls = BACKENDS.get("numba" if choice == "auto" else choice)
+    cls = BACKENDS.get(choice)
     if cls is None:
         raise ConfigError(f"kernels: {choice!r} is not one of {sorted(BACKENDS)} (numba is the package's; "
                           "the numpy references live in tests/oracles.py)")

@@ -22,7 +22,7 @@ def moved():
     return venv.core.snapshot, venv.core.last_forces, venv.config
 
 
-@pytest.mark.parametrize("backend", ["numpy", "auto"])
+@pytest.mark.parametrize("backend", ["numpy", "numba"])
 def test_step_metrics_per_swarm_equal_brute_force(moved, backend):
     snap, forces, cfg = moved
     lost = np.array([0.0, 2.0, 0.0])

@@ -4,7 +4,6 @@ any error."""
 
 from __future__ import annotations
 
-import copy
 import os
 import re
 from pathlib import Path
@@ -13,6 +12,8 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from swarm_region_env.config.legacy import migrate, scenario_kind
+from swarm_region_env.config.merging import deep_merge
 from swarm_region_env.config.sections import UNIONS, union_member, union_tag
 from swarm_region_env.config.swarm import SwarmConfig
 from swarm_region_env.errors import ConfigError
@@ -100,7 +101,7 @@ def list_scenarios(kind: str | None = None) -> list[str]:
     names = sorted(_scenario_files())
     if kind is None:
         return names
-    kind = "level" if kind == "learner" else kind
+    kind = scenario_kind(kind)
     if kind not in SCENARIO_KINDS:
         raise ConfigError(f"kind: unknown scenario kind {kind!r}; allowed: {', '.join(SCENARIO_KINDS)}")
     return [n for n in names if scenario_data(n).get("kind", "custom") == kind]
@@ -142,37 +143,16 @@ def parse_set(items: list[str]) -> dict[str, Any]:
     return out
 
 
-def deep_merge(base: dict[str, Any], update: dict[str, Any]) -> dict[str, Any]:
-    """``base`` with ``update`` merged in key by key, at any depth; a dotted key (``"motion.s1.knots"``) is
-    the nested mapping it names, also where ``base`` does not hold its parents yet."""
-    out = copy.deepcopy(base)
-    for key, value in update.items():
-        if isinstance(key, str) and "." in key:
-            head, rest = key.split(".", 1)
-            value, key = {rest: value}, head
-        if isinstance(value, dict):
-            out[key] = deep_merge(out[key] if isinstance(out.get(key), dict) else {}, value)
-        else:
-            out[key] = copy.deepcopy(value)
-    return out
-
-
 def merge_layer(base: dict[str, Any], layer: dict[str, Any]) -> dict[str, Any]:
     """:func:`deep_merge` of one config layer over the layers below it, with the rules of the config's
     unions (:data:`UNIONS`): a layer that names another member than ``base`` (``region: {shape:
     square}`` over a circle, ``interface: paper`` over a level's learner) replaces the section instead of
-    merging with it; the bare name ``interface: learner`` is ``{name: learner}``; and ``learner:``, the
-    older spelling of the learner interface's settings (saved runs' configs use it), merges into
-    ``interface`` where the layer selects the learner or no interface, and is dropped where it selects
-    another (the settings never applied there)."""
+    merging with it; the bare name ``interface: learner`` is ``{name: learner}``; and the older spellings
+    are read as their current ones (:func:`legacy.migrate`)."""
     layer = deep_merge({}, layer)  # dotted keys as the mappings they name
     if isinstance(layer.get("interface"), str):
         layer["interface"] = {"name": layer["interface"]}
-    iface = layer.get("interface", {})
-    if isinstance(layer.get("learner"), dict) and isinstance(iface, dict):
-        legacy = layer.pop("learner")
-        if iface.get("name", "learner") == "learner":
-            layer["interface"] = deep_merge(legacy, iface)
+    layer = migrate(layer)  # the older spellings (config/legacy.py)
     for key, (tag, default) in UNIONS.items():
         new, below = layer.get(key), base.get(key)
         if isinstance(new, dict) and tag in new and isinstance(below, dict) and new[tag] != below.get(tag, default):
