@@ -4,8 +4,8 @@ Every API hands the engine its actions through here, and an action outside the b
 component (as VMAS clamps to its ``u_range``), so no caller gets a faster robot than the task allows;
 NaN and inf are errors.
 
-One mapping each way: :func:`to_command` turns actions (R, 2) into the forces or the velocity
-command the world applies, :func:`force_to_action` turns a force into the action that commands
+One mapping each way: :func:`forces` and :func:`to_command` turn actions (R, 2) into the forces or the
+velocity command the world applies, :func:`force_to_action` turns a force into the action that commands
 it (for a controller that computes forces). Units: N, m/s; see :class:`config.ActionConfig`.
 """
 
@@ -107,21 +107,13 @@ def forces(actions: np.ndarray, action: ActionConfig, n: int, name: Callable[[in
     return u
 
 
-def saturate(u: np.ndarray, u_max: float) -> np.ndarray:
-    """Forces (N, 2) scaled down, in place, to ‖u‖ ≤ u_max."""
-    norm = np.hypot(u[:, 0], u[:, 1])
-    over = norm > u_max
-    if np.any(over):
-        u[over] *= (u_max / norm[over])[:, None]
-    return u
-
-
 def flow_velocity(snap: Snapshot) -> np.ndarray:
-    """(R, 2): the velocity of the region point each robot sits on, ẋ_o − C⁻¹ Ċ (x − x_o), m/s
-    (einsum for every K: a BLAS matmul could fuse multiply and add, and differ by CPU)."""
+    """(R, 2): the velocity of the region point each robot sits on, ẋ_o − C⁻¹ Ċ (x − x_o), m/s: the
+    kernel of the flow-relative command (:func:`kernels.flow_velocity_targets`) with no command on top."""
     st = snap.region
-    A = np.einsum("kij,kjl->kil", st.C_inv, st.C_dot)[snap.swarm]
-    return st.xo_dot[snap.swarm] - np.einsum("nij,nj->ni", A, snap.rel)
+    th = st.theta[snap.swarm]
+    return kernels.flow_velocity_targets(np.zeros((snap.num_rows, 2)), st.xo_dot, st.C_inv, st.C_dot, snap.rel,
+                                         snap.swarm, np.cos(th), np.sin(th))
 
 
 def region_axes(snap: Snapshot) -> np.ndarray:
@@ -132,12 +124,12 @@ def region_axes(snap: Snapshot) -> np.ndarray:
 
 
 def to_command(actions: np.ndarray, action: ActionConfig, snap: Snapshot, flow_velocity_targets=None
-               ) -> np.ndarray | VelocityCommand:
-    """What checked actions (R, 2) command: forces (R, 2), N, saturated to u_max, or a velocity command
-    (the flow-relative target by the backend's ``flow_velocity_targets``, default the kernel's)."""
-    a = actions * physical_bound(action) if action.scale == "normalized" else actions.copy()
+               ) -> VelocityCommand:
+    """What checked velocity actions (R, 2) command: a velocity command (the flow-relative target by the
+    backend's ``flow_velocity_targets``, default the kernel's). Force actions go through :func:`forces`."""
     if action.kind == "force":
-        return saturate(a, action.u_max)
+        raise ValueError("to_command: force actions command forces; use actions.forces (the force kernel)")
+    a = actions * physical_bound(action) if action.scale == "normalized" else actions.copy()
     if action.kind == "flow_velocity":
         st = snap.region
         th = st.theta[snap.swarm]

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from swarm_region_env import neighbors
-from swarm_region_env.actions import first_non_finite, saturate
+from swarm_region_env.actions import first_non_finite
 from swarm_region_env.backend import Backend, register_backend
 from swarm_region_env.config import RewardConfig
 from swarm_region_env.interfaces.learner import LearnerInterface
@@ -255,6 +255,15 @@ def contact_counts(records: list[np.ndarray], rows_of, swarm: np.ndarray, n: int
     new_pairs += np.bincount(swarm[a[first & pair]], minlength=num_swarms)
     new_walls += np.bincount(swarm[wall_rows[first[walled]]], minlength=num_swarms)
     return robot, wall, new_pairs, new_walls
+
+
+def saturate(u: np.ndarray, u_max: float) -> np.ndarray:
+    """Forces (N, 2) scaled down, in place, to ‖u‖ ≤ u_max."""
+    norm = np.hypot(u[:, 0], u[:, 1])
+    over = norm > u_max
+    if np.any(over):
+        u[over] *= (u_max / norm[over])[:, None]
+    return u
 
 
 def force_command(a: np.ndarray, box: float, factor: float, u_max: float) -> tuple[np.ndarray, int]:
