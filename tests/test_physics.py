@@ -5,6 +5,7 @@ import pytest
 
 from swarm_region_env import make
 from swarm_region_env.physics import World
+from tests import oracles
 
 
 def closed_form(t, M, beta, u, v0=0.0):
@@ -109,10 +110,10 @@ def test_robot_pushed_into_wall_at_u_max_never_enters_it(start, direction, dt):
     touched, closest, fastest = 0, np.inf, 0.0
     for _ in range(round(1.0 / dt)):
         res = env.step_arrays(a)
-        x = env.positions
-        assert not env.world.inside_walls(x).any()
+        _, distance = oracles.wall_vectors(env.positions, *env.world.wall_boxes, 5.0)  # 0 inside a wall
+        assert (distance > 0).all()
         touched += int(res.infos["wall_contacts"][0] > 0)
-        closest = min(closest, env.world.wall_vectors(x, 5.0)[1][0])
+        closest = min(closest, distance[0])
         fastest = max(fastest, np.linalg.norm(env.velocities))
     assert touched > 0.1 / dt
     # Semi-implicit Euler moves a body by v·dt before pymunk sees the contact: an impact sinks
