@@ -125,7 +125,7 @@ def test_robot_pushed_into_wall_at_u_max_never_enters_it(start, direction, dt):
     assert closest > radius - fastest * dt - slop
     if direction != (1.0, 0.3):  # the sliding robot has left the wall's end by now
         pressed = cfg.action.u_max * dt**2 / (1.0 * cfg.physics.overlap_correction) + slop
-        depth = radius - env.world.wall_vectors(x, 5.0)[1][0]
+        depth = radius - distance[0]  # at the last step
         assert depth < 1.05 * pressed
         if dt == 1e-3:
             assert depth < 1e-3
