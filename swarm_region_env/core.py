@@ -30,7 +30,7 @@ from swarm_region_env.episodes import Episodes
 from swarm_region_env.errors import NonFiniteStateError
 from swarm_region_env.global_state import global_state, state_bounds
 from swarm_region_env.interfaces import make_interface
-from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, full_metrics, manoeuvre_window
+from swarm_region_env.metrics import EpisodeMetrics, EpisodeRecord, current_metrics, manoeuvre_window, state_metrics
 from swarm_region_env.motion import RegionMotion, flow_velocity, to_world
 from swarm_region_env.phases import INFO_KEYS, NO_ARRIVALS, Arrivals, CoreStep, Ends, Paid
 from swarm_region_env.physics import Contacts, World
@@ -309,9 +309,8 @@ class SwarmBatch:
         else:
             ended, any_ended = time_up, any_up
         if any_ended:
-            for k in np.flatnonzero(ended):
-                self.episodes.final[k] = full_metrics(snap, int(k), cfg.spacing_radius, cfg.inside_tolerance,
-                                                      self.episodes.lost[k], self._formation_d2)
+            for k in np.flatnonzero(ended):  # the last row has the rest of the final state's metrics
+                self.episodes.final[k] = state_metrics(snap, int(k))
             self.clock = self.clock.ended(ended)
         return Ends(truncated, ended, any_ended, bool(any_up and truncated.any()), contacts_all, inside)
 
@@ -419,15 +418,11 @@ class SwarmBatch:
         return global_state(self.snapshot, self.slots, self._state_bounds).astype(np.float32)
 
     def metrics(self, k: int = 0) -> dict[str, float]:
-        """Swarm k's metrics of the current state (see :mod:`swarm_region_env.metrics`)."""
-        cfg = self.config
-        m = full_metrics(self.snapshot, k, cfg.spacing_radius, cfg.inside_tolerance, self.episodes.lost[k],
-                         self._formation_d2)
-        rows = self.snapshot.rows_of(k)
-        x = self.snapshot.x[rows]
-        m["time"] = float(self.time[k])
-        m["robots_inside_walls"] = int(np.count_nonzero(self.snapshot.wall_distance[rows] <= 0.0)) if self.walls else 0
-        m["centroid_lag"] = float(self.snapshot.region.xo[k, 0] - x[:, 0].mean()) if len(x) else 0.0
-        if self.walls:
-            m["robots_before_obstacle"] = int(np.count_nonzero(x[:, 0] < self.wall_far_side))
-        return m
+        """Swarm k's metrics of the current state (see :mod:`swarm_region_env.metrics`): the step kernel's of
+        this state (no force, no contact begun) and :func:`metrics.state_metrics`."""
+        cfg, K = self.config, self.num_swarms
+        zeros = np.zeros(K, dtype=np.int64)
+        rows = self.backend.step_metrics(self.snapshot, np.zeros((self.world.num_robots, 2)), self.control_dt,
+                                         cfg.spacing_radius, cfg.inside_tolerance, bool(self.walls),
+                                         self.wall_far_side, zeros, zeros, self.episodes.lost, self._formation_d2)
+        return current_metrics(rows[k], self.snapshot, k)

@@ -27,7 +27,7 @@ Names (keys of the dicts returned; per step unless said):
     fraction_in_formation_80 … _100  the same at the spacing thresholds SCORE_SPACINGS (0.80 … 1.00 r·s,
                           whatever formation_spacing is); the benchmark's primary score, ``formation_score``,
                           is their time averages' mean (:meth:`EpisodeMetrics.summary`)
-  and of the final state only (:func:`full_metrics`):
+  and of a state only (:func:`state_metrics`; the final state's in an episode summary):
     mean_outside_distance, outside_distance_p50/p90/p99  distribution of the outside distance
     spacing_violations    pairs with g_ij > 0
     robots_in_contact, robots_touching_wall  robots in contact now
@@ -103,43 +103,36 @@ def outside_distances(region, C_inv: np.ndarray, swarm: np.ndarray, y: np.ndarra
     return out
 
 
-def out_of_formation(snap, tolerance: float, formation_d2: float) -> np.ndarray:
-    """(R,) bool: robots not in formation: farther than ``tolerance`` (m) outside, touching a robot, or
-    with a neighbour closer than √formation_d2 in the region frame (a spacing pair, ‖y_i − y_j‖ < r)."""
-    bad = (snap.outside > tolerance) | (snap.contacts_robot > 0)
-    if len(snap.spacing_pairs):
-        close = snap.spacing_pairs[snap.spacing_d2 < formation_d2]
-        bad[close[:, 0]] = True
-        bad[close[:, 1]] = True
-    return bad
+STATE_KEYS = ("mean_outside_distance", "outside_distance_p50", "outside_distance_p90", "outside_distance_p99",
+              "spacing_violations", "robots_in_contact", "robots_touching_wall")
+# the step metrics that are about the step, not the state it left (forces, contacts that began)
+_STEP_ONLY = ("max_force", "mean_force", "effort", "collisions_began", "wall_hits_began")
 
 
-def full_metrics(snap, k: int, r: float, tolerance: float, lost: float = 0.0, formation_d2: float = 0.0
-                 ) -> dict[str, float]:
-    """Swarm k's metrics of the current state, with the distribution of the outside distance."""
+def state_metrics(snap, k: int) -> dict[str, float]:
+    """What the per-step metrics do not say of swarm k's current state (:data:`STATE_KEYS`): the distribution
+    of the outside distance, the spacing pairs, the robots in contact now. The rest of a state's metrics are
+    the step kernel's (:func:`current_metrics`)."""
     rows = snap.rows_of(k)
-    in_formation = ~out_of_formation(snap, tolerance, formation_d2)[rows]
-    outside, f = snap.outside[rows], snap.f[rows]
-    n = outside.size
-    denom = max(n + lost, 1)
+    outside = snap.outside[rows]
     in_pair = snap.swarm[snap.spacing_pairs[:, 0]] == k if len(snap.spacing_pairs) else np.zeros(0, dtype=bool)
-    d2 = snap.spacing_d2[in_pair]
     out_only = outside[outside > 0]
-    p50, p90, p99 = np.percentile(outside, [50, 90, 99]) if n else (0.0, 0.0, 0.0)
-    nearest = snap.neighbor_distance[rows, 0] if snap.neighbor_distance.shape[1] else np.full(n, np.inf)
+    p50, p90, p99 = np.percentile(outside, [50, 90, 99]) if outside.size else (0.0, 0.0, 0.0)
     return {
-        "fraction_inside": float(np.count_nonzero(outside <= tolerance) / denom),
-        "fraction_in_formation": float(np.count_nonzero(in_formation) / denom),
-        "fraction_strictly_inside": float(np.count_nonzero(f.max(axis=1, initial=-np.inf) <= 0.0) / denom),
-        "max_outside_distance": float(outside.max(initial=0.0)),
-        "min_pair_distance": float(nearest.min(initial=np.inf)),
-        "min_pair_distance_over_rs": min(float(np.sqrt(d2.min())) / r if d2.size else np.inf, 1.0),
         "mean_outside_distance": float(out_only.mean()) if out_only.size else 0.0,
         "outside_distance_p50": float(p50), "outside_distance_p90": float(p90), "outside_distance_p99": float(p99),
-        "spacing_violations": int(d2.size),
+        "spacing_violations": int(np.count_nonzero(in_pair)),
         "robots_in_contact": int(np.count_nonzero(snap.contacts_robot[rows])),
         "robots_touching_wall": int(np.count_nonzero(snap.contacts_wall[rows])),
     }
+
+
+def current_metrics(row: np.ndarray, snap, k: int) -> dict[str, float]:
+    """Swarm k's metrics of a state: its step-metrics ``row`` (len(STEP_KEYS),; the kernel's, of that state)
+    without the step-only keys, and :func:`state_metrics`."""
+    out = {key: float(v) for key, v in zip(STEP_KEYS, row, strict=True) if key not in _STEP_ONLY}
+    out.update(state_metrics(snap, k))
+    return out
 
 
 class EpisodeRecord:

@@ -19,7 +19,7 @@ from swarm_region_env.config import RewardConfig
 from swarm_region_env.interfaces.learner import LearnerInterface
 from swarm_region_env.interfaces.learner import saturate as saturate_unit
 from swarm_region_env.kernels import PassArrays
-from swarm_region_env.metrics import _COL, SCORE_KEYS, SCORE_SPACINGS, STEP_KEYS, out_of_formation, outside_distances
+from swarm_region_env.metrics import _COL, SCORE_KEYS, SCORE_SPACINGS, STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
 from swarm_region_env.observations import observation_layout, observation_size
 from swarm_region_env.regions import Region
@@ -132,6 +132,17 @@ def _extreme(values: np.ndarray, swarm: np.ndarray, K: int, op, initial: float) 
     out = np.full(K, initial)
     op.at(out, swarm, values)
     return out
+
+
+def out_of_formation(snap, tolerance: float, formation_d2: float) -> np.ndarray:
+    """(R,) bool: robots not in formation: farther than ``tolerance`` (m) outside, touching a robot, or
+    with a neighbour closer than √formation_d2 in the region frame (a spacing pair, ‖y_i − y_j‖ < r)."""
+    bad = (snap.outside > tolerance) | (snap.contacts_robot > 0)
+    if len(snap.spacing_pairs):
+        close = snap.spacing_pairs[snap.spacing_d2 < formation_d2]
+        bad[close[:, 0]] = True
+        bad[close[:, 1]] = True
+    return bad
 
 
 def step_metrics(snap, forces: np.ndarray, dt: float, r: float, tolerance: float, walls: bool,

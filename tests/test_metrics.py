@@ -8,7 +8,7 @@ import pytest
 
 from swarm_region_env import make_vector
 from swarm_region_env.backend import make_backend
-from swarm_region_env.metrics import STEP_KEYS, EpisodeMetrics, EpisodeRecord, full_metrics, lyapunov, lyapunov_rate
+from swarm_region_env.metrics import STEP_KEYS, EpisodeMetrics, EpisodeRecord, lyapunov, lyapunov_rate, state_metrics
 
 
 @pytest.fixture(scope="module")
@@ -49,9 +49,9 @@ def test_step_metrics_per_swarm_equal_brute_force(moved, backend):
             assert row[k, col[key]] == pytest.approx(value, rel=1e-12, abs=1e-15), (key, k)
 
 
-def test_full_metrics_distribution(moved):
-    snap, _, cfg = moved
-    m = full_metrics(snap, 1, cfg.spacing_radius, cfg.inside_tolerance)
+def test_state_metrics_distribution(moved):
+    snap, _, _ = moved
+    m = state_metrics(snap, 1)
     out = snap.outside[snap.swarm == 1]
     assert m["outside_distance_p90"] == pytest.approx(np.percentile(out, 90))
     assert m["mean_outside_distance"] == pytest.approx(out[out > 0].mean() if (out > 0).any() else 0.0)
