@@ -96,7 +96,7 @@ def fit(policy, optimizer, X: np.ndarray, Y: np.ndarray, settings: ImitationSett
     return float(np.mean(losses[-last:]))
 
 
-def train_imitation(cfg, out: Path, venv, model, progress: bool = False) -> dict[str, Any]:
+def train_imitation(cfg, out: Path, venv, model, progress: bool = False, report: str | None = None) -> dict[str, Any]:
     """DAgger on ``venv`` (a :class:`~baselines.sb3_vec_env.SwarmVecEnv` of in-process runners) into the
     policy of ``model`` (an SB3 PPO); writes ``curve.csv`` (one row per swarm episode) and ``imitation.csv``
     (one row per round: agent-steps, β, the share of swarms the expert drove, samples, and the mean squared
@@ -155,6 +155,9 @@ def train_imitation(cfg, out: Path, venv, model, progress: bool = False) -> dict
             rounds.writerow([r, steps, f"{beta:.6g}", f"{driven.mean():.4g}", len(data_x), f"{before:.6g}",
                              f"{loss:.6g}"])
             rf.flush()
+            if report:
+                print(f"{report}: DAgger round {r + 1} of {settings.rounds}, {steps / 1e6:.2f} M agent-steps, "
+                      f"loss {loss:.4g}", flush=True)
         bar.close()
     return {"timesteps": steps, "loss": loss, "samples": len(data_x)}
 

@@ -230,6 +230,29 @@ def curve_callback(path: Path):
     return Curve()
 
 
+def report_callback(label: str, total: int, every: float = 30.0):
+    """An SB3 callback printing one line of progress (``label``: agent-steps done of ``total``) at most every
+    ``every`` seconds: for runs without a progress bar (batches of runs in worker processes)."""
+    import time
+
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Report(BaseCallback):
+        def _on_training_start(self) -> None:
+            self._start = self._last = time.perf_counter()
+            print(f"{label}: training, {total / 1e6:g} M agent-steps", flush=True)
+
+        def _on_step(self) -> bool:
+            now = time.perf_counter()
+            if now - self._last >= every:
+                self._last = now
+                print(f"{label}: {self.num_timesteps / 1e6:.2f} M of {total / 1e6:g} M agent-steps "
+                      f"({now - self._start:.0f} s)", flush=True)
+            return True
+
+    return Report()
+
+
 def build_model(cfg: TrainConfig, venv, tb_dir: Path | None, timesteps: int):
     params = dict(cfg.hyperparams)
     policy_kwargs = dict(params.pop("policy_kwargs", {}))
@@ -261,8 +284,9 @@ def build_model(cfg: TrainConfig, venv, tb_dir: Path | None, timesteps: int):
     return model, planned
 
 
-def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
-    """Train and save; returns the path of ``model.zip``."""
+def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None = None) -> Path:
+    """Train and save; returns the path of ``model.zip``. ``progress``: SB3's progress bar; ``report``: instead,
+    a line of progress every 30 s under this label."""
     import torch
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
     from stable_baselines3.common.vec_env import VecNormalize
@@ -281,7 +305,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
 
         venv = make_vec_env(cfg, cfg.stage_env())
         model, _ = build_model(cfg, venv, None, cfg.total_timesteps)
-        train_imitation(cfg, out, venv, model, progress)
+        train_imitation(cfg, out, venv, model, progress, report)
         path = out / "model.zip"
         model.save(path)
         venv.close()
@@ -311,7 +335,8 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True) -> Path:
             steps = plan_rollout(steps, venv.num_envs, model.n_steps, model.batch_size)[2]
         checkpoint = CheckpointCallback(max(1, cfg.checkpoint_every // venv.num_envs), str(out / "checkpoints"),
                                         name_prefix="model")
-        model.learn(steps, callback=CallbackList([checkpoint, curve_callback(curve)]), progress_bar=progress,
+        callbacks = [checkpoint, curve_callback(curve)] + ([report_callback(report, steps)] if report else [])
+        model.learn(steps, callback=CallbackList(callbacks), progress_bar=progress,
                     reset_num_timesteps=(i == 0), tb_log_name=cfg.algo)
     path = out / "model.zip"
     model.save(path)

@@ -47,6 +47,7 @@ def run_job(job: tuple) -> str:
     if kind == "reference":
         for n in sizes:
             if not (out / folder(n) / "metrics.json").is_file():
+                print(f"reference {name}: evaluating at N = {n} on {episodes} {split} episodes", flush=True)
                 tuned = [p for p in available(name, n) if p not in REFERENCE_POLICIES]
                 evaluate([], [*REFERENCE_POLICIES, *tuned], name, episodes, out / folder(n), seed=first_seed,
                          overrides={"num_robots": n})
@@ -59,7 +60,8 @@ def run_job(job: tuple) -> str:
             run_job(("family", (first, level, size), seed, out.parent.parent / run_name(first, level, size)
                      / f"seed{seed}", episodes, sizes, first_seed))
         out.mkdir(parents=True, exist_ok=True)
-        train(TrainConfig.from_family(family, level, size, seed, runs=out.parent.parent), out, progress=False)
+        train(TrainConfig.from_family(family, level, size, seed, runs=out.parent.parent), out, progress=False,
+              report=f"{run_name(family, level, size)} seed {seed}")
     elif not model.is_file():
         cfg = TrainConfig.from_sources(Path(f"configs/train/{name}.yaml"), seed=seed)
         if cfg.init_from is not None:  # a second stage: the first (…/<first>/seed<S>/model.zip) under OUT, first
@@ -68,10 +70,11 @@ def run_job(job: tuple) -> str:
             cfg = TrainConfig.from_sources(Path(f"configs/train/{name}.yaml"), seed=seed,
                                            init_from=str(out.parent.parent / first / f"seed{seed}" / "model.zip"))
         out.mkdir(parents=True, exist_ok=True)
-        train(cfg, out, progress=False)
+        train(cfg, out, progress=False, report=f"{name} seed {seed}")
     trained = time.perf_counter() - start
     for n in sizes:
         if not (out / folder(n) / "metrics.json").is_file():
+            print(f"{out}: evaluating at N = {n} on {episodes} {split} episodes", flush=True)
             evaluate([str(model)], [], None, episodes, out / folder(n), seed=first_seed, overrides={"num_robots": n},
                      analytic=False)
     return f"train {name} seed {seed}: {trained:.0f} s training, {time.perf_counter() - start:.0f} s in all"
