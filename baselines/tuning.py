@@ -262,7 +262,7 @@ def tune_learner(family: str, level: str, trials: int, trial_steps: int, episode
         cfg = learner_config(family, level, space(trial), trial_steps, LEARNER_SEED_BASE + trial.number)
         run = folder / f"trial{trial.number:03d}"
         start = time.perf_counter()
-        train(cfg, run, progress=False)
+        train(cfg, run, progress=False, report=f"{name} trial {trial.number}")
         trial.set_user_attr("train_s", round(time.perf_counter() - start, 1))
         rows = evaluate([str(run / "model.zip")], [], None, len(seeds), run / "eval", seed=seeds[0], analytic=False)
         score = float(np.mean([r["formation_score"] for r in rows]))
