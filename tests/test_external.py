@@ -102,3 +102,19 @@ def test_the_compare_pages_worked_example_runs(tmp_path):
     assert [e["policy"] for e in data["episodes"]] == ["cleanrl-ppo"] * 2
     assert all(e["external"] and e["agent_steps"] == 1280 and e["split"] == "validation" for e in data["episodes"])
     assert "| cleanrl-ppo |" in res.stdout
+
+
+def test_a_shipped_models_stored_test_episodes_reproduce_bit_for_bit(tmp_path):
+    """Every shipped model with its test episodes beside it (scripts/ship_models.py) scores them again, bit for
+    bit, with the code that ships it: its first episode, every score of the row."""
+    pytest.importorskip("stable_baselines3", reason="the shipped models are SB3 zips ('rl' extra)")
+    shipped = sorted((ROOT / "docs" / "leaderboard" / "models").glob("*.episodes.json"))
+    if not shipped:
+        pytest.skip("no shipped model carries its test episodes yet")
+    for record in shipped:
+        stored = json.loads(record.read_text())["episodes"][0]
+        model = record.with_name(record.name.replace(".episodes.json", ".zip"))
+        rows = evaluate([str(model)], [], None, 1, tmp_path / model.stem, seed=stored["seed"], analytic=False,
+                        overrides={"num_robots": stored["num_robots"]})
+        for key in ("formation_score", "time_avg_fraction_in_formation", "collisions_per_robot", "return_per_robot"):
+            assert rows[0][key] == stored[key], (model.name, key, rows[0][key], stored[key])
