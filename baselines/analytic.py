@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from baselines.analytic_kernel import control_arrays
+from baselines.analytic_kernel import RegionFrame, RegionShape, control_arrays, control_gains
 from baselines.policy import Policy
 from swarm_region_env.actions import force_to_action
 from swarm_region_env.backend import make_backend
@@ -90,9 +90,9 @@ def control_terms(
     Bd = -B @ Cd @ B
     Ad = Bd @ Cd + B @ Cdd
     if compiled:
-        gain_vec = np.array([gains.alpha, gains.gamma, gains.K_s, gains.k_p, r, k_region, k_spacing], dtype=float)
-        out = control_arrays(obs, theta_hat, (C, Cd, A, B, Ad, Bd), st.xo_dot, st.xo_ddot, region.parameters,
-                             gain_vec, k_neighbors)
+        frame = RegionFrame(C, Cd, A, B, Ad, Bd, st.xo_dot, st.xo_ddot)
+        out = control_arrays(obs, theta_hat, frame, RegionShape(*region.parameters),
+                             control_gains(gains, r, k_region, k_spacing, k_neighbors))
         return ControlTerms(*out)
 
     dxd = xd - st.xo_dot

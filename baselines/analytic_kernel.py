@@ -8,10 +8,49 @@ neighbour slots of the observation. Used when the environment's kernels are on.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from swarm_region_env.kernels import jit
 from swarm_region_env.observations import observation_layout
+
+
+class RegionFrame(NamedTuple):
+    """The region's frame at a control step (2×2 each): C = RS, Ċ, A = C⁻¹Ċ, B = C⁻¹, Ȧ, Ḃ; and ẋ_o, ẍ_o (2,)."""
+
+    C: np.ndarray
+    C_dot: np.ndarray
+    A: np.ndarray
+    B: np.ndarray
+    A_dot: np.ndarray
+    B_dot: np.ndarray
+    xo_dot: np.ndarray
+    xo_ddot: np.ndarray
+
+
+class RegionShape(NamedTuple):
+    """The region's constraints (Region.parameters): per constraint the axes a, b, the power p and the factor."""
+
+    a: np.ndarray
+    b: np.ndarray
+    p: np.ndarray
+    factor: np.ndarray
+
+
+class ControlGains(NamedTuple):
+    """The controller's published gains (eq. 8–16), the spacing radius r (m), and where the paper observation
+    holds its K neighbour slots (``slots``, their relative positions from ``neighbors_at``)."""
+
+    alpha: float
+    gamma: float
+    K_s: float
+    k_p: float
+    r: float
+    k_region: float
+    k_spacing: float
+    slots: int
+    neighbors_at: int
 
 
 @jit
@@ -24,9 +63,15 @@ def _axis_terms(v, scale, p):
 
 
 @jit
-def _control(obs, theta_hat, C, Cd, A, B, Ad, Bd, xo_dot, xo_ddot, a, b, p, factor, gains, k, o_np, out):
-    alpha, gamma, K_s, k_p = gains[0], gains[1], gains[2], gains[3]
-    r, k_region, k_spacing = gains[4], gains[5], gains[6]
+def _control(obs, theta_hat, frame, shape, gains, out):
+    """Eq. 8–16 for every row of ``obs`` into ``out`` (5, N, 2): u, s, Δε, ẋ_r, ẍ_r; ``frame`` a
+    :class:`RegionFrame`, ``shape`` a :class:`RegionShape`, ``gains`` :class:`ControlGains`."""
+    C, Cd, A, B, Ad, Bd = frame.C, frame.C_dot, frame.A, frame.B, frame.A_dot, frame.B_dot
+    xo_dot, xo_ddot = frame.xo_dot, frame.xo_ddot
+    a, b, p, factor = shape.a, shape.b, shape.p, shape.factor
+    alpha, gamma, K_s, k_p = gains.alpha, gains.gamma, gains.K_s, gains.k_p
+    r, k_region, k_spacing = gains.r, gains.k_region, gains.k_spacing
+    k, o_np = gains.slots, gains.neighbors_at
     n = obs.shape[0]
     o_nv, o_mask = o_np + 2 * k, o_np + 4 * k
     for i in range(n):
@@ -85,13 +130,17 @@ def _control(obs, theta_hat, C, Cd, A, B, Ad, Bd, xo_dot, xo_ddot, a, b, p, fact
         out[4, i, 0], out[4, i, 1] = xrr0, xrr1
 
 
-def control_arrays(obs: np.ndarray, theta_hat: np.ndarray, frames: tuple[np.ndarray, ...], xo_dot: np.ndarray,
-                   xo_ddot: np.ndarray, params: tuple[np.ndarray, ...], gains: np.ndarray, k: int) -> np.ndarray:
-    """(5, N, 2): u, s, Δε, ẋ_r, ẍ_r. ``frames`` = (C, Ċ, A, B, Ȧ, Ḃ) (2×2 each), ``params`` the
-    region's (a, b, p, factor), ``gains`` (α, γ, K_s, k_p, r, k_l, k_ij)."""
+def control_arrays(obs: np.ndarray, theta_hat: np.ndarray, frame: RegionFrame, shape: RegionShape,
+                   gains: ControlGains) -> np.ndarray:
+    """(5, N, 2): u, s, Δε, ẋ_r, ẍ_r of paper observations ``obs`` (N, D) and estimates ``theta_hat`` (N, 2)."""
     out = np.empty((5, obs.shape[0], 2))
-    o_np = observation_layout(k)["neighbor_rel_position"][0].start
-    _control(np.ascontiguousarray(obs, dtype=np.float64), np.ascontiguousarray(theta_hat),
-             *(np.ascontiguousarray(m) for m in frames), np.ascontiguousarray(xo_dot), np.ascontiguousarray(xo_ddot),
-             *params, gains, k, o_np, out)
+    frame = RegionFrame(*(np.ascontiguousarray(m, dtype=np.float64) for m in frame))
+    _control(np.ascontiguousarray(obs, dtype=np.float64), np.ascontiguousarray(theta_hat), frame, shape, gains, out)
     return out
+
+
+def control_gains(gains, r: float, k_region: float, k_spacing: float, k: int) -> ControlGains:
+    """The :class:`ControlGains` of a scenario's ``ControllerConfig`` and constants, for K neighbour slots."""
+    return ControlGains(float(gains.alpha), float(gains.gamma), float(gains.K_s), float(gains.k_p), float(r),
+                        float(k_region), float(k_spacing), int(k),
+                        int(observation_layout(k)["neighbor_rel_position"][0].start))
