@@ -171,7 +171,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from baselines.evaluate import evaluate, format_table
-    from baselines.external import TORCH_SUFFIXES
+    from baselines.external import TORCH_SUFFIXES, Outside
     from baselines.policies import POLICIES
     from baselines.splits import split_seeds
 
@@ -190,10 +190,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         scenario_names(args.scenario)
     out = _free_folder(args.out)
     seed = args.seed if args.seed is not None else split_seeds(args.split, args.episodes)[0]
-    budget = {"agent_steps": args.agent_steps, "expert_labels": args.expert_labels}
+    outside = Outside(name=args.name, agent_steps=args.agent_steps, expert_labels=args.expert_labels)
     rows = evaluate(zips, [*args.policy, *modules], args.scenario, args.episodes, out, seed=seed,
                     overrides=_overrides(args), gif=args.gif, workers=args.workers, analytic=not args.no_analytic,
-                    name=args.name, external_budget=budget, progress=not args.quiet)
+                    outside=outside, progress=not args.quiet)
     print(format_table(rows))
     print(f"wrote {out / 'metrics.json'}, {out / 'table.md'}")
     return 0

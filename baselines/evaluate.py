@@ -21,7 +21,7 @@ from typing import Any
 from tqdm.auto import tqdm
 
 from baselines.analytic import PAPER_PERIOD, analytic_config
-from baselines.external import CallablePolicy, is_external, load_policy
+from baselines.external import CallablePolicy, Outside, is_external, load_policy
 from baselines.learned import LearnedPolicy
 from baselines.policies import POLICIES, make_policy
 from baselines.policy import Policy
@@ -95,14 +95,13 @@ def episode_row(cfg: SwarmConfig, policy: str, seed: int, summary: dict[str, Any
 
 def evaluate(models: list[str], policies: list[str], scenario: str | None, episodes: int, out: Path,
              seed: int = 1000, overrides: dict[str, Any] | None = None, gif: bool = False, workers: int = 1,
-             analytic: bool = True, external: list[Policy] | None = None, name: str | None = None,
-             external_budget: dict[str, Any] | None = None, progress: bool = False) -> list[dict[str, Any]]:
+             analytic: bool = True, outside: Outside | None = None, progress: bool = False) -> list[dict[str, Any]]:
     """Run every row on seeds seed..seed+episodes−1; write ``metrics.json`` and ``table.md``; the episode rows.
     ``analytic=False`` leaves the analytic rows out (a batch that evaluated them once already). ``policies``
     may name outside policies (``MODULE:ATTR``, ``file.py:ATTR``, a torch module ``.pt``;
-    :mod:`baselines.external`), whose row is ``name`` (one of them) or their own; ``external`` adds
-    :class:`Policy` objects (run in this process). Their rows are marked ``external`` and carry
-    ``external_budget`` (``agent_steps``, ``expert_labels``: what the method used, as its authors state it)."""
+    :mod:`baselines.external`), and ``outside`` (:class:`~baselines.external.Outside`) adds :class:`Policy`
+    objects (run in this process), names the one outside row and states their budget: their rows are
+    marked ``external`` and carry ``agent_steps`` and ``expert_labels`` as their authors state them."""
     if episodes < 1:
         raise ConfigError(f"--episodes: expected at least 1 episode, got {episodes}")
     overrides = overrides or {}
@@ -116,12 +115,13 @@ def evaluate(models: list[str], policies: list[str], scenario: str | None, episo
     else:
         task = load_config(scenario or "door_circle", **overrides)
     out.mkdir(parents=True, exist_ok=True)
-    outside = [p for p in policies if is_external(p)]
-    if name is not None and len(outside) + len(external or []) != 1:
-        raise UsageError(f"--name: names one outside policy, got {len(outside) + len(external or [])}")
+    outside = outside or Outside()
+    specs, external, name = [p for p in policies if is_external(p)], outside.policies, outside.name
+    if name is not None and len(specs) + len(external) != 1:
+        raise UsageError(f"--name: names one outside policy, got {len(specs) + len(external)}")
     listed = entries(task, models, [p for p in policies if not is_external(p)], analytic)
     own = [row for row, _, _ in listed]
-    listed += [(load_policy(p, name).name, p, task) for p in outside] + [(p.name, p, task) for p in external or []]
+    listed += [(load_policy(p, name).name, p, task) for p in specs] + [(p.name, p, task) for p in external]
     names = [row for row, _, _ in listed]
     for row in names[len(own):]:
         if row in POLICIES or row in own or names.count(row) > 1:
@@ -146,7 +146,7 @@ def evaluate(models: list[str], policies: list[str], scenario: str | None, episo
     bar.close()
     for row in rows:
         if row.get("external"):
-            row.update({k: v for k, v in (external_budget or {}).items() if v is not None})
+            row.update(outside.budget())
     write_metrics(out / "metrics.json", "evaluate", rows, KEYS, overrides)
     (out / "table.md").write_text(format_table(rows) + "\n")
     return rows
@@ -193,7 +193,7 @@ def evaluate_policy(policy: Policy | Any, scenario: str, num_robots: int | None 
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out) if out is not None else Path(tmp) / "eval"
         evaluate([], [], scenario, len(seeds), folder, seed=seeds[0], overrides=overrides, analytic=False,
-                 external=[policy], external_budget={"agent_steps": agent_steps, "expert_labels": expert_labels})
+                 outside=Outside([policy], agent_steps=agent_steps, expert_labels=expert_labels))
         rows = collect(folder)
     entries = [e for e in aggregate(rows) if e["policy"] == policy.name]
     return entries[0]

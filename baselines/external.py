@@ -24,6 +24,7 @@ import importlib
 import importlib.util
 import inspect
 import sys
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -33,6 +34,26 @@ from baselines.policy import Policy
 from swarm_region_env.errors import UsageError
 
 TORCH_SUFFIXES = (".pt", ".pth", ".ts")
+
+
+@dataclass
+class Outside:
+    """What an evaluation says of the outside policies beside its own rows (:func:`baselines.evaluate.evaluate`).
+
+    Attributes:
+        policies: :class:`Policy` objects to evaluate too (in this process).
+        name: the row name of the one outside policy (its spec's ATTR by default).
+        agent_steps, expert_labels: the budget their authors state, carried by their rows.
+    """
+
+    policies: list[Policy] = field(default_factory=list)
+    name: str | None = None
+    agent_steps: int | None = None
+    expert_labels: int | None = None
+
+    def budget(self) -> dict[str, int]:
+        return {k: v for k, v in (("agent_steps", self.agent_steps), ("expert_labels", self.expert_labels))
+                if v is not None}
 
 
 class CallablePolicy(Policy):

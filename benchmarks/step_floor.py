@@ -75,10 +75,10 @@ def floor_step(env, actions: np.ndarray | None = None):
                                       w.w_spacing, w.w_effort, w.w_collision, dt, no_terms)
         kernels.account(reward, reward.copy(), world.swarm, core.slot, core.episodes.returns,
                         core.episodes.paper_returns, up, counts[0], counts[1], a.outside, cfg.inside_tolerance)
-        kernels._step_metrics(world.swarm, a.outside, a.f, a.neighbor_distance, a.spacing_pairs, a.spacing_d2,
-                              a.wall_distance, a.x, states.xo, u, t, dt, cfg.spacing_radius, cfg.inside_tolerance,
-                              True, core.wall_far_side, counts[2], counts[3], core.episodes.lost, counts[0], 0.0,
-                              score_d2, np.empty((K, len(STEP_KEYS))))
+        kernels.step_metrics((world.swarm, a.outside, a.f, a.neighbor_distance, a.spacing_pairs, a.spacing_d2,
+                              a.wall_distance, a.x, states.xo, u, t, counts[2], counts[3], core.episodes.lost,
+                              counts[0]), (dt, cfg.spacing_radius, cfg.inside_tolerance, True, core.wall_far_side,
+                                           0.0, score_d2), np.empty((K, len(STEP_KEYS))))
         return obs, reward
     return step
 

@@ -89,6 +89,9 @@ class Backend:
                                        constants, terms)
         return total, terms
 
+    # the learner's observation (R, D) of the step's arrays and the scenario's constants (kernels.LEARNER_ARRAYS,
+    # kernels.LEARNER_CONSTANTS)
+    learner_observations = staticmethod(kernels.learner_observations)
     # out = v + dt/M (u − β v): the semi-implicit velocity step (rows (P, 2); β, dt/M (P, 1))
     velocity_update = staticmethod(kernels.semi_implicit_velocity)
     # the same after a velocity command's P loop u = gain (v_cmd − v), ‖u‖ ≤ u_max
@@ -155,10 +158,12 @@ class Backend:
                      lost, formation_d2=0.0) -> np.ndarray:
         """One step's metrics of K swarms, (K, len(STEP_KEYS)) in :data:`metrics.STEP_KEYS` order."""
         out = np.empty((len(snap.region), len(STEP_KEYS)))
-        kernels._step_metrics(snap.swarm, snap.outside, snap.f, snap.neighbor_distance, snap.spacing_pairs,
-                              snap.spacing_d2, snap.wall_distance, snap.x, snap.region.xo, forces, snap.region.t, dt,
-                              r, tolerance, walls, wall_far_side, new_collisions, new_wall_hits, lost,
-                              snap.contacts_robot, float(formation_d2), _score_d2(r), out)
+        arrays = (snap.swarm, snap.outside, snap.f, snap.neighbor_distance, snap.spacing_pairs, snap.spacing_d2,
+                  snap.wall_distance, snap.x, snap.region.xo, forces, snap.region.t, new_collisions, new_wall_hits,
+                  lost, snap.contacts_robot)  # kernels.METRIC_ARRAYS
+        constants = (float(dt), float(r), float(tolerance), bool(walls), float(wall_far_side), float(formation_d2),
+                     _score_d2(r))  # kernels.METRIC_CONSTANTS
+        kernels.step_metrics(arrays, constants, out)
         return out
 
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from baselines.evaluate import evaluate, evaluate_policy
-from baselines.external import load_policy
+from baselines.external import Outside, load_policy
 from swarm_region_env.errors import UsageError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -44,7 +44,7 @@ def test_an_outside_function_and_a_torch_module_give_the_built_in_zero_row(tmp_p
             assert a["seed"] == b["seed"] and all(a[k] == b[k] for k in KEYS)
     with pytest.raises(UsageError, match="the row name 'zero' is taken"):
         evaluate([], ["tests.test_external:zeros"], "level3_door", 1, tmp_path / "e2", seed=500, analytic=False,
-                 name="zero")
+                 outside=Outside(name="zero"))
 
 
 def test_load_policy_takes_classes_instances_callables_and_files_and_names_what_is_wrong(tmp_path):

@@ -68,3 +68,58 @@ def test_the_circle_finder_finds_one():
 def test_no_module_above_450_lines():
     long = {str(p.relative_to(ROOT)): n for p in _modules().values() if (n := len(p.read_text().splitlines())) > 450}
     assert not long, long
+
+
+def test_no_function_takes_more_than_12_parameters():
+    wide = []
+    for path in _modules().values():
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                a = node.args
+                names = [x.arg for x in (*a.posonlyargs, *a.args, *a.kwonlyargs)] + [a.vararg, a.kwarg]
+                count = sum(1 for x in names if x is not None and x not in ("self", "cls"))
+                if count > 12:
+                    wide.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name} ({count})")
+    assert not wide, wide
+
+
+def test_the_kernels_index_constants_are_their_names_positions():
+    """Every tuple a kernel reads by compile-time index, and every packed layout, has one constant per name,
+    in the names' order: generated from the named layout, held to it here."""
+    import importlib
+
+    from swarm_region_env import kernels
+    from swarm_region_env.interfaces.learner import learner_layout
+    from swarm_region_env.metrics import STEP_KEYS
+
+    # the modules (the kernels' namespace has a function named observations)
+    km, ko, kr = (importlib.import_module(f"swarm_region_env.kernels.{m}") for m in ("metrics", "observations",
+                                                                                    "regions"))
+
+    groups = [
+        (km.METRIC_ARRAYS, [km.A_SWARM, km.A_OUTSIDE, km.A_F, km.A_NEAREST, km.A_PAIRS, km.A_D2, km.A_WALL, km.A_X,
+                            km.A_XO, km.A_FORCES, km.A_T, km.A_NEW_PAIRS, km.A_NEW_WALLS, km.A_LOST, km.A_CONTACTS]),
+        (km.METRIC_CONSTANTS, [km.C_DT, km.C_R, km.C_TOL, km.C_WALLS, km.C_FAR_SIDE, km.C_FORMATION_D2,
+                               km.C_SCORE_D2]),
+        (ko.LEARNER_ARRAYS, [ko.L_Y, ko.L_V, ko.L_REL, ko.L_XO_DOT, ko.L_C, ko.L_C_DOT, ko.L_S, ko.L_S_DOT,
+                             ko.L_THETA_DOT, ko.L_SWARM, ko.L_OUTSIDE, ko.L_NEIGHBORS, ko.L_WALL_VEC, ko.L_WALL_DIST,
+                             ko.L_COS, ko.L_SIN]),
+        (ko.LEARNER_CONSTANTS, [ko.Q_EXTENT, ko.Q_VSCALE, ko.Q_SPACING, ko.Q_WALL_RANGE, ko.Q_SPEED, ko.Q_OFFSETS,
+                                ko.Q_LO, ko.Q_HI]),
+        (ko.LEARNER_FIELDS, [ko.F_POS, ko.F_VEL, ko.F_OUT, ko.F_PHASE, ko.F_NPOS, ko.F_NVEL, ko.F_MASK, ko.F_WALL,
+                             ko.F_WALL_DIST, ko.F_SPEED]),
+        (kr.STATE_ARRAYS, [kr.R_XO, kr.R_XO_DOT, kr.R_ANGLE, kr.R_S, kr.R_S_DOT, kr.R_S_DDOT, kr.R_C, kr.R_C_DOT,
+                           kr.R_C_DDOT, kr.R_C_INV]),
+    ]
+    for names, constants in groups:
+        assert constants == list(range(len(names))), names
+    assert tuple(learner_layout(12, speed=True)) == ko.LEARNER_FIELDS  # the layout the offsets are read by
+    columns = {"time": km.K_TIME, "robots": km.K_ROBOTS, "lost": km.K_LOST, "fraction_inside": km.K_INSIDE,
+               "fraction_strictly_inside": km.K_STRICT, "max_outside_distance": km.K_MAX_OUT,
+               "min_pair_distance": km.K_MIN_NEAR, "min_pair_distance_over_rs": km.K_MIN_RS,
+               "robots_inside_walls": km.K_IN_WALLS, "centroid_lag": km.K_LAG,
+               "robots_before_obstacle": km.K_BEFORE, "max_force": km.K_MAX_F, "mean_force": km.K_MEAN_F,
+               "effort": km.K_EFFORT, "collisions_began": km.K_NEW_PAIRS, "wall_hits_began": km.K_NEW_WALLS,
+               "fraction_in_formation": km.K_FORMED}
+    assert all(STEP_KEYS[i] == key for key, i in columns.items())
+    assert kernels.METRIC_ARRAYS is km.METRIC_ARRAYS and kernels.LEARNER_FIELDS is ko.LEARNER_FIELDS

@@ -44,7 +44,6 @@ from functools import cache
 import gymnasium
 import numpy as np
 
-from swarm_region_env import kernels
 from swarm_region_env.backend import Backend
 from swarm_region_env.config import LearnerConfig, SwarmConfig
 from swarm_region_env.kernels import LEARNER_TERMS, LearnerRewardConstants
@@ -134,11 +133,11 @@ class LearnerInterface:
         cfg, st = self.cfg, snap.region
         th = st.theta[snap.swarm]
         lo, hi = self._bounds
-        return kernels.learner_observations(
-            snap.y, snap.v, snap.rel, st.xo_dot, st.C, st.C_dot, st.s, st.s_dot, st.theta_dot, snap.swarm,
-            snap.outside, snap.neighbors, snap.wall_vector, snap.wall_distance, np.cos(th), np.sin(th),
-            float(self.extent), float(self.settings.velocity_scale), float(cfg.spacing_radius),
-            float(cfg.sensing.wall_range), float(self.speed), self._offsets, lo, hi)
+        return self.backend.learner_observations(
+            (snap.y, snap.v, snap.rel, st.xo_dot, st.C, st.C_dot, st.s, st.s_dot, st.theta_dot, snap.swarm,
+             snap.outside, snap.neighbors, snap.wall_vector, snap.wall_distance, np.cos(th), np.sin(th)),
+            (float(self.extent), float(self.settings.velocity_scale), float(cfg.spacing_radius),
+             float(cfg.sensing.wall_range), float(self.speed), self._offsets, lo, hi))
 
     @property
     def observation_space_bounds(self) -> tuple[np.ndarray, np.ndarray]:

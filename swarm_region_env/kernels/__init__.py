@@ -7,7 +7,7 @@ and the whole observation pass, from pymunk's body records: region frame, constr
 neighbour table, spacing pairs, outside distances, wall vectors), :func:`force_command`,
 the velocity update, :func:`paper_reward` or the learner's :func:`learner_reward`, the
 observations (:func:`_observations`, :func:`learner_observations`), :func:`account` and
-:func:`_step_metrics`. These are the package's one implementation
+:func:`step_metrics`. These are the package's one implementation
 of each; ``tests/oracles.py`` holds the numpy references the tests hold them to (same neighbours
 and ties; values bit for bit, each kernel doing the reference's operations in its order, sums as
 numpy's einsum sums them).
@@ -29,7 +29,9 @@ from swarm_region_env.kernels.fused import (  # noqa: F401 (the kernels' one nam
     _take,
 )
 from swarm_region_env.kernels.metrics import (  # noqa: F401 (the kernels' one namespace)
-    _step_metrics,
+    METRIC_ARRAYS,
+    METRIC_CONSTANTS,
+    step_metrics,
 )
 from swarm_region_env.kernels.neighbors import (  # noqa: F401 (the kernels' one namespace)
     _MAX_CELLS_PER_ROBOT,
@@ -40,6 +42,9 @@ from swarm_region_env.kernels.neighbors import (  # noqa: F401 (the kernels' one
     spacing,
 )
 from swarm_region_env.kernels.observations import (  # noqa: F401 (the kernels' one namespace)
+    LEARNER_ARRAYS,
+    LEARNER_CONSTANTS,
+    LEARNER_FIELDS,
     _observations,
     _wall_vectors,
     learner_observations,

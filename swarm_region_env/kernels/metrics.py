@@ -7,15 +7,39 @@ import math
 import numpy as np
 
 from swarm_region_env.kernels._jit import jit
+from swarm_region_env.metrics import STEP_KEYS
+
+# What step_metrics reads, by name: the step's arrays (one tuple) and the scenario's constants (another). A
+# tuple is read by a compile-time index, one constant per name, generated here from the names (and held to
+# them in tests/test_kernels.py): numba types a plain tuple as fast as separate arguments, a namedtuple not.
+METRIC_ARRAYS = ("swarm", "outside", "f", "neighbor_distance", "pairs", "d2", "wall_distance", "x", "xo", "forces",
+                 "t", "new_pairs", "new_walls", "lost", "contacts")
+(A_SWARM, A_OUTSIDE, A_F, A_NEAREST, A_PAIRS, A_D2, A_WALL, A_X, A_XO, A_FORCES, A_T, A_NEW_PAIRS, A_NEW_WALLS,
+ A_LOST, A_CONTACTS) = range(len(METRIC_ARRAYS))
+METRIC_CONSTANTS = ("dt", "r", "tolerance", "walls", "far_side", "formation_d2", "score_d2")
+C_DT, C_R, C_TOL, C_WALLS, C_FAR_SIDE, C_FORMATION_D2, C_SCORE_D2 = range(len(METRIC_CONSTANTS))
+# the output's columns, from STEP_KEYS (the score's thresholds fill the last ones)
+(K_TIME, K_ROBOTS, K_LOST, K_INSIDE, K_STRICT, K_MAX_OUT, K_MIN_NEAR, K_MIN_RS, K_IN_WALLS, K_LAG, K_BEFORE,
+ K_MAX_F, K_MEAN_F, K_EFFORT, K_NEW_PAIRS, K_NEW_WALLS, K_FORMED) = (STEP_KEYS.index(k) for k in (
+    "time", "robots", "lost", "fraction_inside", "fraction_strictly_inside", "max_outside_distance",
+    "min_pair_distance", "min_pair_distance_over_rs", "robots_inside_walls", "centroid_lag",
+    "robots_before_obstacle", "max_force", "mean_force", "effort", "collisions_began", "wall_hits_began",
+    "fraction_in_formation"))
 
 
 @jit
-def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x, xo, forces, t, dt, r, tol,
-                  walls, far_side, new_pairs, new_walls, lost, contacts, formation_d2, score_d2, out):
+def step_metrics(arrays, constants, out):
     """One step's metrics (tests/oracles.py's ``step_metrics``) in one pass (columns in STEP_KEYS order;
-    sums run in row order); the nearest neighbour is column 0 of neighbor_distance (R, K_nb), inf without slots.
-    ``score_d2`` (S,): the squared region-frame spacings of the score's thresholds (metrics.SCORE_SPACINGS),
-    whose in-formation fractions fill the last S columns."""
+    sums run in row order). ``arrays``: the step's arrays in :data:`METRIC_ARRAYS` order; ``constants``:
+    :data:`METRIC_CONSTANTS`. The nearest neighbour is column 0 of neighbor_distance (R, K_nb), inf without
+    slots; ``score_d2`` (S,): the squared region-frame spacings of the score's thresholds
+    (metrics.SCORE_SPACINGS), whose in-formation fractions fill the last S columns."""
+    swarm, outside, f, neighbor_distance = arrays[A_SWARM], arrays[A_OUTSIDE], arrays[A_F], arrays[A_NEAREST]
+    pairs, d2, wall_dist, x, xo = arrays[A_PAIRS], arrays[A_D2], arrays[A_WALL], arrays[A_X], arrays[A_XO]
+    forces, t, new_pairs, new_walls = arrays[A_FORCES], arrays[A_T], arrays[A_NEW_PAIRS], arrays[A_NEW_WALLS]
+    lost, contacts = arrays[A_LOST], arrays[A_CONTACTS]
+    dt, r, tol, walls = constants[C_DT], constants[C_R], constants[C_TOL], constants[C_WALLS]
+    far_side, formation_d2, score_d2 = constants[C_FAR_SIDE], constants[C_FORMATION_D2], constants[C_SCORE_D2]
     K = out.shape[0]
     S = score_d2.shape[0]
     first = out.shape[1] - S
@@ -62,13 +86,13 @@ def _step_metrics(swarm, outside, f, neighbor_distance, pairs, d2, wall_dist, x,
     for k in range(K):
         denom = max(robots[k] + lost[k], 1.0)
         n = max(robots[k], 1.0)
-        out[k, 0], out[k, 1], out[k, 2] = t[k], robots[k], lost[k]
-        out[k, 3], out[k, 4], out[k, 5] = inside[k] / denom, strict[k] / denom, max_out[k]
-        out[k, 6], out[k, 7] = min_near[k], min(math.sqrt(min_d2[k]) / r, 1.0)
-        out[k, 8] = in_walls[k]
-        out[k, 9] = xo[k, 0] - sum_x[k] / n if robots[k] > 0 else 0.0
-        out[k, 10], out[k, 11], out[k, 12] = before[k], max_f[k], sum_f[k] / n
-        out[k, 13], out[k, 14], out[k, 15] = sum_f2[k] * dt, new_pairs[k], new_walls[k]
-        out[k, 16] = formed[k] / denom
+        out[k, K_TIME], out[k, K_ROBOTS], out[k, K_LOST] = t[k], robots[k], lost[k]
+        out[k, K_INSIDE], out[k, K_STRICT], out[k, K_MAX_OUT] = inside[k] / denom, strict[k] / denom, max_out[k]
+        out[k, K_MIN_NEAR], out[k, K_MIN_RS] = min_near[k], min(math.sqrt(min_d2[k]) / r, 1.0)
+        out[k, K_IN_WALLS] = in_walls[k]
+        out[k, K_LAG] = xo[k, 0] - sum_x[k] / n if robots[k] > 0 else 0.0
+        out[k, K_BEFORE], out[k, K_MAX_F], out[k, K_MEAN_F] = before[k], max_f[k], sum_f[k] / n
+        out[k, K_EFFORT], out[k, K_NEW_PAIRS], out[k, K_NEW_WALLS] = sum_f2[k] * dt, new_pairs[k], new_walls[k]
+        out[k, K_FORMED] = formed[k] / denom
         for c in range(S):
             out[k, first + c] = formed_at[k, c] / denom

@@ -81,19 +81,41 @@ def wall_vectors(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_range: float
     return vec, dist
 
 
+# What learner_observations reads, by name (tuples read by a compile-time index, as kernels/metrics.py explains;
+# held to the names in tests/test_kernels.py): the step's arrays, the scenario's constants, and the learner
+# layout's fields, in interfaces.learner.learner_layout's order (offsets holds their starts; the speed field
+# is there only with observe_speed).
+LEARNER_ARRAYS = ("y", "v", "rel", "xo_dot", "C", "C_dot", "s", "s_dot", "theta_dot", "swarm", "outside",
+                  "neighbors", "wall_vector", "wall_distance", "cos_theta", "sin_theta")
+(L_Y, L_V, L_REL, L_XO_DOT, L_C, L_C_DOT, L_S, L_S_DOT, L_THETA_DOT, L_SWARM, L_OUTSIDE, L_NEIGHBORS, L_WALL_VEC,
+ L_WALL_DIST, L_COS, L_SIN) = range(len(LEARNER_ARRAYS))
+LEARNER_CONSTANTS = ("extent", "velocity_scale", "spacing_r", "wall_range", "speed", "offsets", "lo", "hi")
+Q_EXTENT, Q_VSCALE, Q_SPACING, Q_WALL_RANGE, Q_SPEED, Q_OFFSETS, Q_LO, Q_HI = range(len(LEARNER_CONSTANTS))
+LEARNER_FIELDS = ("position", "velocity", "outside", "phase", "neighbor_position", "neighbor_velocity",
+                  "neighbor_mask", "wall_vector", "wall_distance", "speed")
+F_POS, F_VEL, F_OUT, F_PHASE, F_NPOS, F_NVEL, F_MASK, F_WALL, F_WALL_DIST, F_SPEED = range(len(LEARNER_FIELDS))
+
+
 @jit
-def learner_observations(y, v, rel, xo_dot, C, C_dot, s, s_dot, theta_dot, swarm, outside, neighbors, wall_vec,
-                         wall_dist, cos_th, sin_th, extent, velocity_scale, spacing_r, wall_range, speed, offsets, lo,
-                         hi):
+def learner_observations(arrays, constants):
     """:meth:`interfaces.learner.LearnerInterface.observe` in one pass, the same operations in the
-    same order (ẏ summed as numpy's einsum, the clip as numpy's); cos_th, sin_th (R,) of each
-    row's region angle; offsets the layout's field starts (a tenth, the speed field's, writes
-    ``speed``); lo, hi (D,) the clip bounds."""
+    same order (ẏ summed as numpy's einsum, the clip as numpy's); ``arrays`` in :data:`LEARNER_ARRAYS` order
+    (cos_theta, sin_theta (R,) of each row's region angle), ``constants`` in :data:`LEARNER_CONSTANTS` order
+    (offsets the layout's field starts in :data:`LEARNER_FIELDS` order; lo, hi (D,) the clip bounds)."""
+    y, v, rel, xo_dot, C, C_dot = (arrays[L_Y], arrays[L_V], arrays[L_REL], arrays[L_XO_DOT], arrays[L_C],
+                                   arrays[L_C_DOT])
+    s, s_dot, theta_dot, swarm, outside = arrays[L_S], arrays[L_S_DOT], arrays[L_THETA_DOT], arrays[L_SWARM], \
+        arrays[L_OUTSIDE]
+    neighbors, wall_vec, wall_dist = arrays[L_NEIGHBORS], arrays[L_WALL_VEC], arrays[L_WALL_DIST]
+    cos_th, sin_th = arrays[L_COS], arrays[L_SIN]
+    extent, velocity_scale, spacing_r = constants[Q_EXTENT], constants[Q_VSCALE], constants[Q_SPACING]
+    wall_range, speed, offsets = constants[Q_WALL_RANGE], constants[Q_SPEED], constants[Q_OFFSETS]
+    lo, hi = constants[Q_LO], constants[Q_HI]
     n, k = neighbors.shape
     D = lo.shape[0]
-    o_pos, o_vel, o_out, o_phase, o_np, o_nv, o_mask, o_wall, o_wd = (offsets[0], offsets[1], offsets[2], offsets[3],
-                                                                      offsets[4], offsets[5], offsets[6], offsets[7],
-                                                                      offsets[8])
+    o_pos, o_vel, o_out, o_phase = offsets[F_POS], offsets[F_VEL], offsets[F_OUT], offsets[F_PHASE]
+    o_np, o_nv, o_mask, o_wall, o_wd = (offsets[F_NPOS], offsets[F_NVEL], offsets[F_MASK], offsets[F_WALL],
+                                        offsets[F_WALL_DIST])
     yd = np.empty((n, 2))
     for i in range(n):
         sw = swarm[i]
@@ -123,8 +145,8 @@ def learner_observations(y, v, rel, xo_dot, C, C_dot, s, s_dot, theta_dot, swarm
         c, sn = cos_th[i], sin_th[i]
         row[o_wall], row[o_wall + 1] = c * w0 + sn * w1, -sn * w0 + c * w1
         row[o_wd] = wall_dist[i] / wall_range
-        if offsets.shape[0] > 9:
-            row[offsets[9]] = speed
+        if offsets.shape[0] > F_SPEED:  # the layout has the speed field
+            row[offsets[F_SPEED]] = speed
         for d in range(D):  # numpy's clip: maximum, then minimum
             x = row[d]
             x = x if x >= lo[d] else lo[d]

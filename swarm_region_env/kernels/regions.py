@@ -135,9 +135,20 @@ def frame(theta, theta_dot, theta_ddot, s, s_dot, s_ddot, two, three):
     return C, C_dot, C_ddot
 
 
+# _region_states' outputs, one tuple read by compile-time indices (as kernels/metrics.py explains)
+STATE_ARRAYS = ("xo", "xo_dot", "angle", "s", "s_dot", "s_ddot", "C", "C_dot", "C_ddot", "C_inv")
+R_XO, R_XO_DOT, R_ANGLE, R_S, R_S_DOT, R_S_DDOT, R_C, R_C_DOT, R_C_DDOT, R_C_INV = range(len(STATE_ARRAYS))
+
+
 @jit
-def _region_states(t, start, velocity, theta, s1, s2, xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv, two,
-                   three):
+def _region_states(t, path, schedules, states, two, three):
+    """The K regions at times t (K,) into ``states`` (:data:`STATE_ARRAYS`); ``path`` = (start, velocity) of
+    x_o, ``schedules`` = ((times, values, linear) of θ, s1, s2); two and three are 2.0 and 3.0 (the ramps')."""
+    start, velocity = path[0], path[1]
+    theta, s1, s2 = schedules[0], schedules[1], schedules[2]
+    xo, xo_dot, ang, s, s_dot = states[R_XO], states[R_XO_DOT], states[R_ANGLE], states[R_S], states[R_S_DOT]
+    s_ddot, C, C_dot, C_ddot, C_inv = (states[R_S_DDOT], states[R_C], states[R_C_DOT], states[R_C_DDOT],
+                                       states[R_C_INV])
     for i in range(t.shape[0]):
         ti = t[i]
         for d in range(2):
@@ -170,7 +181,7 @@ def _region_block(t, start, velocity, theta, s1, s2):
     xo, xo_dot, ang = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 3))
     s, s_dot, s_ddot = np.empty((K, 2)), np.empty((K, 2)), np.empty((K, 2))
     C, C_dot, C_ddot, C_inv = np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2)), np.empty((K, 2, 2))
-    _region_states(t, start, velocity, theta, s1, s2, xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv,
+    _region_states(t, (start, velocity), (theta, s1, s2), (xo, xo_dot, ang, s, s_dot, s_ddot, C, C_dot, C_ddot, C_inv),
                    2.0, 3.0)
     block = np.empty((K, REGION_BLOCK))
     for i in range(K):

@@ -1,0 +1,23 @@
+# written by python -m baselines.tuning (baselines/tuned.py reads it)
+level: level1_translating
+num_robots: 100
+analytic:
+  controller:
+    K_s: 63.16838374184839
+    k_p: 801.6159935562977
+    gamma: 29.108923860313407
+    alpha: 4.051385013554306
+    L:
+    - 0.00261841012970538
+    - 0.00261841012970538
+  tuning:
+    trials: 60
+    seeds:
+    - 500
+    - 507
+    episodes: 8
+    score: 0.782908
+    default_score: 0.710475
+    collisions_per_robot: 0.16499999999999998
+    study: analytic_level1_translating_n100
+    sampler: optuna TPE, seed 0

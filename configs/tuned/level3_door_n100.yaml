@@ -1,0 +1,23 @@
+# written by python -m baselines.tuning (baselines/tuned.py reads it)
+level: level3_door
+num_robots: 100
+analytic:
+  controller:
+    K_s: 63.93309754059001
+    k_p: 641.5096640651925
+    gamma: 40.47161527025905
+    alpha: 6.9244975459871885
+    L:
+    - 0.001250520501587437
+    - 0.001250520501587437
+  tuning:
+    trials: 60
+    seeds:
+    - 500
+    - 507
+    episodes: 8
+    score: 0.792023
+    default_score: 0.753774
+    collisions_per_robot: 0.195
+    study: analytic_level3_door_n100
+    sampler: optuna TPE, seed 0
