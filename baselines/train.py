@@ -6,7 +6,8 @@
 Writes ``model.zip``, ``train_config.yaml`` (the config it was trained on, with the seed), ``provenance.json``
 (the commit, command line, package versions and the first seed of the training split it reset with),
 ``obs_rms.npz`` (the VecNormalize statistics, when normalising), ``curve.csv`` (one row per swarm
-episode: the agent-steps so far and the episode's metrics), ``checkpoints/`` and ``tb/`` (tensorboard).
+episode: the agent-steps so far and the episode's metrics), ``checkpoints/<agent-steps>/`` (each a loadable
+run: model, config and observation statistics, every ``checkpoint_every`` agent-steps) and ``tb/`` (tensorboard).
 Timesteps count agent-steps: one step of K swarms of N robots is K·N timesteps. ``env`` holds the
 overrides that define the task (kept when the model is evaluated); ``train_env`` those for training
 only, such as a random start phase and short episodes.
@@ -230,6 +231,40 @@ def curve_callback(path: Path):
     return Curve()
 
 
+def checkpoint_callback(out: Path, every: int, cfg: TrainConfig):
+    """An SB3 callback saving, every ``every`` agent-steps and at the end, a loadable run under
+    ``out/checkpoints/<agent-steps>/``:
+    ``model.zip``, ``train_config.yaml`` and ``obs_rms.npz`` (the VecNormalize statistics of that moment), so
+    that a learning curve evaluates checkpoints as it evaluates runs (``swarm-region evaluate --model``)."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Checkpoints(BaseCallback):
+        def _on_training_start(self) -> None:
+            self._next = (self.num_timesteps // every + 1) * every
+
+        def _on_step(self) -> bool:
+            if self.num_timesteps >= self._next:
+                self._next += every
+                self._save()
+            return True
+
+        def _on_training_end(self) -> None:  # the last point of a curve is the run's own end
+            if not (out / "checkpoints" / str(self.num_timesteps)).is_dir():
+                self._save()
+
+        def _save(self) -> None:
+            folder = out / "checkpoints" / str(self.num_timesteps)
+            folder.mkdir(parents=True, exist_ok=True)
+            self.model.save(folder / "model.zip")
+            (folder / "train_config.yaml").write_text(yaml.safe_dump(cfg.model_dump(), sort_keys=False))
+            venv = self.model.get_env()
+            if cfg.norm_obs and hasattr(venv, "obs_rms"):
+                np.savez(folder / "obs_rms.npz", mean=venv.obs_rms.mean, var=venv.obs_rms.var,
+                         clip=venv.clip_obs, epsilon=venv.epsilon)
+
+    return Checkpoints()
+
+
 def report_callback(label: str, total: int, every: float = 30.0):
     """An SB3 callback printing one line of progress (``label``: agent-steps done of ``total``) at most every
     ``every`` seconds: for runs without a progress bar (batches of runs in worker processes)."""
@@ -288,7 +323,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
     """Train and save; returns the path of ``model.zip``. ``progress``: SB3's progress bar; ``report``: instead,
     a line of progress every 30 s under this label."""
     import torch
-    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
+    from stable_baselines3.common.callbacks import CallbackList
     from stable_baselines3.common.vec_env import VecNormalize
 
     from baselines.results import provenance
@@ -333,8 +368,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
             venv.seed(training_seeds(cfg.seed))
         elif cfg.algo == "ppo":
             steps = plan_rollout(steps, venv.num_envs, model.n_steps, model.batch_size)[2]
-        checkpoint = CheckpointCallback(max(1, cfg.checkpoint_every // venv.num_envs), str(out / "checkpoints"),
-                                        name_prefix="model")
+        checkpoint = checkpoint_callback(out, cfg.checkpoint_every, cfg)
         callbacks = [checkpoint, curve_callback(curve)] + ([report_callback(report, steps)] if report else [])
         model.learn(steps, callback=CallbackList(callbacks), progress_bar=progress,
                     reset_num_timesteps=(i == 0), tb_log_name=cfg.algo)
