@@ -23,7 +23,9 @@ EXAMPLES = """examples:
   swarm-region run --scenario door_circle --seed 0 --out runs/circle --figures
   swarm-region reproduce --scenario all --seeds 20 --out runs/paper
   swarm-region train --config configs/train/smoke.yaml --seed 0 --out runs/smoke
-  swarm-region evaluate --model runs/smoke/model.zip --episodes 20 --seed 1000 --out runs/smoke/eval
+  swarm-region evaluate --model runs/smoke/model.zip --episodes 20 --split test --out runs/smoke/eval
+  swarm-region evaluate --scenario level3_door --set num_robots=100 --policy my_module:act --name mine
+  swarm-region tune reference --kind analytic --level level3_door --num-robots 100 --trials 60
   swarm-region leaderboard --runs runs/leaderboard --out runs/leaderboard/board
   swarm-region bench --sizes 10 100 --out runs/bench
   SWARM_REGION_SCENARIOS=my_scenarios swarm-region run --scenario mine   # my_scenarios/mine.yaml
@@ -208,6 +210,12 @@ def cmd_leaderboard(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_tune(args: argparse.Namespace) -> int:
+    from baselines.tuning import main as tuning_main
+
+    return tuning_main(args.rest, prog="swarm-region tune")
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from baselines.bench import run as bench_run
 
@@ -319,6 +327,11 @@ def build_parser() -> Parser:
                    help="output folder (default runs/leaderboard/board)")
     quiet(p)
     p.set_defaults(func=cmd_leaderboard)
+
+    p = sub.add_parser("tune", help="searches on the validation seeds (Optuna): the references' gains, a family's "
+                       "hyperparameters; the same as python -m baselines.tuning", add_help=False)
+    p.add_argument("rest", nargs=argparse.REMAINDER, help="reference|learner and their options (tune reference -h)")
+    p.set_defaults(func=cmd_tune)
 
     p = sub.add_parser("bench", help="performance benchmark: steps/s against N and swarms, VMAS, PPO")
     p.add_argument("--out", type=Path, default=Path("runs/bench"), help="output folder (default runs/bench)")

@@ -291,8 +291,8 @@ def tune_learner(family: str, level: str, trials: int, trial_steps: int, episode
     return {"best": data, "tuning": tuning}
 
 
-def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def main(argv: list[str] | None = None, prog: str | None = None) -> int:
+    p = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="what", required=True)
     r = sub.add_parser("reference", help="the analytic controller's gains or the velocity field's κ")
     r.add_argument("--kind", choices=("analytic", "analytic-velocity"), default="analytic")
