@@ -3,7 +3,8 @@
     python scripts/collect_runs.py runs/scale other_clone/runs/scale --out docs/leaderboard/runs
 
 From every ``<run>/seed<S>/`` (and every ``<level>/reference/``) under the sources: ``train_config.yaml``,
-``curve.csv``, ``imitation.csv``, ``train.log`` and each ``eval*/metrics.json`` and ``table.md``; not
+``curve.csv``, ``imitation.csv``, ``train.log``, ``provenance.json``, ``curve_validation.json`` and each
+``eval*/metrics.json`` and ``table.md``; not
 the models, checkpoints or tensorboard logs (``docs/leaderboard/models/`` holds the shipped models).
 A file already in the destination is replaced by a newer source's.
 """
@@ -14,7 +15,8 @@ import argparse
 import shutil
 from pathlib import Path
 
-FILES = ("train_config.yaml", "curve.csv", "imitation.csv", "train.log", "ceiling.json")
+FILES = ("train_config.yaml", "curve.csv", "imitation.csv", "train.log", "ceiling.json", "provenance.json",
+         "curve_validation.json")
 
 
 def collect(sources: list[Path], out: Path) -> int:
