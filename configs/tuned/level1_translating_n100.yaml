@@ -21,3 +21,16 @@ analytic:
     collisions_per_robot: 0.16499999999999998
     study: analytic_level1_translating_n100
     sampler: optuna TPE, seed 0
+analytic-velocity:
+  gain: 5.0
+  tuning:
+    trials: 30
+    seeds:
+    - 500
+    - 507
+    episodes: 8
+    score: 0.711027
+    default_score: 0.711027
+    collisions_per_robot: 0.16499999999999998
+    study: analytic-velocity_level1_translating_n100
+    sampler: optuna TPE, seed 0

@@ -21,3 +21,16 @@ analytic:
     collisions_per_robot: 0.195
     study: analytic_level3_door_n100
     sampler: optuna TPE, seed 0
+analytic-velocity:
+  gain: 4.729807031359836
+  tuning:
+    trials: 30
+    seeds:
+    - 500
+    - 507
+    episodes: 8
+    score: 0.727227
+    default_score: 0.726231
+    collisions_per_robot: 0.16875
+    study: analytic-velocity_level3_door_n100
+    sampler: optuna TPE, seed 0
