@@ -179,6 +179,7 @@ def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes
             return load_config(None, config=data)
 
         def objective(trial) -> float:
+            print(f"{name} trial {trial.number}: {len(seeds)} validation episodes", flush=True)
             try:
                 score, rows = score_episodes(AnalyticController, configured(controller_space(trial)), seeds)
             except NonFiniteStateError:  # gains the 2 ms step cannot integrate: the worst score, said so
@@ -191,6 +192,7 @@ def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes
             study.enqueue_trial(PAPER_CONTROLLER)
     elif kind == "analytic-velocity":
         def objective(trial) -> float:
+            print(f"{name} trial {trial.number}: {len(seeds)} validation episodes", flush=True)
             gain = velocity_space(trial)["gain"]
             score, rows = score_episodes(lambda: ReferenceVelocityPolicy(gain), task, seeds)
             trial.set_user_attr("collisions_per_robot", float(np.mean([r["collisions_per_robot"] for r in rows])))
