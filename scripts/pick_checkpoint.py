@@ -1,0 +1,70 @@
+"""Pick each run's checkpoint on the validation seeds, then evaluate the pick once on the test seeds.
+
+    python scripts/pick_checkpoint.py runs/scale/level3_door_n100_ppo-tuned --episodes 8 --out runs/picked
+
+For every ``<run>/seed<S>/checkpoints/<agent-steps>/`` (``swarm-region train`` saves one a million
+agent-steps and at the end), the mean ``formation_score`` over the first ``--episodes`` validation seeds
+(500…); the best checkpoint of each run is evaluated on the 20 test seeds into
+``OUT/<run>-pick/seed<S>/eval_n<N>/``, beside a ``train_config.yaml`` naming the family ``<family>-pick``
+and the checkpoint chosen (``picked_checkpoint``), with the run's whole budget as its agent-steps. The
+choice reads validation seeds only; an evaluation already in place is kept.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from baselines.evaluate import evaluate  # noqa: E402
+from baselines.splits import check_split, split_seeds  # noqa: E402
+
+
+def validation_score(checkpoint: Path, episodes: int, n: int) -> float:
+    out = checkpoint / "eval_validation"
+    if not (out / "metrics.json").is_file():
+        evaluate([str(checkpoint / "model.zip")], [], None, episodes, out, seed=split_seeds("validation")[0],
+                 analytic=False, overrides={"num_robots": n})
+    rows = json.loads((out / "metrics.json").read_text())["episodes"][:episodes]
+    check_split([r["seed"] for r in rows], ("validation",), "pick_checkpoint")
+    return float(np.mean([r["formation_score"] for r in rows]))
+
+
+def pick(run: Path, episodes: int, out: Path) -> str:
+    cfg = yaml.safe_load((run / "train_config.yaml").read_text())
+    n = int(cfg["env"]["num_robots"])
+    points = sorted((int(p.name), p) for p in (run / "checkpoints").iterdir() if p.is_dir())
+    scores = [(validation_score(p, episodes, n), steps, p) for steps, p in points]
+    best, steps, chosen = max(scores, key=lambda x: x[0])
+    target = out / f"{run.parent.name}-pick" / run.name
+    target.mkdir(parents=True, exist_ok=True)
+    picked = {**cfg, "family": f"{cfg.get('family') or run.parent.name}-pick", "picked_checkpoint": steps,
+              "picked_by": {"validation_episodes": episodes, "scores": {s: round(v, 6) for v, s, _ in scores}}}
+    (target / "train_config.yaml").write_text(yaml.safe_dump(picked, sort_keys=False))
+    if not (target / f"eval_n{n}" / "metrics.json").is_file():
+        evaluate([str(chosen / "model.zip")], [], None, 20, target / f"eval_n{n}", seed=split_seeds("test")[0],
+                 analytic=False, overrides={"num_robots": n})
+    trail = ", ".join(f"{s / 1e6:g} M {v:.3f}" for v, s, _ in scores)
+    return f"{run}: picked {steps / 1e6:g} M ({best:.3f} on validation; {trail})"
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("runs", type=Path, nargs="+", help="run folders (each holding seed<S>/ with checkpoints/)")
+    p.add_argument("--episodes", type=int, default=8, help="validation episodes per checkpoint (seeds 500…)")
+    p.add_argument("--out", type=Path, default=Path("runs/picked"))
+    args = p.parse_args(argv)
+    for folder in args.runs:
+        for run in sorted(folder.glob("seed*")):
+            print(pick(run, args.episodes, args.out), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
