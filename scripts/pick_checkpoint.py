@@ -22,8 +22,8 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from baselines.evaluate import evaluate  # noqa: E402
-from baselines.splits import check_split, split_seeds  # noqa: E402
+from baselines.evaluate import evaluate
+from baselines.splits import check_split, split_seeds
 
 
 def validation_score(checkpoint: Path, episodes: int, n: int) -> float:
