@@ -23,6 +23,7 @@ from baselines.leaderboard import (
     curves,
     headline,
     iqm_interval,
+    parts_table,
     read_ceilings,
     table,
     transfer_matrix,
@@ -173,6 +174,7 @@ def build(runs: Path, out: Path, progress: bool = False) -> str:
     for n in sorted({e["eval_num_robots"] for e in entries}):
         (out / f"leaderboard_n{n}.md").write_text(table(entries, n, ceilings=ceilings) + "\n")
         (out / f"headline_n{n}.md").write_text(headline(entries, n, ceilings) + "\n")
+        (out / f"parts_n{n}.md").write_text(parts_table(entries, n) + "\n")
     (out / "leaderboard.json").write_text(json.dumps(jsonable(entries), indent=1))
     mixed = sorted({e["scenario"] for e in entries if e["train_num_robots"] == "mixed"})
     if mixed:

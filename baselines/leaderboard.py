@@ -354,6 +354,36 @@ def headline(entries: list[dict[str, Any]], n: int, ceilings: dict[tuple[str, in
     return "\n".join(lines)
 
 
+def parts_table(entries: list[dict[str, Any]], n: int) -> str:
+    """Markdown: for each scenario at N = ``n`` on the test seeds, each policy's (the headline's rows) IQM at every
+    spacing threshold and in every phase beside the score, and its rank by each (1 the best): whether the
+    ranking changes across thresholds and phases."""
+    rows = [e for e in entries if e["eval_num_robots"] == n and e["train_num_robots"] in (None, n)
+            and e["split"] == "test"]
+    best: dict[tuple[str, str], dict[str, Any]] = {}
+    for e in rows:
+        key = (e["scenario"], e["policy"])
+        if key not in best or (e["agent_steps"] or 0) > (best[key]["agent_steps"] or 0):
+            best[key] = e
+    keys = [PRIMARY, *PARTS]
+    heads = ["score", *(f"{k.rsplit('_', 1)[1]}%" for k in PARTS[:len(SCORE_KEYS)]),
+             *(k.removeprefix("formation_score_") for k in PARTS[len(SCORE_KEYS):])]
+    lines = []
+    for scenario in sorted({s for s, _ in best}):
+        members = [e for (s, _), e in best.items() if s == scenario]
+        ranks = {}
+        for key in keys:
+            values = sorted((e[key]["iqm"] for e in members if np.isfinite(e[key]["iqm"])), reverse=True)
+            ranks[key] = {e["policy"]: values.index(e[key]["iqm"]) + 1 for e in members if np.isfinite(e[key]["iqm"])}
+        lines += [f"| {scenario}, N = {n} | " + " | ".join(heads) + " |", "|" + "---|" * (len(heads) + 1)]
+        for e in sorted(members, key=lambda e: -e[PRIMARY]["iqm"] if np.isfinite(e[PRIMARY]["iqm"]) else 9):
+            cells = [("–" if not np.isfinite(e[k]["iqm"]) else f"{e[k]['iqm']:.3f} ({ranks[k][e['policy']]})")
+                     for k in keys]
+            lines.append(f"| {e['policy']} | " + " | ".join(cells) + " |")
+        lines.append("")
+    return "\n".join(lines).rstrip()
+
+
 def read_ceilings(*folders: Path) -> dict[tuple[str, int], float]:
     """(scenario, N) → the kinematic ceiling's mean over episodes, from the first ``ceiling.json`` found."""
     for folder in folders:
