@@ -39,7 +39,10 @@ def validation_score(checkpoint: Path, episodes: int, n: int) -> float:
 def pick(run: Path, episodes: int, out: Path) -> str:
     cfg = yaml.safe_load((run / "train_config.yaml").read_text())
     n = int(cfg["env"]["num_robots"])
-    points = sorted((int(p.name), p) for p in (run / "checkpoints").iterdir() if p.is_dir())
+    folders = (run / "checkpoints").iterdir() if (run / "checkpoints").is_dir() else ()
+    points = sorted((int(p.name), p) for p in folders if p.is_dir() and p.name.isdigit())
+    if not points:  # a run of an earlier trainer, whose checkpoints are not loadable runs
+        return f"{run}: no loadable checkpoints (checkpoints/<agent-steps>/), left out"
     scores = [(validation_score(p, episodes, n), steps, p) for steps, p in points]
     best, steps, chosen = max(scores, key=lambda x: x[0])
     target = out / f"{run.parent.name}-pick" / run.name
