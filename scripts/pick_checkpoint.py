@@ -6,7 +6,8 @@ For every ``<run>/seed<S>/checkpoints/<agent-steps>/`` (``swarm-region train`` s
 agent-steps and at the end), the mean ``formation_score`` over the first ``--episodes`` validation seeds
 (500…); the best checkpoint of each run is evaluated on the 20 test seeds into
 ``OUT/<run>-pick/seed<S>/eval_n<N>/``, beside a ``train_config.yaml`` naming the family ``<family>-pick``
-and the checkpoint chosen (``picked_checkpoint``), with the run's whole budget as its agent-steps. The
+and the checkpoint chosen (``picked_checkpoint``), with the run's whole budget as its agent-steps, and the
+checkpoint's model and validation evaluation (so the pick is a run ``ship_models.py`` can ship). The
 choice reads validation seeds only; an evaluation already in place is kept.
 """
 
@@ -14,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
 from pathlib import Path
 
@@ -50,6 +52,12 @@ def pick(run: Path, episodes: int, out: Path) -> str:
     picked = {**cfg, "family": f"{cfg.get('family') or run.parent.name}-pick", "picked_checkpoint": steps,
               "picked_by": {"validation_episodes": episodes, "scores": {s: round(v, 6) for v, s, _ in scores}}}
     (target / "train_config.yaml").write_text(yaml.safe_dump(picked, sort_keys=False))
+    for name in ("model.zip", "obs_rms.npz"):  # the pick is a loadable run (scripts/ship_models.py reads it)
+        if (chosen / name).is_file():
+            shutil.copy2(chosen / name, target / name)
+    validation = target / f"eval_n{n}_validation"
+    validation.mkdir(exist_ok=True)
+    shutil.copy2(chosen / "eval_validation" / "metrics.json", validation / "metrics.json")
     if not (target / f"eval_n{n}" / "metrics.json").is_file():
         evaluate([str(chosen / "model.zip")], [], None, 20, target / f"eval_n{n}", seed=split_seeds("test")[0],
                  analytic=False, overrides={"num_robots": n})
