@@ -21,15 +21,12 @@ from baselines.leaderboard import (
     aggregate,
     collect,
     curves,
-    headline,
     iqm_interval,
-    parts_table,
     read_ceilings,
-    table,
     transfer_matrix,
-    transfer_table,
 )
 from baselines.results import jsonable
+from baselines.tables import headline, parts_table, table, transfer_table
 from swarm_region_env.errors import UsageError
 
 
