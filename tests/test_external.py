@@ -108,7 +108,8 @@ def test_a_shipped_models_stored_test_episodes_reproduce_bit_for_bit(tmp_path):
     """Every shipped model with its test episodes beside it (scripts/ship_models.py) scores them again, bit for
     bit, with the code that ships it: its first episode, every score of the row."""
     pytest.importorskip("stable_baselines3", reason="the shipped models are SB3 zips ('rl' extra)")
-    shipped = sorted((ROOT / "docs" / "leaderboard" / "models").glob("*.episodes.json"))
+    shipped = sorted([*(ROOT / "docs" / "leaderboard" / "models").glob("*.episodes.json"),
+                      *(ROOT / "docs" / "leaderboard" / "review" / "models").glob("*.episodes.json")])
     if not shipped:
         pytest.skip("no shipped model carries its test episodes yet")
     for record in shipped:
