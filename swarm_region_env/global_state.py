@@ -19,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from swarm_region_env.config import SwarmConfig
+from swarm_region_env.motion import PUBLISHED_SLICES
 from swarm_region_env.snapshot import Snapshot
 
 
@@ -71,9 +72,12 @@ def state_bounds(cfg: SwarmConfig, slots: int, view: tuple[float, float, float, 
     else:
         pos_lo, pos_hi, vel = np.full(2 * p, -np.inf), np.full(2 * p, np.inf), np.full(2 * p, np.inf)
     rl, rh = region_bounds(cfg)
-    s_lo = min(rl[7], rl[8])
+    scale, rates = PUBLISHED_SLICES["s"], (PUBLISHED_SLICES["theta_dot"], PUBLISHED_SLICES["s_dot"])
+    s_lo = rl[scale].min()
     c_max = 1.0 / s_lo
-    cd_max = max(abs(rl[5]), abs(rh[5])) / s_lo + max(abs(rl[9]), abs(rh[9]), abs(rl[10]), abs(rh[10])) / s_lo**2
+    # |Ċ| ≤ |θ̇| / s + |ṡ| / s² for C = R(θ) diag(1/s)
+    theta_rate, scale_rate = (max(np.abs(rl[r]).max(), np.abs(rh[r]).max()) for r in rates)
+    cd_max = theta_rate / s_lo + scale_rate / s_lo**2
     lo = np.concatenate([pos_lo, -vel, np.zeros(p), path.min(axis=0), rl, np.full(4, -c_max), np.full(4, -cd_max),
                          [0.0]])
     hi = np.concatenate([pos_hi, vel, np.ones(p), path.max(axis=0), rh, np.full(4, c_max), np.full(4, cd_max),

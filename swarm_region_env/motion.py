@@ -24,6 +24,12 @@ PUBLISHED_FIELDS: tuple[tuple[str, int], ...] = (
     ("s_dot", 2),
     ("s_ddot", 2),
 )
+# name -> its slice of the 13 published values, so that readers name a field rather than count to it
+PUBLISHED_SLICES: dict[str, slice] = {
+    name: slice(start, start + n)
+    for (name, n), start in zip(PUBLISHED_FIELDS, np.cumsum([0, *(n for _, n in PUBLISHED_FIELDS[:-1])]).tolist(),
+                                strict=True)
+}
 
 
 @dataclass(frozen=True)
