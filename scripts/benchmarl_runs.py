@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+import yaml
 from benchmarl.algorithms import IppoConfig, MappoConfig
 from benchmarl.experiment import Experiment, ExperimentConfig
 from benchmarl.models.mlp import MlpConfig
@@ -42,22 +43,27 @@ from swarm_region_env.torchrl_env import SwarmTorchEnv
 
 
 def train(level: str, algo: str, seed: int, frames: int, swarms: int, out: Path, num_robots: int,
-          lr: float = 3e-4, critic_per_robot: bool = False) -> Experiment:
+          lr: float = 3e-4, critic_per_robot: bool = False, benchmarl_defaults: bool = False,
+          normalize_reward: bool = False) -> Experiment:
+    """BenchMARL's ``algo`` for ``frames`` swarm-steps. With ``benchmarl_defaults`` BenchMARL's own experiment
+    config stays as it ships (its learning rate, γ, batch, minibatches, passes and envs per worker; ``swarms``
+    and ``lr`` unused), with only the devices, the budget and the logging set."""
     task = getattr(SwarmRegionTask, level.upper()).get_task(
-        {"scenario": level, "num_robots": num_robots, "duration": 4.0,
+        {"scenario": level, "num_robots": num_robots, "duration": 4.0, "normalize_reward": normalize_reward,
          "start_time": [0.0, 12.0] if level in ("level2_scaling", "level3_door")
          else [0.0, 8.0] if level == "level4_tunnel" else [0.0, 4.0] if level == "level1_translating" else 0.0})
     cfg = ExperimentConfig.get_from_yaml()
     cfg.sampling_device = cfg.train_device = "cpu"
     cfg.max_n_frames = frames
-    cfg.on_policy_collected_frames_per_batch = swarms * 200  # one 4 s episode of every swarm per iteration
-    cfg.on_policy_n_envs_per_worker = swarms
-    cfg.on_policy_n_minibatch_iters = 10
-    # a quarter of each batch (1,600 of 6,400 swarm-steps at 32 swarms); a minibatch larger than the batch
-    # (1,600 of 800 with 4 swarms of 100) diverged to NaN actions after 27 iterations
-    cfg.on_policy_minibatch_size = max(1, swarms * 200 // 4)
-    cfg.lr = lr
-    cfg.gamma = 0.98
+    if not benchmarl_defaults:
+        cfg.on_policy_collected_frames_per_batch = swarms * 200  # one 4 s episode of every swarm per iteration
+        cfg.on_policy_n_envs_per_worker = swarms
+        cfg.on_policy_n_minibatch_iters = 10
+        # a quarter of each batch (1,600 of 6,400 swarm-steps at 32 swarms); a minibatch larger than the batch
+        # (1,600 of 800 with 4 swarms of 100) diverged to NaN actions after 27 iterations
+        cfg.on_policy_minibatch_size = max(1, swarms * 200 // 4)
+        cfg.lr = lr
+        cfg.gamma = 0.98
     cfg.evaluation = False
     cfg.loggers = ["csv"]
     cfg.checkpoint_interval = 0
@@ -119,6 +125,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--critic-per-robot", action="store_true",
                    help="MAPPO: one critic output per robot (share_param_critic false) instead of BenchMARL's "
                    "one value per swarm; the run's folder gets the suffix _pr")
+    p.add_argument("--benchmarl-defaults", action="store_true",
+                   help="BenchMARL's own experiment config (lr 5e-5, gamma 0.99, 6,000 frames per batch, 45 passes "
+                   "of minibatches of 400, 10 envs per worker) instead of this script's; the run's folder and row "
+                   "get the suffix -bm")
+    p.add_argument("--normalize-reward", action="store_true",
+                   help="standardise the robots' rewards by running statistics (the task's normalize_reward); "
+                   "suffix -norm")
     p.add_argument("--episodes", type=int, default=20)
     p.add_argument("--out", type=Path, default=Path("runs/scale"))
     args = p.parse_args(argv)
@@ -128,21 +141,30 @@ def main(argv: list[str] | None = None) -> int:
     for seed in args.seeds:
         for level in args.levels:
             for algo in args.algos:
-                name = f"{algo}_pr" if args.critic_per_robot and algo == "mappo" else algo
+                row = algo + ("-bm" if args.benchmarl_defaults else "") + ("-norm" if args.normalize_reward else "")
+                name = row.replace(algo, f"{algo}_pr", 1) if args.critic_per_robot and algo == "mappo" else row
                 out = args.out / (f"{level}_{name}" if n == 10 else f"{level}_n{n}_{name}") / f"seed{seed}"
                 if (out / f"eval_n{n}" / "metrics.json").is_file():
                     continue
                 start = time.perf_counter()
                 experiment = train(level, algo, seed, frames, args.swarms, out, n, args.lr,
-                                   args.critic_per_robot and algo == "mappo")
-                rows = evaluate(experiment.policy, level, algo, args.episodes, out, n)
+                                   args.critic_per_robot and algo == "mappo", args.benchmarl_defaults,
+                                   args.normalize_reward)
+                rows = evaluate(experiment.policy, level, row, args.episodes, out, n)
+                cfg = experiment.config
+                record = {"family": row, "scenario": level, "algo": algo,
+                          "total_timesteps": experiment.total_frames * n, "seed": seed,
+                          "num_swarms": cfg.on_policy_n_envs_per_worker, "lr": cfg.lr, "gamma": cfg.gamma,
+                          "frames_per_batch": cfg.on_policy_collected_frames_per_batch,
+                          "minibatch_iters": cfg.on_policy_n_minibatch_iters,
+                          "minibatch_size": cfg.on_policy_minibatch_size,
+                          "benchmarl_defaults": args.benchmarl_defaults, "normalize_reward": args.normalize_reward,
+                          "share_param_critic": not args.critic_per_robot, "env": {"num_robots": n}}
                 (out / "train_config.yaml").write_text(
-                    f"# BenchMARL 1.5.2 ({algo}), written by scripts/benchmarl_runs.py\nscenario: {level}\n"
-                    f"algo: {algo}\ntotal_timesteps: {experiment.total_frames * n}\nseed: {seed}\n"
-                    f"num_swarms: {args.swarms}\nlr: {args.lr}\nshare_param_critic: {not args.critic_per_robot}\n"
-                    f"env: {{num_robots: {n}}}\n")
-                write_curve(Path(experiment.folder_name), out, args.swarms * 200 * n)
-                print(f"{level} {algo} seed {seed}: {experiment.total_frames} frames, "
+                    f"# BenchMARL 1.5.2 ({algo}), written by scripts/benchmarl_runs.py\n"
+                    + yaml.safe_dump(record, sort_keys=False))
+                write_curve(Path(experiment.folder_name), out, cfg.on_policy_collected_frames_per_batch * n)
+                print(f"{level} {row} seed {seed}: {experiment.total_frames} frames, "
                       f"time-avg inside {np.mean([r['time_avg_fraction_inside'] for r in rows]):.3f}, "
                       f"{time.perf_counter() - start:.0f} s", flush=True)
     return 0

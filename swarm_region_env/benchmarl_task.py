@@ -6,7 +6,10 @@ BenchMARL 1.5.2 needs torchrl < 0.12, so it lives in its own environment (see th
     task = SwarmRegionTask.LEVEL1_TRANSLATING.get_task({"num_robots": 10})
 
 The task's config holds :func:`swarm_region_env.make_vector` overrides; BenchMARL's ``num_envs``
-is the number of swarms K, so one batch is K swarms stepped as one array program.
+is the number of swarms K, so one batch is K swarms stepped as one array program. One key is the task's
+own: ``normalize_reward: true`` standardises each robot's reward by a running mean and standard deviation
+over the batch (torchrl's ``VecNorm``, new API) before the algorithm sees it; BenchMARL has no reward or
+value normalisation of its own.
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ from collections.abc import Callable
 
 from benchmarl.environments.common import Task, TaskClass
 from torchrl.data import Composite
-from torchrl.envs import EnvBase
+from torchrl.envs import EnvBase, Transform, VecNorm
 
 from swarm_region_env.torchrl_env import GROUP, SwarmTorchEnv
 
@@ -26,6 +29,7 @@ class SwarmRegionClass(TaskClass):
     def get_env_fun(self, num_envs: int, continuous_actions: bool, seed: int | None, device) -> Callable[[], EnvBase]:
         config = dict(self.config)
         scenario = config.pop("scenario", self.name.lower())
+        config.pop("normalize_reward", None)
 
         def build() -> EnvBase:
             env = SwarmTorchEnv(scenario, num_swarms=num_envs, device=device, **config)
@@ -33,6 +37,12 @@ class SwarmRegionClass(TaskClass):
             return env
 
         return build
+
+    def get_env_transforms(self, env: EnvBase) -> list[Transform]:
+        if not self.config.get("normalize_reward", False):
+            return []
+        # the statistics over every robot of the batch (reduce_batch_dims), not one per slot
+        return [VecNorm(in_keys=[(GROUP, "reward")], new_api=True, reduce_batch_dims=True)]
 
     def supports_continuous_actions(self) -> bool:
         return True
