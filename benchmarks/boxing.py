@@ -3,10 +3,10 @@
     python -m benchmarks.boxing
 
 Times a compiled call that returns nothing, one new (100,) array, and seventeen of them (what
-``kernels._take`` returns: the regions' block, fifteen arrays of the snapshot and the paper
+``kernels.take_pass`` returns: the regions' block, fifteen arrays of the snapshot and the paper
 observation). Each returned array is boxed: numba builds the ndarray object and fetches its dtype
 through a Python call (``numba.core.serialize._numba_unpickle``), which cProfile shows 19 times per
-``_take`` (17 arrays, 2 namedtuple classes). Best of five rounds of 20,000 calls, µs per call.
+``take_pass`` (17 arrays, 2 namedtuple classes). Best of five rounds of 20,000 calls, µs per call.
 """
 
 from __future__ import annotations

@@ -138,10 +138,10 @@ class Backend:
     def fused_pass(self, cfg, region: Region, motion: RegionMotion, paper_observation: bool = False):
         """``pass(time, world) → (states, kernels.PassArrays, whether the spacing pairs came from the
         sensed ones, the paper observation or an empty array)``: the regions' states and the
-        observation pass in one compiled call (:func:`kernels._take`) from the world's body records,
+        observation pass in one compiled call (:func:`kernels.take_pass`) from the world's body records,
         with :meth:`pass_constants` bound once."""
         constants = self.pass_constants(cfg, region, motion, paper_observation)
-        kernel, from_block = kernels._take, RegionStates.from_block
+        kernel, from_block = kernels.take_pass, RegionStates.from_block
 
         def fused(time, world):
             t = np.asarray(time, dtype=float)

@@ -358,8 +358,8 @@ def test_clocks_are_replaced_not_edited():
 
 
 def test_fused_pass_constants_are_one_named_structure_typed_without_their_values():
-    """_take reads the scenario's constants by name from one PassConstants. Two scenarios that differ only
-    in values share its numba type (so one compiled _take serves both); a missing or unknown field is
+    """take_pass reads the scenario's constants by name from one PassConstants. Two scenarios that differ only
+    in values share its numba type (so one compiled take_pass serves both); a missing or unknown field is
     refused with the fields' names."""
     import numba
 

@@ -2,7 +2,7 @@
 
 At the paper's 100 robots a step of small numpy calls is dominated by each call's fixed cost,
 and a call into a kernel has one too; so a step makes few calls, each over the robots of all
-swarms at once (a swarm index per robot): :func:`_take` (the regions' states
+swarms at once (a swarm index per robot): :func:`take_pass` (the regions' states
 and the whole observation pass, from pymunk's body records: region frame, constraint terms,
 neighbour table, spacing pairs, outside distances, wall vectors), :func:`force_command`,
 the velocity update, :func:`paper_reward` or the learner's :func:`learner_reward`, the
@@ -26,7 +26,7 @@ from swarm_region_env.kernels.fused import (  # noqa: F401 (the kernels' one nam
     PassArrays,
     PassConstants,
     _observe_pass,
-    _take,
+    take_pass,
 )
 from swarm_region_env.kernels.metrics import (  # noqa: F401 (the kernels' one namespace)
     METRIC_ARRAYS,

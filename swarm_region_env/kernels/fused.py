@@ -1,5 +1,5 @@
 """The step's fused observation pass: the regions' states and every observation term from pymunk's
-body records in one compiled call (:func:`_take`)."""
+body records in one compiled call (:func:`take_pass`)."""
 
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ _CONSTANT_FIELDS = (
 @structref.register
 class PassConstantsType(types.StructRef):
     """numba's type of a :class:`PassConstants`: its fields' types, never their values (one compiled
-    :func:`_take` per scenario layout, not one per value)."""
+    :func:`take_pass` per scenario layout, not one per value)."""
 
     def preprocess_fields(self, fields):
         return tuple((name, types.unliteral(t)) for name, t in fields)
@@ -41,7 +41,7 @@ class PassConstantsType(types.StructRef):
 
 class PassConstants(structref.StructRefProxy):
     """The scenario's constants of the fused pass, bound once (:meth:`backend.Backend.pass_constants`) and
-    read by name in :func:`_take`; built by keyword, one per field of ``_CONSTANT_FIELDS`` (what each is:
+    read by name in :func:`take_pass`; built by keyword, one per field of ``_CONSTANT_FIELDS`` (what each is:
     the comments there). A structref, not a namedtuple: numba reads a namedtuple argument's type field
     by field on every call, a structref's at once."""
 
@@ -75,7 +75,7 @@ PassArrays = namedtuple("PassArrays", [
 with the sensed pairs and the status (see :func:`_observe_pass`)."""
 
 FusedPass = namedtuple("FusedPass", ["block", "arrays", "in_sensed", "observation"])
-"""What :func:`_take` returns: the regions' block (K, 31), the :class:`PassArrays`, whether the spacing
+"""What :func:`take_pass` returns: the regions' block (K, 31), the :class:`PassArrays`, whether the spacing
 pairs are within the sensed ones, and the paper observation ((0, 0) where none was built)."""
 
 
@@ -148,7 +148,7 @@ def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv
 
 
 @jit
-def _take(t, native, robot_native, offsets, swarm, lo, hi, c):
+def take_pass(t, native, robot_native, offsets, swarm, lo, hi, c):
     """The regions' states at times t (K,) (:func:`region_states`) and then the observation pass
     (:func:`_observe_pass`), with the scenario's :class:`PassConstants` ``c``, in one call; returns a
     :class:`FusedPass`, whose paper observation (R, c.obs_size) is built by :func:`_observations`
