@@ -26,7 +26,7 @@ from baselines.leaderboard import (
     transfer_matrix,
 )
 from baselines.results import jsonable
-from baselines.tables import headline, parts_table, table, transfer_table
+from baselines.tables import headline, parts_table, ranking_table, table, transfer_table
 from swarm_region_env.errors import UsageError
 
 
@@ -172,6 +172,7 @@ def build(runs: Path, out: Path, progress: bool = False) -> str:
         (out / f"leaderboard_n{n}.md").write_text(table(entries, n, ceilings=ceilings) + "\n")
         (out / f"headline_n{n}.md").write_text(headline(entries, n, ceilings) + "\n")
         (out / f"parts_n{n}.md").write_text(parts_table(entries, n) + "\n")
+        (out / f"ranking_n{n}.md").write_text(ranking_table(entries, n) + "\n")
     (out / "leaderboard.json").write_text(json.dumps(jsonable(entries), indent=1))
     mixed = sorted({e["scenario"] for e in entries if e["train_num_robots"] == "mixed"})
     if mixed:

@@ -95,6 +95,31 @@ def headline(entries: list[dict[str, Any]], n: int, ceilings: dict[tuple[str, in
     return "\n".join(lines)
 
 
+def ranking_table(entries: list[dict[str, Any]], n: int) -> str:
+    """Markdown: one row per policy of the headline (test seeds, N = ``n``), one column per scenario with its
+    formation score's IQM [95 % CI] and collisions per robot (IQM) in brackets, and what chose it: the search
+    (trials) and the budget (agent-steps, expert labels). The references first, then the learned rows by their
+    mean IQM over the scenarios they have."""
+    best = headline_rows(entries, n)
+    scenarios = sorted({s for s, _ in best})
+    order = {a: i for i, a in enumerate(REFERENCES)}
+    policies = sorted({p for _, p in best}, key=lambda p: (
+        order.get(p.split("@")[0], len(order)),
+        -np.mean([best[(s, p)][PRIMARY]["iqm"] for s in scenarios if (s, p) in best])))
+    lines = [f"| policy, N = {n} | " + " | ".join(scenarios) + " | search | agent-steps | expert labels |",
+             "|" + "---|" * (len(scenarios) + 4)]
+    for p in policies:
+        rows = [best.get((s, p)) for s in scenarios]
+        cells = ["–" if e is None else
+                 f"{_cell(e[PRIMARY], '{:.3f}')} ({fmt(e['collisions_per_robot']['iqm'], '{:.2f}')})" for e in rows]
+        some = next(e for e in rows if e is not None)
+        trials = sorted({(e.get("tuning") or {}).get("trials") for e in rows if e is not None} - {None})
+        search = f"{', '.join(map(str, trials))} trials" if trials else "–"
+        lines.append(f"| {p} | " + " | ".join(cells) + f" | {search} | {_steps(some['agent_steps'])} | "
+                     f"{_steps(some.get('expert_labels'))} |")
+    return "\n".join(lines)
+
+
 def parts_table(entries: list[dict[str, Any]], n: int) -> str:
     """Markdown: for each scenario at N = ``n`` on the test seeds, each policy's (the headline's rows) IQM at every
     spacing threshold and in every phase beside the score, and its rank by each (1 the best): whether the

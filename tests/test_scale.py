@@ -268,6 +268,13 @@ def test_leaderboard_rows_carry_sizes_budget_and_tails(tmp_path):
     transfer = (tmp_path / "board" / "transfer.md").read_text()  # the families with a mixed row, whatever algorithm
     assert "| ppo, N = mixed | – | 0.600 |" in transfer and "| analytic (2 ms) | 0.825 | – |" in transfer
     assert (tmp_path / "board" / "profiles_n100.png").is_file()
+    # the ranking: references first, each cell IQM [CI] (collisions), the learned row's budget beside it
+    ranking = (tmp_path / "board" / "ranking_n100.md").read_text().splitlines()
+    assert ranking[0] == "| policy, N = 100 | level3_door | search | agent-steps | expert labels |"
+    assert ranking[2].startswith("| analytic | ") and ranking[3].startswith("| ppo-set | ")
+    ci = learned["formation_score"]
+    assert f"{ci['iqm']:.3f} [{ci['ci_low']:.3f}, {ci['ci_high']:.3f}] " in ranking[3]
+    assert ranking[3].endswith("| – | 5 M | – |")
 
 
 def test_the_reference_velocity_policy_commands_the_controllers_velocity_field():
