@@ -17,11 +17,11 @@ import numpy as np
 from baselines.leaderboard import (
     CURVE_METRIC,
     PRIMARY,
-    _is_reference,
     aggregate,
     collect,
     curves,
     iqm_interval,
+    is_reference,
     read_ceilings,
     transfer_matrix,
 )
@@ -116,12 +116,12 @@ def plot_profiles(rows: list[dict[str, Any]], scenarios: list[str], n: int, path
     for r in rows:
         if r["num_robots"] != n or r["scenario"] not in scenarios or r.get(PRIMARY) is None:
             continue
-        if not _is_reference(r["algo"]) and (r.get("train_num_robots") != n or
+        if not is_reference(r["algo"]) and (r.get("train_num_robots") != n or
                                              (r.get("agent_steps") or 0) != budget[r["algo"]]):
             continue
-        if _is_reference(r["algo"]) and r["algo"] != "analytic":
+        if is_reference(r["algo"]) and r["algo"] != "analytic":
             continue
-        unit = f"seed{r['seed']}" if _is_reference(r["algo"]) else r["run"]
+        unit = f"seed{r['seed']}" if is_reference(r["algo"]) else r["run"]
         per[r["algo"]][r["scenario"]][unit].append(r[PRIMARY])
     scores = {}
     for policy, tasks in per.items():
@@ -145,7 +145,7 @@ def plot_profiles(rows: list[dict[str, Any]], scenarios: list[str], n: int, path
     ax.set_title(f"performance profiles at N = {n}: {', '.join(scenarios)}", fontsize=9)
     # rliable draws one line per policy, in the dict's order (and a band each, which the legend skips)
     for line, name in zip(ax.get_lines(), profiles, strict=False):
-        line.set_label(f"{name} ({scores[name].shape[0]} runs)" if not _is_reference(name) else
+        line.set_label(f"{name} ({scores[name].shape[0]} runs)" if not is_reference(name) else
                        f"{name} ({scores[name].shape[0]} episodes)")
     ax.legend(handles=ax.get_lines()[:len(profiles)], fontsize=7, loc="lower left")
     fig.tight_layout()

@@ -74,7 +74,9 @@ def iqm_interval(scores: np.ndarray, reps: int = 2000, seed: int = 0) -> tuple[f
     return float(est["x"][0]), float(ci["x"][0, 0]), float(ci["x"][1, 0])
 
 
-def _is_reference(policy: str) -> bool:
+def is_reference(policy: str) -> bool:
+    """Whether a row's policy is a reference (a controller, zero, random; ``@`` marks a variant such as
+    ``analytic@20ms``): aggregated over episodes, not runs."""
     return policy.split("@")[0] in REFERENCES
 
 
@@ -204,7 +206,7 @@ def collect(runs: Path) -> list[dict[str, Any]]:
                     ep.setdefault(key, None)
                 rows.append(ep)
                 continue
-            if _is_reference(ep["policy"]):
+            if is_reference(ep["policy"]):
                 ep.update(run="reference", algo=ep["policy"], train_num_robots=None, agent_steps=None,
                           expert_labels=None, tuning=reference_tuning(ep))
             else:
@@ -238,7 +240,7 @@ def aggregate(rows: list[dict[str, Any]], progress: bool = False) -> list[dict[s
     for r in rows:
         key = (r["scenario"], r["algo"], r.get("train_num_robots"), r["num_robots"], r.get("agent_steps"),
                r.get("split"))
-        if _is_reference(r["algo"]) and not r.get("external"):
+        if is_reference(r["algo"]) and not r.get("external"):
             groups[key][f"seed{r['seed']}"] = [r]  # the same episode evaluated beside several runs: once
         else:
             groups[key][r["run"]].append(r)

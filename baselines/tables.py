@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from baselines.leaderboard import METRICS, PARTS, PRIMARY, REFERENCES, _is_reference, transfer_matrix
+from baselines.leaderboard import METRICS, PARTS, PRIMARY, REFERENCES, is_reference, transfer_matrix
 from baselines.results import fmt
 from swarm_region_env.metrics import SCORE_KEYS
 
@@ -64,7 +64,7 @@ def table(entries: list[dict[str, Any]], num_robots: int | None = None, policies
         if ceilings:
             c = ceilings.get((e["scenario"], e["eval_num_robots"]))
             cells.append("–" if c is None else fmt(c, "{:.3f}"))
-        runs = f"{e['runs']} × {e['episodes'] // max(e['runs'], 1)}" if not _is_reference(e["policy"]) else \
+        runs = f"{e['runs']} × {e['episodes'] // max(e['runs'], 1)}" if not is_reference(e["policy"]) else \
             f"{e['episodes']} episodes"
         trained = "–" if e["train_num_robots"] is None else e["train_num_robots"]
         lines.append(f"| {e['split']} | {e['scenario']} | {e['eval_num_robots']} | {e['policy']} | {trained} | "
