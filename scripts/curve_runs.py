@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 import numpy as np
@@ -114,13 +113,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.family:
         jobs = [(args.family, args.level, args.size, s, args.agent_steps, args.at, args.episodes, args.out)
                 for s in args.seeds]
-        with ProcessPoolExecutor(args.parallel) as pool:
-            futures = {pool.submit(run, j): j for j in jobs}
-            for done in as_completed(futures):
-                try:
-                    print(done.result(), flush=True)
-                except Exception as err:  # one failed run does not stop the others; it is reported
-                    print(f"FAILED {futures[done][:4]}: {type(err).__name__}: {err}", flush=True)
+        from baselines.batches import run_reported
+
+        run_reported(run, jobs, args.parallel, describe=lambda job: job[:4])
     if args.plot:
         refs = dict(r.split("=", 1) for r in args.reference)
         plot(args.out, args.plot, {k: float(v) for k, v in refs.items()})

@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
@@ -108,13 +107,9 @@ def main(argv: list[str] | None = None) -> int:
         family, level, size = spec.split(":")
         jobs += [("family", (family, level, size), s, args.out / run_name(family, level, size) / f"seed{s}",
                   args.episodes, args.sizes, first) for s in args.seeds]
-    with ProcessPoolExecutor(args.parallel) as pool:
-        futures = {pool.submit(run_job, j): j for j in jobs}
-        for done in as_completed(futures):
-            try:
-                print(done.result(), flush=True)
-            except Exception as err:  # one failed run does not stop the batch; it is reported
-                print(f"FAILED {futures[done][:3]}: {type(err).__name__}: {err}", flush=True)
+    from baselines.batches import run_reported
+
+    run_reported(run_job, jobs, args.parallel, describe=lambda job: job[:3])
     return 0
 
 
