@@ -8,6 +8,7 @@ adapts its own estimate θ̂_i = (M̂_i, β̂_i) by eq. 17 at the control rate.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -16,12 +17,11 @@ import numpy as np
 from baselines.analytic_kernel import RegionFrame, RegionShape, control_arrays, control_gains
 from baselines.policy import Policy
 from swarm_region_env.actions import force_to_action
-from swarm_region_env.backend import make_backend
 from swarm_region_env.config import ControllerConfig, SwarmConfig, load_config
 from swarm_region_env.errors import ConfigError
 from swarm_region_env.metrics import lyapunov
 from swarm_region_env.motion import RegionState, inverse2
-from swarm_region_env.observations import observation_layout, split
+from swarm_region_env.observations import observation_layout
 from swarm_region_env.regions import Region
 
 PAPER_PERIOD = {"physics_dt": 0.002, "substeps": 1}  # the paper's own step, at which its controller runs
@@ -47,6 +47,50 @@ class ControlTerms:
     xr_ddot: np.ndarray  # (N, 2) reference acceleration, m/s²
 
 
+def region_frame(published: np.ndarray) -> RegionFrame:
+    """The region's frame at a control step from one row of published region state (13,): C = RS, Ċ,
+    A = C⁻¹Ċ, B = C⁻¹, Ȧ, Ḃ, ẋ_o, ẍ_o (:class:`RegionFrame`)."""
+    st = RegionState.from_published(published)
+    C, Cd, Cdd = st.frame()
+    B = inverse2(C)  # S⁻¹ Rᵀ
+    A = B @ Cd  # S⁻¹ Rᵀ (Ṙ S + R Ṡ)
+    Bd = -B @ Cd @ B
+    Ad = Bd @ Cd + B @ Cdd
+    return RegionFrame(C, Cd, A, B, Ad, Bd, st.xo_dot, st.xo_ddot)
+
+
+def compiled_terms(obs: np.ndarray, theta_hat: np.ndarray, frame: RegionFrame, region: Region,
+                   gains: ControllerConfig, r: float, k_region: float, k_spacing: float, k_neighbors: int
+                   ) -> ControlTerms:
+    """Eq. 8–16 of rows that share one region state, by the compiled pass (:mod:`baselines.analytic_kernel`)."""
+    out = control_arrays(obs, theta_hat, frame, RegionShape(*region.parameters),
+                         control_gains(gains, r, k_region, k_spacing, k_neighbors))
+    return ControlTerms(*out)
+
+
+# How the controller evaluates one region state's rows, by the environment's ``kernels`` setting: the
+# compiled pass; the tests register their numpy reference of it as ``numpy`` (tests/oracles.py), beside the
+# environment's numpy references.
+TERMS: dict[str, Callable[..., ControlTerms]] = {"numba": compiled_terms}
+
+
+def register_terms(kernels: str, terms: Callable[..., ControlTerms]) -> None:
+    """Make the controller evaluate eq. 8–16 with ``terms`` (as :func:`compiled_terms`) under ``kernels: <name>``."""
+    TERMS[kernels] = terms
+
+
+def terms_for(kernels: str) -> Callable[..., ControlTerms]:
+    """The controller's eq. 8–16 under the environment's ``kernels`` setting.
+
+    Raises:
+        ConfigError: no implementation is registered under that name.
+    """
+    if kernels not in TERMS:
+        raise ConfigError(f"kernels: the analytic controller has no terms for {kernels!r}; registered: "
+                          f"{', '.join(sorted(TERMS))} (the numpy reference is registered by tests/oracles.py)")
+    return TERMS[kernels]
+
+
 def control_terms(
     obs: np.ndarray,
     theta_hat: np.ndarray,
@@ -56,7 +100,7 @@ def control_terms(
     k_region: float,
     k_spacing: float,
     k_neighbors: int,
-    compiled: bool = False,
+    kernels: str = "numba",
 ) -> ControlTerms:
     """Eq. 8–16 for all robots at once.
 
@@ -64,7 +108,7 @@ def control_terms(
         obs: (N, D) paper observations (float64 for full precision); rows of several swarms are
             grouped by their published region state.
         theta_hat: (N, 2) current (M̂, β̂).
-        compiled: run the numba kernel (:mod:`baselines.analytic_kernel`, same values) instead.
+        kernels: which implementation (:func:`terms_for`): the compiled pass, or a registered reference.
     """
     if len(obs) == 0:
         empty = np.zeros((0, 2))
@@ -77,56 +121,12 @@ def control_terms(
         for g in range(len(unique)):
             rows = np.flatnonzero(group.ravel() == g)
             part = control_terms(obs[rows], theta_hat[rows], region, gains, r, k_region, k_spacing, k_neighbors,
-                                 compiled)
+                                 kernels)
             for o_, p_ in zip(out, (part.u, part.s, part.delta_eps, part.xr_dot, part.xr_ddot), strict=True):
                 o_[rows] = p_
         return ControlTerms(*out)
-    o = split(obs, k_neighbors)
-    dx, xd = o["rel_position"], o["velocity"]
-    st = RegionState.from_published(o["region"][0])
-    C, Cd, Cdd = st.frame()
-    B = inverse2(C)  # S⁻¹ Rᵀ
-    A = B @ Cd  # S⁻¹ Rᵀ (Ṙ S + R Ṡ)
-    Bd = -B @ Cd @ B
-    Ad = Bd @ Cd + B @ Cdd
-    if compiled:
-        frame = RegionFrame(C, Cd, A, B, Ad, Bd, st.xo_dot, st.xo_ddot)
-        out = control_arrays(obs, theta_hat, frame, RegionShape(*region.parameters),
-                             control_gains(gains, r, k_region, k_spacing, k_neighbors))
-        return ControlTerms(*out)
-
-    dxd = xd - st.xo_dot
-    y = dx @ C.T
-    yd = dx @ Cd.T + dxd @ C.T
-
-    f, grad, hess = region.evaluate(y)
-    fp = np.maximum(f, 0.0)
-    active = (f > 0.0).astype(float)
-    d_xi = k_region * np.einsum("nm,nmi->ni", fp, grad)
-    grad_yd = np.einsum("nmi,ni->nm", grad, yd)
-    d_xi_dot = k_region * (
-        np.einsum("nm,nmij,nj->ni", fp, hess, yd) + np.einsum("nmi,nm->ni", grad, active * grad_yd)
-    )
-
-    mask = o["neighbor_mask"] > 0.5
-    dy = -(o["neighbor_rel_position"] @ C.T)  # y_i − y_j, (N, K, 2)
-    dyd = -(o["neighbor_rel_position"] @ Cd.T + o["neighbor_rel_velocity"] @ C.T)
-    g = r * r - np.einsum("nki,nki->nk", dy, dy)
-    on = mask & (g > 0.0)
-    gp = np.where(on, g, 0.0)
-    d_rho = k_spacing * np.einsum("nk,nki->ni", gp, -2.0 * dy)
-    dy_dyd = np.einsum("nki,nki->nk", dy, dyd)
-    d_rho_dot = k_spacing * (
-        np.einsum("nk,nki->ni", np.where(on, 4.0 * dy_dyd, 0.0), dy) - 2.0 * np.einsum("nk,nki->ni", gp, dyd)
-    )
-
-    de = gains.alpha * d_xi + gains.gamma * d_rho
-    de_dot = gains.alpha * d_xi_dot + gains.gamma * d_rho_dot
-    xr_dot = st.xo_dot - dx @ A.T - de @ B.T
-    xr_ddot = st.xo_ddot - dx @ Ad.T - dxd @ A.T - de @ Bd.T - de_dot @ B.T
-    s = xd - xr_dot
-    u = -gains.K_s * s - gains.k_p * de @ C + theta_hat[:, :1] * xr_ddot + theta_hat[:, 1:] * xr_dot
-    return ControlTerms(u, s, de, xr_dot, xr_ddot)
+    frame = region_frame(blocks[0])
+    return terms_for(kernels)(obs, theta_hat, frame, region, gains, r, k_region, k_spacing, k_neighbors)
 
 
 def residual_action(controller: AnalyticController, obs: np.ndarray, agent_indices: np.ndarray,
@@ -171,13 +171,14 @@ class AnalyticController(Policy):
         self.region = cfg.region.build()
         self.dt = cfg.control_dt
         self.theta_hat = np.tile(np.asarray(self.gains.theta_hat0, dtype=float), (num_agents, 1))
-        self.compiled = make_backend(cfg.kernels).compiled
+        self.kernels = cfg.kernels
+        terms_for(cfg.kernels)  # a kernels setting with no controller terms fails here, not at the first act
         self.last = None
 
     def terms(self, obs: np.ndarray, agent_indices: np.ndarray) -> ControlTerms:
         cfg = self.cfg
         return control_terms(obs, self.theta_hat[agent_indices], self.region, self.gains, cfg.spacing_radius,
-                             cfg.k_region, cfg.k_spacing, cfg.sensing.k_neighbors, self.compiled)
+                             cfg.k_region, cfg.k_spacing, cfg.sensing.k_neighbors, self.kernels)
 
     def act(self, obs: np.ndarray, agent_indices: np.ndarray) -> np.ndarray:
         """Forces from eq. 16 in the env's action units; then θ̂ advances one control period by eq. 17."""
@@ -228,7 +229,7 @@ def reference_velocity_actions(controller: AnalyticController, core, gain: float
     paper = core.paper_observations()
     terms = control_terms(paper, np.zeros((len(paper), 2)), controller.region, controller.gains,
                           controller.cfg.spacing_radius, controller.cfg.k_region, controller.cfg.k_spacing,
-                          controller.cfg.sensing.k_neighbors, controller.compiled)
+                          controller.cfg.sensing.k_neighbors, controller.kernels)
     kappa = velocity_gain(controller, core.config.action) if gain is None else float(gain)
     relative = kappa * (terms.xr_dot - act.flow_velocity(snap))
     action = np.einsum("nji,nj->ni", act.region_axes(snap), relative)

@@ -1,9 +1,9 @@
 """Eq. 8–16 of the adaptive controller as one compiled (numba) pass over the robots.
 
-The same arithmetic as :func:`baselines.analytic.control_terms` (the readable numpy
-reference, which the tests hold this to), robot by robot: region terms from the
-constraints' parameters (their Hessians are diagonal), spacing terms from the K
-neighbour slots of the observation. Used when the environment's kernels are on.
+Robot by robot: region terms from the constraints' parameters (:func:`kernels.constraint`, the
+package's one f_l; their Hessians are diagonal), spacing terms from the K neighbour slots of the
+observation. ``tests/oracles.py`` holds the readable numpy reference (``control_terms``) the tests
+hold this to.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from swarm_region_env.kernels import jit
+from swarm_region_env.kernels import constraint, jit
 from swarm_region_env.observations import observation_layout
 
 
@@ -54,15 +54,6 @@ class ControlGains(NamedTuple):
 
 
 @jit
-def _axis_terms(v, scale, p):
-    """(v/scale)^p and its first two derivatives in v; zeros for an infinite scale (a slab)."""
-    if not np.isfinite(scale):
-        return 0.0, 0.0, 0.0
-    sp = scale**p
-    return (v / scale) ** p, p * v ** (p - 1) / sp, p * (p - 1) * v ** (p - 2) / sp
-
-
-@jit
 def _control(obs, theta_hat, frame, shape, gains, out):
     """Eq. 8–16 for every row of ``obs`` into ``out`` (5, N, 2): u, s, Δε, ẋ_r, ẍ_r; ``frame`` a
     :class:`RegionFrame`, ``shape`` a :class:`RegionShape`, ``gains`` :class:`ControlGains`."""
@@ -83,10 +74,7 @@ def _control(obs, theta_hat, frame, shape, gains, out):
               Cd[1, 0] * dx0 + Cd[1, 1] * dx1 + C[1, 0] * dxd0 + C[1, 1] * dxd1)
         xi0 = xi1 = xid0 = xid1 = 0.0
         for c in range(a.shape[0]):
-            f0, g0, h0 = _axis_terms(y[0], a[c], p[c])
-            f1, g1, h1 = _axis_terms(y[1], b[c], p[c])
-            g0, g1, h0, h1 = factor[c] * g0, factor[c] * g1, factor[c] * h0, factor[c] * h1
-            f = factor[c] * (-1.0 + f0 + f1)
+            f, g0, g1, h0, h1 = constraint(y[0], y[1], a[c], b[c], p[c], factor[c])
             fp = max(f, 0.0)
             act = 1.0 if f > 0.0 else 0.0
             g_yd = g0 * yd[0] + g1 * yd[1]

@@ -29,7 +29,6 @@ class Backend:
     """The compiled kernels, and the general path where one gives way (see the module docstring)."""
 
     name = "numba"
-    compiled = True  # the controller (baselines.analytic) runs its compiled terms too
 
     def sense(self, x: np.ndarray, radius: float, k: int, swarm: np.ndarray, num_swarms: int
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

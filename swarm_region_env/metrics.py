@@ -82,16 +82,18 @@ def phase_masks(times: np.ndarray, window: tuple[float, float] | None) -> dict[s
     return {"gathering": gathering, "manoeuvre": manoeuvre, "holding": ~gathering & ~manoeuvre}
 
 
-def outside_distances(region, C_inv: np.ndarray, swarm: np.ndarray, y: np.ndarray, f: np.ndarray) -> np.ndarray:
+def outside_distances(region, C_inv: np.ndarray, swarm: np.ndarray, y: np.ndarray, f: np.ndarray,
+                      nearest=None) -> np.ndarray:
     """Distance (N,) of each robot to the region in the world frame; 0 inside.
 
-    The nearest boundary point is found in the region frame, then mapped back with the robot's
-    swarm's C⁻¹ (K, 2, 2), which is exact for equal scalings s1 = s2 (all the paper's scenarios).
+    The nearest boundary point is found in the region frame (``nearest``, (P, 2) → (P, 2); by default
+    the region's own), then mapped back with the robot's swarm's C⁻¹ (K, 2, 2), which is exact for equal
+    scalings s1 = s2 (all the paper's scenarios).
     """
     out = np.zeros(y.shape[0])
     outside = np.any(f > 0.0, axis=1)
     if np.any(outside):
-        q = region.nearest_boundary_points(y[outside])
+        q = (nearest or region.nearest_boundary_points)(y[outside])
         gap = y[outside] - q
         if len(C_inv) == 1:
             out[outside] = np.linalg.norm(gap @ C_inv[0].T, axis=1)

@@ -1,9 +1,11 @@
 """Region objective functions f_l(y) ≤ 0 with analytic gradients and Hessians.
 
 Everything here works in the region frame ``y = R S Δx`` (eq. 3, 4 of the paper), in m.
-A region is the intersection of its constraints ``f_l(y) ≤ 0``. Evaluation is
-vectorised over robots: ``y`` has shape (N, 2); values are (N, M), gradients
-(N, M, 2) and Hessians (N, M, 2, 2), with M the number of constraints.
+A region is the intersection of its constraints ``f_l(y) ≤ 0``. Evaluation is over
+robots: ``y`` has shape (N, 2); values are (N, M), gradients (N, M, 2) and Hessians
+(N, M, 2, 2), with M the number of constraints. The formulas (f_l and its derivatives, the
+closed-form nearest boundary points) are the compiled kernels' (:mod:`kernels.regions`), the
+package's one implementation of each; here are the shapes, their boundaries and the polyline path.
 """
 
 from __future__ import annotations
@@ -15,6 +17,8 @@ from functools import cached_property
 
 import numpy as np
 from scipy.spatial import cKDTree
+
+from swarm_region_env.kernels import CLOSED_FORMS, constraint_derivatives, nearest_points, region_terms
 
 
 @dataclass(frozen=True)
@@ -39,31 +43,6 @@ class Constraint:
             return self.sign
         c = self.b if np.isfinite(self.b) else self.a
         return self.sign * c**2
-
-    def value(self, y: np.ndarray) -> np.ndarray:
-        """f (N,) alone (the per-step path of the environment)."""
-        f = -1.0
-        for k, scale in enumerate((self.a, self.b)):
-            if np.isfinite(scale):
-                f = f + (y[:, k] / scale) ** self.p
-        return self._factor * f
-
-    def evaluate(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Return f (N,), ∇f (N, 2), ∇²f (N, 2, 2) at y (N, 2)."""
-        n = y.shape[0]
-        f = np.full(n, -1.0)
-        grad = np.zeros((n, 2))
-        hess = np.zeros((n, 2, 2))
-        p = self.p
-        for k, scale in enumerate((self.a, self.b)):
-            if not np.isfinite(scale):
-                continue
-            yk = y[:, k]
-            f = f + (yk / scale) ** p
-            grad[:, k] = p * yk ** (p - 1) / scale**p
-            hess[:, k, k] = p * (p - 1) * yk ** (p - 2) / scale**p
-        factor = self._factor
-        return factor * f, factor * grad, factor * hess
 
 
 @dataclass(frozen=True, eq=False)
@@ -90,16 +69,12 @@ class Region:
         return enclosed(self.boundaries[0]) - sum(enclosed(c) for c in self.boundaries[1:])
 
     def evaluate(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Return f (N, M), ∇f (N, M, 2), ∇²f (N, M, 2, 2) at y (N, 2)."""
-        parts = [c.evaluate(y) for c in self.constraints]
-        f = np.stack([p[0] for p in parts], axis=1)
-        grad = np.stack([p[1] for p in parts], axis=1)
-        hess = np.stack([p[2] for p in parts], axis=1)
-        return f, grad, hess
+        """Return f (N, M), ∇f (N, M, 2), ∇²f (N, M, 2, 2) at y (N, 2) (:func:`kernels.constraint`)."""
+        return constraint_derivatives(y, self.parameters)
 
     def values(self, y: np.ndarray) -> np.ndarray:
         """Constraint values f (N, M) only."""
-        return np.stack([c.value(y) for c in self.constraints], axis=1)
+        return region_terms(y, self.parameters, 0.0)[0]
 
     @cached_property
     def parameters(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -121,8 +96,7 @@ class Region:
         closed = self.closed_form
         if closed is None:
             return self._nearest_on_polylines(y)
-        shape, size = closed
-        return _NEAREST[shape](y, size)
+        return nearest_points(y, *closed)
 
     @property
     def closed_form(self) -> tuple[str, float] | None:
@@ -160,40 +134,11 @@ class Region:
         return cKDTree(vertex), starts, edges
 
 
-def _nearest_on_circle(y: np.ndarray, radius: float) -> np.ndarray:
-    norm = np.sqrt(y[:, 0] * y[:, 0] + y[:, 1] * y[:, 1])
-    q = np.empty_like(y)
-    q[:, 0], q[:, 1] = radius, 0.0  # the centre: every boundary point is nearest
-    off = norm > 0
-    q[off] = y[off] * (radius / norm[off])[:, None]
-    return q
-
-
-def _nearest_on_square(y: np.ndarray, half_side: float) -> np.ndarray:
-    # outside: clamp into the square; inside: push the coordinate with the smaller gap to its side
-    q = np.clip(y, -half_side, half_side)
-    inside = np.all(np.abs(y) < half_side, axis=1)
-    if np.any(inside):
-        yi = y[inside]
-        k = np.argmax(np.abs(yi), axis=1)
-        rows = np.arange(len(yi))
-        qi = yi.copy()
-        qi[rows, k] = np.where(yi[rows, k] >= 0, half_side, -half_side)
-        q[inside] = qi
-    return q
-
-
 def _ellipse_curve(a: float, b: float, p: int = 2, n: int = 2048) -> np.ndarray:
     phi = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
     c, s = np.cos(phi), np.sin(phi)
     e = 2.0 / p
     return np.stack([a * np.sign(c) * np.abs(c) ** e, b * np.sign(s) * np.abs(s) ** e], axis=1)
-
-
-# The shapes whose nearest boundary point has a closed form, and their code in the compiled kernels
-# (kernels._outside_distances branches on it); every other shape takes the polyline path.
-CLOSED_FORMS = {"circle": 0, "square": 1}
-_NEAREST = {"circle": _nearest_on_circle, "square": _nearest_on_square}
 
 
 def _square_curve(c: float, n: int = 2048) -> np.ndarray:

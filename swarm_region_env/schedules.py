@@ -56,7 +56,7 @@ class Schedule:
     def at(self, t: float) -> tuple[float, float, float]:
         """(v, dv/dt, d²v/dt²) at one time t (s): the kernels' schedule (what the regions' states are
         computed with)."""
-        return kernels._schedule(float(t), self.compiled, 2.0, 3.0)
+        return kernels.schedule_at(float(t), self.compiled, 2.0, 3.0)
 
     def bounds(self) -> tuple[tuple[float, float], tuple[float, float], tuple[float, float]]:
         """(lo, hi) of v, dv/dt and d²v/dt² over all times (finite: the observation's Box bounds).

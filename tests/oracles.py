@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from baselines.analytic import ControlTerms, register_terms
 from swarm_region_env import neighbors
 from swarm_region_env.actions import first_non_finite
 from swarm_region_env.backend import Backend, register_backend
@@ -21,7 +22,7 @@ from swarm_region_env.interfaces.learner import saturate as saturate_unit
 from swarm_region_env.kernels import PassArrays
 from swarm_region_env.metrics import _COL, SCORE_KEYS, SCORE_SPACINGS, STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
-from swarm_region_env.observations import observation_layout, observation_size
+from swarm_region_env.observations import observation_layout, observation_size, split
 from swarm_region_env.regions import Region
 from swarm_region_env.schedules import RAMPS, Schedule
 from swarm_region_env.snapshot import Snapshot
@@ -49,7 +50,7 @@ def spacing_penalty(pairs: np.ndarray, d2: np.ndarray, n: int, r: float, k_spaci
 
 def region_terms(region: Region, y: np.ndarray, k_region: float) -> tuple[np.ndarray, np.ndarray]:
     """Constraint values f (N, M) at region-frame positions y (N, 2) and Σ_l k_l f_l⁺² (N,)."""
-    f = region.values(y)
+    f = constraint_terms(region, y)[0]
     return f, region_penalty(f, k_region)
 
 
@@ -454,6 +455,99 @@ def learner_reward(iface: LearnerInterface, snap: Snapshot, prev_potential: np.n
     return r
 
 
+# ----- the analytic controller (baselines.analytic, eq. 8-16) ---------------------------------
+
+
+def constraint_terms(region: Region, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """f (N, M), ∇f (N, M, 2), ∇²f (N, M, 2, 2) at y (N, 2), constraint by constraint
+    (:func:`kernels.constraint`)."""
+    n, parts = y.shape[0], []
+    for c in region.constraints:
+        f, grad, hess = np.full(n, -1.0), np.zeros((n, 2)), np.zeros((n, 2, 2))
+        for k, scale in enumerate((c.a, c.b)):
+            if not np.isfinite(scale):
+                continue
+            yk = y[:, k]
+            f = f + (yk / scale) ** c.p
+            grad[:, k] = c.p * yk ** (c.p - 1) / scale**c.p
+            hess[:, k, k] = c.p * (c.p - 1) * yk ** (c.p - 2) / scale**c.p
+        parts.append((c._factor * f, c._factor * grad, c._factor * hess))
+    return tuple(np.stack([p[i] for p in parts], axis=1) for i in range(3))
+
+
+def control_terms(obs, theta_hat, frame, region, gains, r, k_region, k_spacing, k_neighbors) -> ControlTerms:
+    """Eq. 8–16 of rows that share one region state, in numpy (:func:`baselines.analytic.compiled_terms`)."""
+    o = split(obs, k_neighbors)
+    dx, xd = o["rel_position"], o["velocity"]
+    C, Cd, A, B, Ad, Bd = frame.C, frame.C_dot, frame.A, frame.B, frame.A_dot, frame.B_dot
+    dxd = xd - frame.xo_dot
+    y = dx @ C.T
+    yd = dx @ Cd.T + dxd @ C.T
+
+    f, grad, hess = constraint_terms(region, y)
+    fp = np.maximum(f, 0.0)
+    active = (f > 0.0).astype(float)
+    d_xi = k_region * np.einsum("nm,nmi->ni", fp, grad)
+    grad_yd = np.einsum("nmi,ni->nm", grad, yd)
+    d_xi_dot = k_region * (
+        np.einsum("nm,nmij,nj->ni", fp, hess, yd) + np.einsum("nmi,nm->ni", grad, active * grad_yd)
+    )
+
+    mask = o["neighbor_mask"] > 0.5
+    dy = -(o["neighbor_rel_position"] @ C.T)  # y_i − y_j, (N, K, 2)
+    dyd = -(o["neighbor_rel_position"] @ Cd.T + o["neighbor_rel_velocity"] @ C.T)
+    g = r * r - np.einsum("nki,nki->nk", dy, dy)
+    on = mask & (g > 0.0)
+    gp = np.where(on, g, 0.0)
+    d_rho = k_spacing * np.einsum("nk,nki->ni", gp, -2.0 * dy)
+    dy_dyd = np.einsum("nki,nki->nk", dy, dyd)
+    d_rho_dot = k_spacing * (
+        np.einsum("nk,nki->ni", np.where(on, 4.0 * dy_dyd, 0.0), dy) - 2.0 * np.einsum("nk,nki->ni", gp, dyd)
+    )
+
+    de = gains.alpha * d_xi + gains.gamma * d_rho
+    de_dot = gains.alpha * d_xi_dot + gains.gamma * d_rho_dot
+    xr_dot = frame.xo_dot - dx @ A.T - de @ B.T
+    xr_ddot = frame.xo_ddot - dx @ Ad.T - dxd @ A.T - de @ Bd.T - de_dot @ B.T
+    s = xd - xr_dot
+    u = -gains.K_s * s - gains.k_p * de @ C + theta_hat[:, :1] * xr_ddot + theta_hat[:, 1:] * xr_dot
+    return ControlTerms(u, s, de, xr_dot, xr_ddot)
+
+
+# ----- the regions' closed-form nearest boundary points (kernels.nearest_points) ----------------
+
+
+def _nearest_on_circle(y: np.ndarray, radius: float) -> np.ndarray:
+    norm = np.sqrt(y[:, 0] * y[:, 0] + y[:, 1] * y[:, 1])
+    q = np.empty_like(y)
+    q[:, 0], q[:, 1] = radius, 0.0  # the centre: every boundary point is nearest
+    off = norm > 0
+    q[off] = y[off] * (radius / norm[off])[:, None]
+    return q
+
+
+def _nearest_on_square(y: np.ndarray, half_side: float) -> np.ndarray:
+    # outside: clamp into the square; inside: push the coordinate with the smaller gap to its side
+    q = np.clip(y, -half_side, half_side)
+    inside = np.all(np.abs(y) < half_side, axis=1)
+    if np.any(inside):
+        yi = y[inside]
+        k = np.argmax(np.abs(yi), axis=1)
+        rows = np.arange(len(yi))
+        qi = yi.copy()
+        qi[rows, k] = np.where(yi[rows, k] >= 0, half_side, -half_side)
+        q[inside] = qi
+    return q
+
+
+def nearest_boundary_points(region: Region, y: np.ndarray) -> np.ndarray:
+    """As :meth:`Region.nearest_boundary_points`, the closed forms in numpy."""
+    if region.closed_form is None:
+        return region.nearest_boundary_points(y)
+    shape, size = region.closed_form
+    return {"circle": _nearest_on_circle, "square": _nearest_on_square}[shape](y, size)
+
+
 # ----- the backend of these references --------------------------------------------------------
 
 
@@ -461,7 +555,6 @@ class NumpyBackend(Backend):
     """The engine's backend on the numpy references above (``kernels: numpy``)."""
 
     name = "numpy"
-    compiled = False  # the analytic controller runs its numpy terms too
 
     def sense(self, x, radius, k, swarm, num_swarms):
         return neighbors.sense(x, radius, k, swarm, num_swarms)
@@ -473,7 +566,7 @@ class NumpyBackend(Backend):
         return spacing_terms(candidates, y, r, k_spacing)
 
     def outside(self, region, C_inv, swarm, y, f):
-        return outside_distances(region, C_inv, swarm, y, f)
+        return outside_distances(region, C_inv, swarm, y, f, nearest=lambda q: nearest_boundary_points(region, q))
 
     def walls(self, x, lo, hi, max_range):
         return wall_vectors(x, lo, hi, max_range)
@@ -554,3 +647,4 @@ class NumpyBackend(Backend):
 
 
 register_backend("numpy", NumpyBackend)
+register_terms("numpy", control_terms)  # the analytic controller's numpy reference, under kernels: numpy

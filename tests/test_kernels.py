@@ -117,6 +117,30 @@ def test_region_terms_agree(shape):
     assert (f > 0).any() and (f < 0).any()
 
 
+@pytest.mark.parametrize("shape", SHAPES)
+def test_constraint_derivatives_are_the_reference(shape):
+    """The one f_l (kernels.constraint) with its gradient and Hessian, against the numpy reference, per shape."""
+    region = SHAPES[shape]
+    y = np.random.default_rng(7).uniform(-3, 3, (200, 2))
+    for got, want in zip(region.evaluate(y), oracles.constraint_terms(region, y), strict=True):
+        np.testing.assert_allclose(got, want, rtol=1e-13, atol=1e-13)
+    np.testing.assert_array_equal(region.values(y), region.evaluate(y)[0])
+
+
+@pytest.mark.parametrize("shape", ["circle", "square"])
+def test_nearest_points_are_the_reference_inside_and_outside(shape):
+    """The one closed-form nearest boundary point (kernels.nearest_points), bit for bit the numpy reference,
+    for points inside, outside, on the axes and at the centre."""
+    region = SHAPES[shape]
+    y = np.concatenate([np.random.default_rng(8).uniform(-3, 3, (300, 2)), [[0.0, 0.0], [0.7, 0.0], [0.0, -0.7],
+                                                                            [0.5, 0.5], [-3.0, 0.2]]])
+    got = region.nearest_boundary_points(y)
+    np.testing.assert_array_equal(got, oracles.nearest_boundary_points(region, y))
+    inside = region.contains(y)
+    assert inside.any() and (~inside).any()
+    np.testing.assert_allclose(np.abs(region.values(got)).min(axis=1), 0.0, atol=1e-12)  # on the boundary
+
+
 def test_wall_vectors_and_observations_agree():
     rng = np.random.default_rng(8)
     walls = [(5.0, 5.5, -3.0, -0.4), (5.0, 5.5, 0.4, 3.0)]
@@ -150,7 +174,7 @@ def test_controller_kernel_matches_reference(scenario):
     cfg = env.config
     args = (obs, ctl.theta_hat[env.agent_indices], env.region, ctl.gains, cfg.spacing_radius, cfg.k_region,
             cfg.k_spacing, cfg.sensing.k_neighbors)
-    ref, fast = control_terms(*args, compiled=False), control_terms(*args, compiled=True)
+    ref, fast = control_terms(*args, kernels="numpy"), control_terms(*args, kernels="numba")
     for name in ("u", "s", "delta_eps", "xr_dot", "xr_ddot"):
         a, b = getattr(ref, name), getattr(fast, name)
         np.testing.assert_allclose(b, a, rtol=0, atol=1e-12 * max(1.0, np.abs(a).max()), err_msg=name)
@@ -161,7 +185,7 @@ def _trajectory(kernels_choice: str, steps: int = 300) -> np.ndarray:
     obs = env.reset_arrays(seed=4)
     ctl = AnalyticController()
     ctl.reset(env)
-    assert ctl.compiled == (kernels_choice == "numba")
+    assert ctl.kernels == kernels_choice  # the controller's terms follow the environment's kernels
     for _ in range(steps):
         res = env.step_arrays(ctl.act(obs, env.agent_indices))
         obs = res.observations
@@ -183,7 +207,7 @@ def test_kernels_setting_is_checked():
 
 @pytest.mark.parametrize("shape", ["circle", "square"])
 def test_outside_distances_agree(shape):
-    from swarm_region_env.metrics import outside_distances
+    outside_distances = NUMPY.outside  # the numpy closed forms (tests/oracles.py)
 
     region = SHAPES[shape]
     y = np.random.default_rng(9).uniform(-3, 3, (300, 2))

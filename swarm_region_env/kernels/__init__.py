@@ -60,6 +60,7 @@ from swarm_region_env.kernels.physics import (  # noqa: F401 (the kernels' one n
     track_velocity,
 )
 from swarm_region_env.kernels.regions import (  # noqa: F401 (the kernels' one namespace)
+    CLOSED_FORMS,
     PUBLISHED_END,
     PUBLISHED_FIRST,
     REGION_BLOCK,
@@ -67,11 +68,15 @@ from swarm_region_env.kernels.regions import (  # noqa: F401 (the kernels' one n
     _region_block,
     _region_states,
     _region_terms,
-    _schedule,
+    constraint,
+    constraint_derivatives,
+    constraint_value,
     frame,
+    nearest_points,
     outside_distances,
     region_states,
     region_terms,
+    schedule_at,
 )
 from swarm_region_env.kernels.rewards import (  # noqa: F401 (the kernels' one namespace)
     LEARNER_TERMS,

@@ -10,22 +10,66 @@ from swarm_region_env.kernels._jit import jit
 
 
 @jit
+def _axis_power(v, scale, p):
+    """(v/scale)^p; 0 for an infinite scale (a slab's missing axis)."""
+    return (v / scale) ** p if math.isfinite(scale) else 0.0
+
+
+@jit
+def _axis_derivatives(v, scale, p):
+    """The first two derivatives of (v/scale)^p in v; zeros for an infinite scale."""
+    if not math.isfinite(scale):
+        return 0.0, 0.0
+    sp = scale**p
+    return p * v ** (p - 1) / sp, p * (p - 1) * v ** (p - 2) / sp
+
+
+@jit
+def constraint_value(y0, y1, a, b, p, factor):
+    """One constraint f_l = factor · (−1 + (y1/a)^p + (y2/b)^p) at the region-frame point (y0, y1): the
+    package's one implementation of f_l (the step's region terms, :meth:`regions.Region.values` and, through
+    :func:`constraint`, the controller's pass); an infinite scale drops its axis (a slab)."""
+    return factor * (-1.0 + _axis_power(y0, a, p) + _axis_power(y1, b, p))
+
+
+@jit
+def constraint(y0, y1, a, b, p, factor):
+    """f_l (:func:`constraint_value`) with its gradient (g0, g1) and its Hessian's diagonal (h0, h1) (the
+    off-diagonal is 0)."""
+    g0, h0 = _axis_derivatives(y0, a, p)
+    g1, h1 = _axis_derivatives(y1, b, p)
+    return constraint_value(y0, y1, a, b, p, factor), factor * g0, factor * g1, factor * h0, factor * h1
+
+
+@jit
 def _region_terms(y, a, b, p, factor, k_region, f, penalty):
     n, m = f.shape
     for i in range(n):
         total = 0.0
         for c in range(m):
-            # f = factor · (−1 + (y1/a)^p + (y2/b)^p); an infinite scale drops its term (a slab)
-            v = -1.0
-            if math.isfinite(a[c]):
-                v = v + (y[i, 0] / a[c]) ** p[c]
-            if math.isfinite(b[c]):
-                v = v + (y[i, 1] / b[c]) ** p[c]
-            v = factor[c] * v
+            v = constraint_value(y[i, 0], y[i, 1], a[c], b[c], p[c], factor[c])
             f[i, c] = v
             fp = max(v, 0.0)
             total += fp * fp
         penalty[i] = k_region * total
+
+
+@jit
+def _constraint_derivatives(y, a, b, p, factor, f, grad, hess):
+    for i in range(y.shape[0]):
+        for c in range(a.shape[0]):
+            f[i, c], grad[i, c, 0], grad[i, c, 1], hess[i, c, 0, 0], hess[i, c, 1, 1] = constraint(
+                y[i, 0], y[i, 1], a[c], b[c], p[c], factor[c])
+
+
+def constraint_derivatives(y: np.ndarray, params: tuple[np.ndarray, ...]
+                           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """f (N, M), ∇f (N, M, 2) and ∇²f (N, M, 2, 2) at region-frame positions y (N, 2); ``params`` = (a, b, p,
+    factor), each (M,), from :meth:`regions.Region.parameters`."""
+    n, m = y.shape[0], params[0].shape[0]
+    f, grad, hess = np.empty((n, m)), np.empty((n, m, 2)), np.zeros((n, m, 2, 2))
+    _constraint_derivatives(np.ascontiguousarray(y, dtype=float), *params, f, grad, hess)
+    return f, grad, hess
 
 
 def region_terms(y: np.ndarray, params: tuple[np.ndarray, ...], k_region: float) -> tuple[np.ndarray, np.ndarray]:
@@ -35,8 +79,52 @@ def region_terms(y: np.ndarray, params: tuple[np.ndarray, ...], k_region: float)
     n, m = y.shape[0], params[0].shape[0]
     f = np.empty((n, m))
     penalty = np.empty(n)
-    _region_terms(np.ascontiguousarray(y), *params, float(k_region), f, penalty)
+    _region_terms(np.ascontiguousarray(y, dtype=float), *params, float(k_region), f, penalty)
     return f, penalty
+
+
+# The shapes whose nearest boundary point has a closed form, and their codes here (every other shape takes
+# the polyline path of regions.Region, code -1).
+CLOSED_FORMS = {"circle": 0, "square": 1}
+
+
+@jit
+def _nearest_point(y0, y1, kind, size):
+    """The nearest boundary point of the region-frame point (y0, y1), inside or outside, of a shape of
+    :data:`CLOSED_FORMS` (``kind``): a circle of radius ``size``, a square of half side ``size``."""
+    if kind == 0:  # along the ray from the centre; from the centre itself every boundary point is nearest
+        norm = math.sqrt(y0 * y0 + y1 * y1)
+        if norm > 0.0:
+            return y0 * (size / norm), y1 * (size / norm)
+        return size, 0.0
+    if kind == 1:
+        if abs(y0) < size and abs(y1) < size:  # inside: the coordinate with the smaller gap to its side
+            if abs(y1) > abs(y0):
+                return y0, (size if y1 >= 0.0 else -size)
+            return (size if y0 >= 0.0 else -size), y1
+        return min(max(y0, -size), size), min(max(y1, -size), size)  # outside (or on it): clamp into it
+    return math.nan, math.nan  # a code of no closed form: never a point
+
+
+@jit
+def _nearest_points(y, kind, size, out):
+    for i in range(y.shape[0]):
+        out[i, 0], out[i, 1] = _nearest_point(y[i, 0], y[i, 1], kind, size)
+
+
+def nearest_points(y: np.ndarray, shape: str, size: float) -> np.ndarray:
+    """The nearest boundary point (N, 2) to each region-frame point y (N, 2), inside or outside, of a
+    circle (``size`` its radius) or a square (``size`` its half side), m: the package's one closed form of
+    it (:meth:`regions.Region.nearest_boundary_points`, and the outside distance below)."""
+    out = np.empty((y.shape[0], 2))
+    _nearest_points(np.ascontiguousarray(y, dtype=float), _closed_form(shape), float(size), out)
+    return out
+
+
+def _closed_form(shape: str) -> int:
+    if shape not in CLOSED_FORMS:
+        raise ValueError(f"shape: {shape!r} has no closed-form nearest point; one of {sorted(CLOSED_FORMS)}")
+    return CLOSED_FORMS[shape]
 
 
 @jit
@@ -48,15 +136,8 @@ def _outside_distances(y, f, B, swarm, kind, size, out):
         if worst <= 0.0:
             out[i] = 0.0
             continue
-        y0, y1 = y[i, 0], y[i, 1]
-        if kind == 0:  # circle of radius ``size``: the nearest point is along the ray from the centre
-            norm = math.sqrt(y0 * y0 + y1 * y1)
-            q0, q1 = y0 * (size / norm), y1 * (size / norm)
-        elif kind == 1:  # square of half side ``size``, from outside: clamp into it
-            q0, q1 = min(max(y0, -size), size), min(max(y1, -size), size)
-        else:  # a code of no closed form (regions.CLOSED_FORMS): never a distance
-            q0, q1 = math.nan, math.nan
-        g0, g1 = y0 - q0, y1 - q1
+        q0, q1 = _nearest_point(y[i, 0], y[i, 1], kind, size)
+        g0, g1 = y[i, 0] - q0, y[i, 1] - q1
         sw = swarm[i]
         w0, w1 = B[sw, 0, 0] * g0 + B[sw, 0, 1] * g1, B[sw, 1, 0] * g0 + B[sw, 1, 1] * g1
         out[i] = math.sqrt(w0 * w0 + w1 * w1)
@@ -66,18 +147,15 @@ def outside_distances(y: np.ndarray, f: np.ndarray, C_inv: np.ndarray, swarm: np
                       size: float) -> np.ndarray:
     """As :func:`metrics.outside_distances` for a circle (``size`` its radius) or a square
     (``size`` its half side), whose nearest boundary points have a closed form; C_inv (K, 2, 2)."""
-    from swarm_region_env.regions import CLOSED_FORMS
-
-    if shape not in CLOSED_FORMS:
-        raise ValueError(f"shape: {shape!r} has no closed-form nearest point; one of {sorted(CLOSED_FORMS)}")
+    kind = _closed_form(shape)
     out = np.empty(y.shape[0])
     _outside_distances(np.ascontiguousarray(y), np.ascontiguousarray(f), np.ascontiguousarray(C_inv),
-                       np.ascontiguousarray(swarm, dtype=np.int64), CLOSED_FORMS[shape], float(size), out)
+                       np.ascontiguousarray(swarm, dtype=np.int64), kind, float(size), out)
     return out
 
 
 @jit
-def _schedule(t, schedule, two, three):
+def schedule_at(t, schedule, two, three):
     """(v, dv/dt, d²v/dt²) at time t of a knot schedule (times, values, linear), the package's one schedule evaluation
     (:meth:`schedules.Schedule.at` calls it): powers through pow, as Python's ``**`` and numpy's
     ``float_power`` round (tests/oracles.py's reference agrees bit for bit). The exponents come in as
@@ -154,10 +232,10 @@ def _region_states(t, path, schedules, states, two, three):
         for d in range(2):
             xo[i, d] = start[d] + velocity[d] * ti
             xo_dot[i, d] = velocity[d]
-        th, wd, wdd = _schedule(ti, theta, two, three)
+        th, wd, wdd = schedule_at(ti, theta, two, three)
         ang[i, 0], ang[i, 1], ang[i, 2] = th, wd, wdd
-        a = _schedule(ti, s1, two, three)
-        b = _schedule(ti, s2, two, three)
+        a = schedule_at(ti, s1, two, three)
+        b = schedule_at(ti, s2, two, three)
         s[i, 0], s_dot[i, 0], s_ddot[i, 0] = a[0], a[1], a[2]
         s[i, 1], s_dot[i, 1], s_ddot[i, 1] = b[0], b[1], b[2]
         _frame(th, wd, wdd, s[i], s_dot[i], s_ddot[i], C[i], C_dot[i], C_ddot[i], two, three)
