@@ -28,6 +28,25 @@ C_DT, C_R, C_TOL, C_WALLS, C_FAR_SIDE, C_FORMATION_D2, C_SCORE_D2 = range(len(ME
 
 
 @jit
+def crowded(pairs, d2, formation_d2, n):
+    """(n,) bool: the robots in a spacing pair (``pairs`` (Q, 2), squared region-frame distances ``d2`` (Q,))
+    closer than √formation_d2. With :func:`placed`, the one definition of "out of formation"
+    (metrics.out_of_formation): the step metrics and the learner's formation term read both."""
+    out = np.zeros(n, np.bool_)
+    for p in range(pairs.shape[0]):
+        if d2[p] < formation_d2:
+            out[pairs[p, 0]] = True
+            out[pairs[p, 1]] = True
+    return out
+
+
+@jit
+def placed(outside, contacts, tolerance):
+    """A robot inside the region (its outside distance within ``tolerance``, m) and touching no robot."""
+    return not (outside > tolerance or contacts > 0)
+
+
+@jit
 def step_metrics(arrays, constants, out):
     """One step's metrics (tests/oracles.py's ``step_metrics``) in one pass (columns in STEP_KEYS order;
     sums run in row order). ``arrays``: the step's arrays in :data:`METRIC_ARRAYS` order; ``constants``:
@@ -43,12 +62,9 @@ def step_metrics(arrays, constants, out):
     K = out.shape[0]
     S = score_d2.shape[0]
     first = out.shape[1] - S
-    bad = np.zeros(swarm.shape[0], np.bool_)  # out of formation (metrics.out_of_formation)
+    bad = crowded(pairs, d2, formation_d2, swarm.shape[0])
     nearest = np.full(swarm.shape[0], np.inf)  # each robot's closest spacing pair, squared, region frame
     for p in range(pairs.shape[0]):
-        if d2[p] < formation_d2:
-            bad[pairs[p, 0]] = True
-            bad[pairs[p, 1]] = True
         nearest[pairs[p, 0]] = min(nearest[pairs[p, 0]], d2[p])
         nearest[pairs[p, 1]] = min(nearest[pairs[p, 1]], d2[p])
     formed = np.zeros(K)
@@ -60,9 +76,9 @@ def step_metrics(arrays, constants, out):
         k = swarm[i]
         robots[k] += 1.0
         inside[k] += 1.0 if outside[i] <= tol else 0.0
-        placed = not (outside[i] > tol or contacts[i] > 0)
-        formed[k] += 1.0 if placed and not bad[i] else 0.0
-        if placed:
+        ok = placed(outside[i], contacts[i], tol)
+        formed[k] += 1.0 if ok and not bad[i] else 0.0
+        if ok:
             for c in range(S):
                 formed_at[k, c] += 1.0 if nearest[i] >= score_d2[c] else 0.0
         fmax = -np.inf

@@ -7,6 +7,7 @@ from typing import NamedTuple
 import numpy as np
 
 from swarm_region_env.kernels._jit import jit
+from swarm_region_env.kernels.metrics import crowded, placed
 
 PAPER_TERMS = ("region", "spacing", "effort", "collision")
 LEARNER_TERMS = ("region", "outside", "spacing", "collision", "effort", "formation", "shaping", "lost")
@@ -99,12 +100,7 @@ def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wa
     outside, spacing, collision, effort, formation, shaping, and 0 for lost, which the engine pays)."""
     n = outside.shape[0]
     out = np.empty(n)
-    crowded = np.zeros(n, np.bool_)
-    if c.w_formation != 0.0:
-        for p in range(pairs.shape[0]):
-            if d2[p] < c.formation_d2:
-                crowded[pairs[p, 0]] = True
-                crowded[pairs[p, 1]] = True
+    near = crowded(pairs, d2, c.formation_d2 if c.w_formation != 0.0 else -np.inf, n)
     shaped = c.shaping != 0.0 and prev_potential.shape[0] == n
     for i in range(n):
         z = outside[i] / c.region_scale
@@ -120,7 +116,7 @@ def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wa
         terms[i, 2], terms[i, 3] = -(c.w_spacing * t_spacing), -(c.w_collision * t_collision)
         terms[i, 4], terms[i, 5], terms[i, 6], terms[i, 7] = -(c.w_effort * t_effort), 0.0, 0.0, 0.0
         if c.w_formation != 0.0:
-            out_of = crowded[i] or (c.formation_any and (outside[i] > c.tolerance or contacts_robot[i] > 0))
+            out_of = near[i] or (c.formation_any and not placed(outside[i], contacts_robot[i], c.tolerance))
             r -= c.w_formation * (1.0 if out_of else 0.0)
             terms[i, 5] = -(c.w_formation * (1.0 if out_of else 0.0))
         if shaped:
