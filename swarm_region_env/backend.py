@@ -99,6 +99,10 @@ class Backend:
     force_command = staticmethod(kernels.force_command)
     # (R, 2) flow-relative velocity commands: ẋ_o − C⁻¹Ċ (x − x_o) + Rᵀ a (actions.to_command)
     flow_velocity_targets = staticmethod(kernels.flow_velocity_targets)
+    # (B,) the row of each body id through the world's sorted ids (−1: not a robot, e.g. the static body)
+    rows_of = staticmethod(kernels.rows_of)
+    # one physics step's arbiters (pymunk's records, (4A,) int64) into the env step's contact counts, in place
+    count_contacts = staticmethod(kernels.count_contacts)
 
     def tick(self, steps: np.ndarray, done: np.ndarray, t0: np.ndarray, dt: float, max_steps: int
              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:

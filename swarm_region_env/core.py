@@ -113,7 +113,7 @@ class SwarmBatch:
         seeds, positions = checked_starts(seeds, positions, K, K, cfg.num_robots)  # before anything changes
         self.world = World(cfg.robot.radius, self.walls, cfg.physics_dt, cfg.physics.iterations,
                            cfg.physics.collision_slop, cfg.physics.spatial_hash, cfg.physics.overlap_correction,
-                           self.offsets, self.backend.velocity_update, self.backend.track_velocity)
+                           self.offsets, self.backend)
         self.slot = np.empty(0, dtype=np.int64)
         for k in range(self.num_swarms):
             self._populate(k, seeds[k], positions[k])
@@ -188,7 +188,7 @@ class SwarmBatch:
             world.place(rows, x0, masses, damping)
             self.last_forces[rows] = 0.0
         if cfg.start.velocity == "flow":
-            world.set_velocities(flow_velocity(state, x0), rows)
+            world.set_velocities(flow_velocity(state, x0, self.backend.flow_velocity_targets), rows)
         self.episodes.start(k, cfg.events, join_params)
         self.clock = self.clock.started(k, t0)
 

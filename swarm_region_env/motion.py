@@ -207,12 +207,13 @@ def to_world(state: RegionState, y: np.ndarray) -> np.ndarray:
     return y @ inverse2(C).T + state.xo
 
 
-def flow_velocity(state: RegionState, x: np.ndarray) -> np.ndarray:
+def flow_velocity(state: RegionState, x: np.ndarray, targets=None) -> np.ndarray:
     """Velocity (N, 2), m/s, of the world points x (N, 2) that stay at their region-frame y:
     y = C (x − x_o) constant gives ẋ = ẋ_o − C⁻¹ Ċ (x − x_o). The package's one implementation of it is the
-    kernel :func:`kernels.flow_velocity_targets` (here with no command on top)."""
+    kernel :func:`kernels.flow_velocity_targets` (here with no command on top; ``targets``: a backend's
+    ``flow_velocity_targets``, the kernel by default)."""
     C, C_dot, _ = state.frame()
     n = len(x)
-    return kernels.flow_velocity_targets(np.zeros((n, 2)), np.asarray(state.xo_dot, dtype=float)[None],
-                                         inverse2(C)[None], C_dot[None], np.asarray(x - state.xo, dtype=float),
-                                         np.zeros(n, dtype=np.int64), np.ones(n), np.zeros(n))
+    return (targets or kernels.flow_velocity_targets)(
+        np.zeros((n, 2)), np.asarray(state.xo_dot, dtype=float)[None], inverse2(C)[None], C_dot[None],
+        np.asarray(x - state.xo, dtype=float), np.zeros(n, dtype=np.int64), np.ones(n), np.zeros(n))

@@ -29,7 +29,7 @@ import numpy as np
 import pymunk
 import pymunk.batch as pb
 
-from swarm_region_env import kernels
+from swarm_region_env.backend import Backend, make_backend
 from swarm_region_env.pymunk_native import Buffer
 
 ROBOT_TYPE = 1
@@ -79,9 +79,9 @@ class World:
         dt: physics step, s. iterations, collision_slop, spatial_hash: pymunk settings.
         overlap_correction: fraction of a contact's overlap removed per physics step.
         offsets: (K, 2) where each swarm's frame sits in the space, m (default: one swarm at 0).
-        velocity_update: ``f(v, u, β, dt/M, out)`` computing v + dt/M (u − β v) (the backend's; the kernel by default).
-        track_velocity: ``f(v, v_cmd, gain, u_max, β, dt/M, out, force_sum)``, the same after a velocity
-            command's P loop (the backend's; the kernel by default).
+        backend: the :class:`~swarm_region_env.backend.Backend` whose kernels the world steps with (the
+            velocity update, the P loop of a velocity command, contact counting, body rows); the package's
+            by default.
     """
 
     def __init__(
@@ -94,12 +94,12 @@ class World:
         spatial_hash: bool = False,
         overlap_correction: float = 0.3,
         offsets: np.ndarray | None = None,
-        velocity_update=None,
-        track_velocity=None,
+        backend: Backend | None = None,
     ) -> None:
         self.dt = float(dt)
-        self._update = velocity_update or kernels.semi_implicit_velocity
-        self._track = track_velocity or kernels.track_velocity
+        backend = make_backend() if backend is None else backend
+        self._update, self._track = backend.velocity_update, backend.track_velocity
+        self._count_contacts, self._rows_of = backend.count_contacts, backend.rows_of
         self.radius = float(radius)
         self.offsets = np.zeros((1, 2)) if offsets is None else np.asarray(offsets, dtype=float).reshape(-1, 2)
         self.num_swarms = len(self.offsets)
@@ -221,7 +221,7 @@ class World:
         native_ids = np.frombuffer(buf.int_buf(), dtype=np.int64).copy()
         self._sorted = np.argsort(self._ids, kind="stable")
         self._sorted_ids = self._ids[self._sorted]
-        native_rows = kernels.rows_of(native_ids, self._sorted_ids, self._sorted)  # −1 for the static body
+        native_rows = self._rows_of(native_ids, self._sorted_ids, self._sorted)  # −1 for the static body
         self._native_robot = native_rows >= 0
         self._robot_native = native_rows[self._native_robot]  # row of each robot record, in native order
         self._row_native = np.empty(self.num_robots, dtype=np.int64)
@@ -316,7 +316,7 @@ class World:
         robot, wall, new_pairs, new_walls = (np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64),
                                              np.zeros(K, dtype=np.int64), np.zeros(K, dtype=np.int64))
         scratch = np.empty((2, n), dtype=np.int64)
-        buf, count, ids, rows, swarm = self._arb_buf, kernels.count_contacts, self._sorted_ids, self._sorted, self.swarm
+        buf, count, ids, rows, swarm = self._arb_buf, self._count_contacts, self._sorted_ids, self._sorted, self.swarm
         for _ in range(substeps):
             v = self._records(_VEL, 2)
             # v ← v + dt (u − β v) / M (u from the P loop of a velocity command), then pymunk moves x
