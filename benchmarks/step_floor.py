@@ -54,11 +54,12 @@ def floor_step(env, actions: np.ndarray | None = None):
     score_d2 = (np.asarray(SCORE_SPACINGS) * cfg.spacing_radius) ** 2
     box = float(act.bound(cfg.action))
     no_terms = np.empty((0, 4))
+    paper_c = kernels.PaperRewardConstants(w.w_region, w.w_spacing, w.w_effort, w.w_collision, dt)
 
     def step():
         u, _ = kernels.force_command(held, box, factor, float(cfg.action.u_max))
         world._native_u[world._row_native] = u
-        counts = [np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(K, np.int64), np.zeros(K, np.int64)]
+        counts = (np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(K, np.int64), np.zeros(K, np.int64))
         scratch = np.empty((2, n), np.int64)
         kernels.semi_implicit_velocity(world._records(_VEL, 2), world._native_u, world._native_beta, world._native_dt_m,
                                        world._velocity)
@@ -68,13 +69,12 @@ def floor_step(env, actions: np.ndarray | None = None):
         buf.clear()
         pb.get_space_arbiters(world.space, _ARB, buf)
         kernels.count_contacts(np.frombuffer(buf.int_buf(), dtype=np.int64), world._sorted_ids, world._sorted,
-                               world.swarm, *counts, scratch[0], scratch[1])
+                               world.swarm, counts, scratch)
         state["steps"], t, up, _ = kernels.tick(state["steps"], clock.done, clock.t0, dt, 10**9)
         states, a, _, obs = fused(t, world)
-        reward = kernels.paper_reward(a.region_penalty, a.spacing_penalty, u, counts[0], counts[1], w.w_region,
-                                      w.w_spacing, w.w_effort, w.w_collision, dt, no_terms)
-        kernels.account(reward, reward.copy(), world.swarm, core.slot, core.episodes.returns,
-                        core.episodes.paper_returns, up, counts[0], counts[1], a.outside, cfg.inside_tolerance)
+        reward = kernels.paper_reward(a.region_penalty, a.spacing_penalty, u, counts[0], counts[1], paper_c, no_terms)
+        kernels.account((reward, reward.copy(), world.swarm, core.slot, counts[0], counts[1], a.outside),
+                        core.episodes.returns, core.episodes.paper_returns, up, cfg.inside_tolerance)
         kernels.step_metrics((world.swarm, a.outside, a.f, a.neighbor_distance, a.spacing_pairs, a.spacing_d2,
                               a.wall_distance, a.x, states.xo, u, t, counts[2], counts[3], core.episodes.lost,
                               counts[0]), (dt, cfg.spacing_radius, cfg.inside_tolerance, True, core.wall_far_side,

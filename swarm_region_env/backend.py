@@ -74,9 +74,10 @@ class Backend:
         """(R,) r = −dt (w_region·region + w_spacing·spacing + w_effort ‖u‖² + w_collision·contacts) of the
         penalties (R,), forces (R, 2) and contacts (R,); with ``terms`` (R, 4), each product's share is written
         there (:data:`kernels.PAPER_TERMS` order)."""
-        return kernels.paper_reward(region, spacing, forces, contacts_robot, contacts_wall, float(weights.w_region),
-                                    float(weights.w_spacing), float(weights.w_effort), float(weights.w_collision),
-                                    float(dt), _NO_TERMS if terms is None else terms)
+        c = kernels.PaperRewardConstants(float(weights.w_region), float(weights.w_spacing), float(weights.w_effort),
+                                         float(weights.w_collision), float(dt))
+        return kernels.paper_reward(region, spacing, forces, contacts_robot, contacts_wall, c,
+                                    _NO_TERMS if terms is None else terms)
 
     def learner_reward(self, snap, prev_potential: np.ndarray, forces: np.ndarray,
                        constants: kernels.LearnerRewardConstants) -> tuple[np.ndarray, np.ndarray]:
@@ -118,8 +119,8 @@ class Backend:
         """A step's bookkeeping: rewards and paper rewards (R,) added into the returns (K, P) at
         (swarm, slot), in place; returns truncated (R,) (``time_up`` (K,) of the row's swarm), all
         contacts (R,) and inside (R,) (outside ≤ tolerance)."""
-        return kernels.account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot,
-                               contacts_wall, outside, float(tolerance))
+        rows = (rewards, paper, swarm, slot, contacts_robot, contacts_wall, outside)  # kernels.ACCOUNT_ROWS
+        return kernels.account(rows, returns, paper_returns, time_up, float(tolerance))
 
     @staticmethod
     def pass_constants(cfg, region: Region, motion: RegionMotion, paper_observation: bool = False

@@ -316,6 +316,7 @@ class World:
         robot, wall, new_pairs, new_walls = (np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64),
                                              np.zeros(K, dtype=np.int64), np.zeros(K, dtype=np.int64))
         scratch = np.empty((2, n), dtype=np.int64)
+        counts = (robot, wall, new_pairs, new_walls)
         buf, count, ids, rows, swarm = self._arb_buf, self._count_contacts, self._sorted_ids, self._sorted, self.swarm
         for _ in range(substeps):
             v = self._records(_VEL, 2)
@@ -329,8 +330,7 @@ class World:
             self.space.step(self.dt)
             buf.clear()
             pb.get_space_arbiters(self.space, _ARB, buf)
-            count(np.frombuffer(buf.int_buf(), dtype=np.int64), ids, rows, swarm, robot, wall, new_pairs, new_walls,
-                  scratch[0], scratch[1])
+            count(np.frombuffer(buf.int_buf(), dtype=np.int64), ids, rows, swarm, counts, scratch)
         if track:
             mean = (force_sum / substeps)[self._row_native]
         else:

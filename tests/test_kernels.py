@@ -424,8 +424,8 @@ def test_contact_counts_kernel_is_the_reference():
         new_pairs, new_walls = np.zeros(K, np.int64), np.zeros(K, np.int64)
         scratch = np.empty((2, n), np.int64)
         for rec in records:
-            kernels.count_contacts(rec.reshape(-1), sorted_ids, order, swarm, robot, wall, new_pairs, new_walls,
-                                   scratch[0], scratch[1])
+            kernels.count_contacts(rec.reshape(-1), sorted_ids, order, swarm, (robot, wall, new_pairs, new_walls),
+                                   scratch)
         expected = oracles.contact_counts(records, rows_of, swarm, n, K)
         for got, want in zip((robot, wall, new_pairs, new_walls), expected, strict=True):
             np.testing.assert_array_equal(got, want, err_msg=f"trial {trial}")

@@ -93,8 +93,8 @@ def test_the_kernels_index_constants_are_their_names_positions():
     from swarm_region_env.metrics import STEP_KEYS
 
     # the modules (the kernels' namespace has a function named observations)
-    km, ko, kr = (importlib.import_module(f"swarm_region_env.kernels.{m}") for m in ("metrics", "observations",
-                                                                                    "regions"))
+    km, ko, kr, kw = (importlib.import_module(f"swarm_region_env.kernels.{m}") for m in ("metrics", "observations",
+                                                                                        "regions", "rewards"))
 
     groups = [
         (km.METRIC_ARRAYS, [km.A_SWARM, km.A_OUTSIDE, km.A_F, km.A_NEAREST, km.A_PAIRS, km.A_D2, km.A_WALL, km.A_X,
@@ -108,6 +108,7 @@ def test_the_kernels_index_constants_are_their_names_positions():
                                 ko.Q_LO, ko.Q_HI]),
         (ko.LEARNER_FIELDS, [ko.F_POS, ko.F_VEL, ko.F_OUT, ko.F_PHASE, ko.F_NPOS, ko.F_NVEL, ko.F_MASK, ko.F_WALL,
                              ko.F_WALL_DIST, ko.F_SPEED]),
+        (kw.ACCOUNT_ROWS, [kw.W_REWARDS, kw.W_PAPER, kw.W_SWARM, kw.W_SLOT, kw.W_ROBOT, kw.W_WALL, kw.W_OUTSIDE]),
         (kr.STATE_ARRAYS, [kr.R_XO, kr.R_XO_DOT, kr.R_ANGLE, kr.R_S, kr.R_S_DOT, kr.R_S_DDOT, kr.R_C, kr.R_C_DOT,
                            kr.R_C_DDOT, kr.R_C_INV]),
     ]

@@ -79,9 +79,11 @@ from swarm_region_env.kernels.regions import (  # noqa: F401 (the kernels' one n
     schedule_at,
 )
 from swarm_region_env.kernels.rewards import (  # noqa: F401 (the kernels' one namespace)
+    ACCOUNT_ROWS,
     LEARNER_TERMS,
     PAPER_TERMS,
     LearnerRewardConstants,
+    PaperRewardConstants,
     account,
     learner_reward,
     paper_reward,

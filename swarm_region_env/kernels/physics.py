@@ -96,16 +96,18 @@ def rows_of(body_ids, sorted_ids, sorted_rows):
 
 
 @jit
-def count_contacts(ints, sorted_ids, sorted_rows, swarm, robot, wall, new_pairs, new_walls, step_robot, step_wall):
+def count_contacts(ints, sorted_ids, sorted_rows, swarm, counts, scratch):
     """One physics step's arbiters into the env step's contact counts, in place.
 
     ``ints`` (4A,) int64: pymunk's arbiter records (body id a, body id b, first contact, contact count);
     an arbiter without contacts counts for nothing. A body id is a robot's row through ``sorted_ids``
-    (ascending) and ``sorted_rows``, or none (a wall's static body). Per robot, ``robot`` / ``wall`` (R,)
-    keep the most robot–robot / robot–wall contacts at any step so far (this step's counts in
-    ``step_robot`` / ``step_wall``, scratch (R,)); per swarm, ``new_pairs`` / ``new_walls`` (K,) add the
-    contacts that began at this step.
+    (ascending) and ``sorted_rows``, or none (a wall's static body). ``counts`` = (robot, wall, new_pairs,
+    new_walls): per robot, ``robot`` / ``wall`` (R,) keep the most robot–robot / robot–wall contacts at any
+    step so far (this step's counts in ``scratch`` (2, R)); per swarm, ``new_pairs`` / ``new_walls`` (K,)
+    add the contacts that began at this step.
     """
+    robot, wall, new_pairs, new_walls = counts
+    step_robot, step_wall = scratch[0], scratch[1]
     step_robot[:] = 0
     step_wall[:] = 0
     for p in range(ints.shape[0] // 4):

@@ -13,15 +13,25 @@ PAPER_TERMS = ("region", "spacing", "effort", "collision")
 LEARNER_TERMS = ("region", "outside", "spacing", "collision", "effort", "formation", "shaping", "lost")
 
 
+class PaperRewardConstants(NamedTuple):
+    """The paper reward's weights (the scenario's ``reward`` section) and the control period ``dt`` (s)."""
+
+    w_region: float
+    w_spacing: float
+    w_effort: float
+    w_collision: float
+    dt: float
+
+
 @jit
-def paper_reward(region, spacing, forces, contacts_robot, contacts_wall, w_region, w_spacing, w_effort, w_collision,
-                 dt, terms):
+def paper_reward(region, spacing, forces, contacts_robot, contacts_wall, c, terms):
     """The paper's reward (tests/oracles.py's ``reward``) row by row, the same operations in the same order;
-    with ``terms`` (R, 4) (or (0, 4) for none) each row's signed shares of it: region, spacing, effort,
-    collision (PAPER_TERMS)."""
+    ``c`` the :class:`PaperRewardConstants`; with ``terms`` (R, 4) (or (0, 4) for none) each row's signed
+    shares of it: region, spacing, effort, collision (PAPER_TERMS)."""
     n = region.shape[0]
     out = np.empty(n)
     named = terms.shape[0] == n
+    w_region, w_spacing, w_effort, w_collision, dt = c.w_region, c.w_spacing, c.w_effort, c.w_collision, c.dt
     for i in range(n):
         effort = forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]
         contacts = contacts_robot[i] + contacts_wall[i]
@@ -50,10 +60,18 @@ def tick(steps, done, t0, dt, max_steps):
     return new_steps, time, ending, any_ending
 
 
+# What account reads of the step's rows, by name: one plain tuple read by compile-time index (the constants
+# generated here from the names and held to them in tests/test_layout.py), as step_metrics reads its arrays.
+ACCOUNT_ROWS = ("rewards", "paper", "swarm", "slot", "contacts_robot", "contacts_wall", "outside")
+W_REWARDS, W_PAPER, W_SWARM, W_SLOT, W_ROBOT, W_WALL, W_OUTSIDE = range(len(ACCOUNT_ROWS))
+
+
 @jit
-def account(rewards, paper, swarm, slot, returns, paper_returns, time_up, contacts_robot, contacts_wall, outside,
-            tolerance):
-    """:meth:`backend.Backend.account` in one pass."""
+def account(rows, returns, paper_returns, time_up, tolerance):
+    """:meth:`backend.Backend.account` in one pass; ``rows`` the step's (R,) arrays in :data:`ACCOUNT_ROWS`
+    order."""
+    rewards, paper, swarm, slot = rows[W_REWARDS], rows[W_PAPER], rows[W_SWARM], rows[W_SLOT]
+    contacts_robot, contacts_wall, outside = rows[W_ROBOT], rows[W_WALL], rows[W_OUTSIDE]
     n = rewards.shape[0]
     truncated, inside = np.empty(n, np.bool_), np.empty(n, np.bool_)
     contacts = np.empty(n, np.int64)
