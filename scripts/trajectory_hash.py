@@ -12,9 +12,20 @@ a robot leaving and one joining on level 3, and hashes observations, rewards, bo
 
 from __future__ import annotations
 
+import atexit
 import hashlib
+import os
+import shutil
 import sys
+import tempfile
 from pathlib import Path
+
+# Compile every kernel afresh: numba's on-disk cache does not see a change in a callee defined in another
+# file, so a kernel cached before the change can run with its callee's old code (or a mix) and give other
+# numbers. A digest is only worth taking from a fresh compile.
+if "NUMBA_CACHE_DIR" not in os.environ:
+    os.environ["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="trajectory_hash_numba_")
+    atexit.register(shutil.rmtree, os.environ["NUMBA_CACHE_DIR"], True)
 
 import numpy as np
 

@@ -66,7 +66,7 @@ class Backend:
                      index: np.ndarray, wall_vec: np.ndarray, wall_dist: np.ndarray) -> np.ndarray:
         """The paper observation (N, D) float64; ``published`` (K, 13)."""
         k = index.shape[1]
-        return kernels.observations(rel, v, published, swarm, index, wall_vec, wall_dist, layout_offsets(k),
+        return kernels.observations(rel, v, published, swarm, index, (wall_vec, wall_dist), layout_offsets(k),
                                     observation_size(k))
 
     def paper_reward(self, region: np.ndarray, spacing: np.ndarray, forces: np.ndarray, contacts_robot: np.ndarray,

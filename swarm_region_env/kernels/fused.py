@@ -80,18 +80,23 @@ pairs are within the sensed ones, and the paper observation ((0, 0) where none w
 
 
 @jit
-def _observe_pass(native, robot_native, offsets, swarm, num_swarms, xo, C, C_inv, spacing_from_sensed, lo, hi, c):
+def _observe_pass(bodies, num_swarms, frames, spacing_from_sensed, walls, c):
     """The whole observation pass of :meth:`snapshot.Observer.take` in one call, from pymunk's body records.
 
-    ``native`` (B, 4): position and velocity of every body in pymunk's order; ``robot_native`` (R,)
-    the record of each row; ``offsets`` (K, 2) each swarm's place in the space (subtracted when
-    K > 1, as :meth:`physics.World.read`); ``c`` the :class:`PassConstants`. The pieces are the kernels
+    ``bodies`` = (native, robot_native, offsets, swarm): ``native`` (B, 4) position and velocity of every
+    body in pymunk's order, ``robot_native`` (R,) the record of each row, ``offsets`` (K, 2) each swarm's
+    place in the space (subtracted when K > 1, as :meth:`physics.World.read`), ``swarm`` (R,) each row's
+    swarm; ``frames`` = (x_o (K, 2), C (K, 2, 2), C⁻¹ (K, 2, 2)) of the regions; ``walls`` = (lo, hi)
+    (W, 2), the wall boxes' corners; ``c`` the :class:`PassConstants`. The pieces are the kernels
     above, in the same order. ``spacing_from_sensed`` False leaves the spacing pairs to the caller (they
     need a wider search than sensing); ``c.outside_kind`` −1 leaves the outside distances to the caller (a
     region without a closed form). Returns the snapshot's arrays, then a status: −1, or the
     first row whose state is not finite (nothing else is then filled), or −2 when the grid was
     too sparse and the caller must sense (the rest is filled).
     """
+    native, robot_native, offsets, swarm = bodies
+    xo, C, C_inv = frames
+    lo, hi = walls
     n = robot_native.shape[0]
     x, v = np.empty((n, 2)), np.empty((n, 2))
     rel, y = np.empty((n, 2)), np.empty((n, 2))
@@ -160,10 +165,10 @@ def take_pass(t, native, robot_native, offsets, swarm, lo, hi, c):
         s_max = max(s_max, s[i, 0], s[i, 1])
     # ‖y_i − y_j‖ < r implies ‖x_i − x_j‖ < r·max(s): the sensed pairs then hold every spacing pair
     in_sensed = c.spacing_r * s_max < c.radius
-    out = _observe_pass(native, robot_native, offsets, swarm, t.shape[0], xo, C, C_inv, in_sensed, lo, hi, c)
+    out = _observe_pass((native, robot_native, offsets, swarm), t.shape[0], (xo, C, C_inv), in_sensed, (lo, hi), c)
     if c.obs_offsets.shape[0] == 0 or out.status != -1:
         return FusedPass(block, out, in_sensed, np.empty((0, 0)))
     obs = np.empty((robot_native.shape[0], c.obs_size))
-    _observations(out.rel, out.v, block[:, PUBLISHED_FIRST:PUBLISHED_END], swarm, out.neighbors, out.wall_vector,
-                  out.wall_distance, c.obs_offsets, obs)
+    _observations(out.rel, out.v, block[:, PUBLISHED_FIRST:PUBLISHED_END], swarm, out.neighbors,
+                  (out.wall_vector, out.wall_distance), c.obs_offsets, obs)
     return FusedPass(block, out, in_sensed, obs)

@@ -10,10 +10,11 @@ from swarm_region_env.kernels._jit import jit
 
 
 @jit
-def _observations(rel, vel, published, swarm, index, wall_vec, wall_dist, offsets, obs):
-    """The paper observation in one pass; ``offsets`` = the layout's field starts (rel_position,
-    velocity, region, neighbor_rel_position, neighbor_rel_velocity, neighbor_mask, wall_vector,
-    wall_distance)."""
+def _observations(rel, vel, published, swarm, index, walls, offsets, obs):
+    """The paper observation in one pass; ``walls`` = (wall vectors (N, 2), their lengths (N,));
+    ``offsets`` = the layout's field starts (rel_position, velocity, region, neighbor_rel_position,
+    neighbor_rel_velocity, neighbor_mask, wall_vector, wall_distance)."""
+    wall_vec, wall_dist = walls
     n, k = index.shape
     npub = published.shape[1]
     o_rel, o_vel, o_pub, o_np, o_nv, o_mask, o_wall, o_wd = (offsets[0], offsets[1], offsets[2], offsets[3],
@@ -41,16 +42,16 @@ def _observations(rel, vel, published, swarm, index, wall_vec, wall_dist, offset
 
 
 def observations(rel_position: np.ndarray, velocity: np.ndarray, published: np.ndarray, swarm: np.ndarray,
-                 neighbor_index: np.ndarray, wall_vector: np.ndarray, wall_distance: np.ndarray,
-                 offsets: np.ndarray, size: int) -> np.ndarray:
+                 neighbor_index: np.ndarray, walls: tuple[np.ndarray, np.ndarray], offsets: np.ndarray,
+                 size: int) -> np.ndarray:
     """The paper observation (N, ``size``) in :func:`observations.observation_layout` order (tests/oracles.py's
-    ``build_observations``); ``published`` (K, 13)."""
+    ``build_observations``); ``published`` (K, 13); ``walls`` = (wall vectors (N, 2), their lengths (N,))."""
     n = neighbor_index.shape[0]
     obs = np.empty((n, size))
+    walls = (np.ascontiguousarray(walls[0]), np.ascontiguousarray(walls[1]))
     _observations(np.ascontiguousarray(rel_position), np.ascontiguousarray(velocity),
                   np.ascontiguousarray(published, dtype=np.float64), np.ascontiguousarray(swarm, dtype=np.int64),
-                  np.ascontiguousarray(neighbor_index), np.ascontiguousarray(wall_vector),
-                  np.ascontiguousarray(wall_distance), offsets, obs)
+                  np.ascontiguousarray(neighbor_index), walls, offsets, obs)
     return obs
 
 

@@ -183,9 +183,13 @@ def schedule_at(t, schedule, two, three):
 
 
 @jit
-def _frame(th, wd, wdd, s, s_dot, s_ddot, C, C_dot, C_ddot, two, three):
-    """C = R S with S = diag(1/s), Ċ and C̈ of one region (each (2, 2), written) from θ, θ̇, θ̈ and s, ṡ, s̈ (2,):
-    C_kj = R_kj σ_j with σ = 1/s; dR/dθ = [[−sin, cos], [−cos, −sin]], d²R/dθ² = −R."""
+def _frame(angle, scale, out, two, three):
+    """C = R S with S = diag(1/s), Ċ and C̈ of one region (``out`` = (C, Ċ, C̈), each (2, 2), written) from
+    ``angle`` = (θ, θ̇, θ̈) and ``scale`` = (s, ṡ, s̈) (each (2,)): C_kj = R_kj σ_j with σ = 1/s;
+    dR/dθ = [[−sin, cos], [−cos, −sin]], d²R/dθ² = −R."""
+    th, wd, wdd = angle
+    s, s_dot, s_ddot = scale
+    C, C_dot, C_ddot = out
     c, sn = math.cos(th), math.sin(th)
     for j in range(2):
         sj, sdj, sddj = s[j], s_dot[j], s_ddot[j]
@@ -209,7 +213,7 @@ def frame(theta, theta_dot, theta_ddot, s, s_dot, s_ddot, two, three):
     """C, Ċ, C̈ (each (2, 2)) of one region: :func:`_frame`, what :func:`_region_states` computes per region
     (``two``, ``three``: 2.0 and 3.0, passed so that LLVM keeps the powers as the other kernels do)."""
     C, C_dot, C_ddot = np.empty((2, 2)), np.empty((2, 2)), np.empty((2, 2))
-    _frame(theta, theta_dot, theta_ddot, s, s_dot, s_ddot, C, C_dot, C_ddot, two, three)
+    _frame((theta, theta_dot, theta_ddot), (s, s_dot, s_ddot), (C, C_dot, C_ddot), two, three)
     return C, C_dot, C_ddot
 
 
@@ -238,7 +242,7 @@ def _region_states(t, path, schedules, states, two, three):
         b = schedule_at(ti, s2, two, three)
         s[i, 0], s_dot[i, 0], s_ddot[i, 0] = a[0], a[1], a[2]
         s[i, 1], s_dot[i, 1], s_ddot[i, 1] = b[0], b[1], b[2]
-        _frame(th, wd, wdd, s[i], s_dot[i], s_ddot[i], C[i], C_dot[i], C_ddot[i], two, three)
+        _frame((th, wd, wdd), (s[i], s_dot[i], s_ddot[i]), (C[i], C_dot[i], C_ddot[i]), two, three)
         det = C[i, 0, 0] * C[i, 1, 1] - C[i, 0, 1] * C[i, 1, 0]
         C_inv[i, 0, 0], C_inv[i, 0, 1] = C[i, 1, 1] / det, -C[i, 0, 1] / det
         C_inv[i, 1, 0], C_inv[i, 1, 1] = -C[i, 1, 0] / det, C[i, 0, 0] / det
