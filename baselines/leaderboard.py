@@ -34,7 +34,7 @@ import numpy as np
 
 from baselines.results import statistics
 from baselines.splits import split_of
-from swarm_region_env.metrics import PHASES, SCORE_KEYS
+from swarm_region_env.metrics import PHASES, SCORE_KEYS, SCORE_SPACINGS
 
 # (key, column head, format, higher is better)
 METRICS = [
@@ -46,8 +46,12 @@ METRICS = [
     ("lost_per_robot", "lost/robot", "{:.2f}", False),
     ("paper_return_per_robot", "paper return/robot", "{:.3g}", True),
 ]
-# in leaderboard.json beside METRICS: the score at each spacing threshold and in each phase
-PARTS = [*(f"time_avg_{k}" for k in SCORE_KEYS), *(f"formation_score_{p}" for p in PHASES)]
+# The score without its 1.00 r·s threshold (the mean over 0.80–0.95 r·s), a candidate for the next revision: at
+# exactly r the controllers, whose spacing law balances the region's pull just inside r, score near 0 and the
+# policies that leave robots spread rank first (docs/benchmark.md, "The score's thresholds, on validation").
+SCORE_80_95 = "formation_score_80_95"
+# in leaderboard.json beside METRICS: the score at each spacing threshold and in each phase, and SCORE_80_95
+PARTS = [*(f"time_avg_{k}" for k in SCORE_KEYS), *(f"formation_score_{p}" for p in PHASES), SCORE_80_95]
 PRIMARY = "formation_score"
 REFERENCES = ("analytic", "analytic-tuned", "analytic-velocity", "analytic-velocity-tuned", "zero", "random")
 CURVE_METRIC = "formation_score"
@@ -183,6 +187,14 @@ def _train_size(train_config: dict[str, Any], sizes: dict[str, int]) -> int | st
     return int(n)
 
 
+def score_80_95(episode: dict[str, Any]) -> float | None:
+    """An episode's in-formation fraction averaged over the thresholds 0.80–0.95 r·s (:data:`SCORE_80_95`),
+    from its per-threshold time averages (None for an episode without them)."""
+    keys = [f"time_avg_{k}" for k, c in zip(SCORE_KEYS, SCORE_SPACINGS, strict=True) if c < 1.0]
+    values = [episode.get(k) for k in keys]
+    return None if any(v is None for v in values) else float(np.mean(values))
+
+
 def collect(runs: Path) -> list[dict[str, Any]]:
     """Every evaluation episode under ``runs``, each tagged with its run (folder), its row's policy name,
     the swarm size it was trained at and its agent-step budget (None for the reference policies)."""
@@ -200,6 +212,7 @@ def collect(runs: Path) -> list[dict[str, Any]]:
         for ep in data["episodes"]:
             ep = dict(ep)
             ep["split"] = ep.get("split") or split_of(int(ep["seed"]))
+            ep[SCORE_80_95] = score_80_95(ep)
             if ep.get("external"):  # an outside method's evaluation: one run per metrics.json, its budget as stated
                 ep.update(run=str(path.parent.relative_to(runs)), algo=ep["policy"])
                 for key in ("train_num_robots", "agent_steps", "expert_labels", "tuning"):

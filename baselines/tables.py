@@ -127,7 +127,7 @@ def parts_table(entries: list[dict[str, Any]], n: int) -> str:
     best = headline_rows(entries, n)
     keys = [PRIMARY, *PARTS]
     heads = ["score", *(f"{k.rsplit('_', 1)[1]}%" for k in PARTS[:len(SCORE_KEYS)]),
-             *(k.removeprefix("formation_score_") for k in PARTS[len(SCORE_KEYS):])]
+             *(k.removeprefix("formation_score_") for k in PARTS[len(SCORE_KEYS):-1]), "score 80–95%"]
     lines = []
     for scenario in sorted({s for s, _ in best}):
         members = [e for (s, _), e in best.items() if s == scenario]

@@ -166,3 +166,16 @@ def test_a_family_file_composed_with_a_level_and_size_is_the_experiments_own_con
     if composed["init_from"]:
         assert composed.pop("init_from").endswith("_imitation_half/seed3/model.zip") and recorded.pop("init_from")
     assert composed == recorded
+
+
+def test_the_score_without_the_one_r_threshold_is_the_mean_of_the_other_four():
+    """leaderboard.score_80_95 by hand: the mean of the time averages at 0.80, 0.85, 0.90 and 0.95 r·s (the
+    1.00 r·s one left out), None for an episode without them; a row carries it beside the score."""
+    from baselines.leaderboard import PARTS, SCORE_80_95, score_80_95
+
+    episode = {"time_avg_fraction_in_formation_80": 0.9, "time_avg_fraction_in_formation_85": 0.8,
+               "time_avg_fraction_in_formation_90": 0.7, "time_avg_fraction_in_formation_95": 0.2,
+               "time_avg_fraction_in_formation_100": 0.0}
+    assert score_80_95(episode) == pytest.approx(0.65)
+    assert score_80_95({"time_avg_fraction_in_formation_80": 0.9}) is None
+    assert PARTS[-1] == SCORE_80_95  # the parts table's last column
