@@ -84,9 +84,9 @@ class Backend:
         """The learner's reward (R,) and its terms (R, 8) (:data:`kernels.LEARNER_TERMS`) of a snapshot, the
         forces (R, 2) of the period, Φ before it (``prev_potential`` (R,), or empty for no shaping)."""
         terms = np.empty((snap.num_rows, len(kernels.LEARNER_TERMS)))
-        total = kernels.learner_reward(snap.outside, snap.spacing_penalty, forces, snap.contacts_robot,
-                                       snap.contacts_wall, prev_potential, snap.spacing_pairs, snap.spacing_d2,
-                                       constants, terms)
+        total = kernels.learner_reward(snap.outside, snap.spacing_penalty, forces,
+                                       (snap.contacts_robot, snap.contacts_wall), prev_potential,
+                                       (snap.spacing_pairs, snap.spacing_d2), constants, terms)
         return total, terms
 
     # the learner's observation (R, D) of the step's arrays and the scenario's constants (kernels.LEARNER_ARRAYS,

@@ -109,13 +109,15 @@ class LearnerRewardConstants(NamedTuple):
 
 
 @jit
-def learner_reward(outside, spacing_penalty, forces, contacts_robot, contacts_wall, prev_potential, pairs, d2, c,
-                   terms):
+def learner_reward(outside, spacing_penalty, forces, contacts, prev_potential, spacing_pairs, c, terms):
     """:meth:`interfaces.learner.LearnerInterface.reward` in one pass, term by term in the same order;
-    ``prev_potential`` (R,) or empty for no shaping this step; ``pairs`` (Q, 2) and ``d2`` (Q,) the
-    spacing pairs, a robot in one closer than √c.formation_d2 is crowded; ``c`` the
+    ``contacts`` = (robot, wall) contact counts (R,); ``prev_potential`` (R,) or empty for no shaping this
+    step; ``spacing_pairs`` = (pairs (Q, 2), d2 (Q,)), a robot in a pair closer than √c.formation_d2 is
+    crowded; ``c`` the
     :class:`LearnerRewardConstants`. ``terms`` (R, 8) receives each row's signed terms (LEARNER_TERMS: region,
     outside, spacing, collision, effort, formation, shaping, and 0 for lost, which the engine pays)."""
+    contacts_robot, contacts_wall = contacts
+    pairs, d2 = spacing_pairs
     n = outside.shape[0]
     out = np.empty(n)
     near = crowded(pairs, d2, c.formation_d2 if c.w_formation != 0.0 else -np.inf, n)
