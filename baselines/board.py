@@ -172,6 +172,8 @@ def build(runs: Path, out: Path, progress: bool = False) -> str:
         (out / f"leaderboard_n{n}.md").write_text(table(entries, n, ceilings=ceilings) + "\n")
         (out / f"headline_n{n}.md").write_text(headline(entries, n, ceilings) + "\n")
         (out / f"parts_n{n}.md").write_text(parts_table(entries, n) + "\n")
+        if any(e["split"] == "validation" and e["eval_num_robots"] == n for e in entries):  # what choices read
+            (out / f"parts_n{n}_validation.md").write_text(parts_table(entries, n, "validation") + "\n")
         (out / f"ranking_n{n}.md").write_text(ranking_table(entries, n) + "\n")
     (out / "leaderboard.json").write_text(json.dumps(jsonable(entries), indent=1))
     mixed = sorted({e["scenario"] for e in entries if e["train_num_robots"] == "mixed"})

@@ -336,7 +336,9 @@ def transfer_matrix(entries: list[dict[str, Any]], scenario: str, policies: tupl
                     ) -> tuple[list[tuple[str, Any]], list[int], np.ndarray]:
     """The IQM formation score of the ``policies`` rows of a scenario as a matrix: rows (policy, trained at N)
     (N = 10, 100, mixed where present), columns the evaluation sizes; NaN where not evaluated. By default
-    the families with a mixed-size row in the scenario, each at its largest budget per training size."""
+    the families with a mixed-size row in the scenario, each at its largest budget per training size. Test-seed
+    rows only."""
+    entries = [e for e in entries if e.get("split", "test") == "test"]
     if policies is None:
         policies = tuple(sorted({e["policy"] for e in entries
                                  if e["scenario"] == scenario and e["train_num_robots"] == "mixed"}))

@@ -13,12 +13,13 @@ from baselines.results import fmt
 from swarm_region_env.metrics import SCORE_KEYS
 
 
-def headline_rows(entries: list[dict[str, Any]], n: int) -> dict[tuple[str, str], dict[str, Any]]:
-    """(scenario, policy) → the test-seed row evaluated at N = ``n`` of a reference or of a family trained at
-    ``n``, each family at its largest budget."""
+def headline_rows(entries: list[dict[str, Any]], n: int, split: str = "test"
+                  ) -> dict[tuple[str, str], dict[str, Any]]:
+    """(scenario, policy) → the row on the ``split``'s seeds (test by default) evaluated at N = ``n`` of a
+    reference or of a family trained at ``n``, each family at its largest budget."""
     best: dict[tuple[str, str], dict[str, Any]] = {}
     for e in entries:
-        if e["eval_num_robots"] != n or e["train_num_robots"] not in (None, n) or e["split"] != "test":
+        if e["eval_num_robots"] != n or e["train_num_robots"] not in (None, n) or e["split"] != split:
             continue
         key = (e["scenario"], e["policy"])
         if key not in best or (e["agent_steps"] or 0) > (best[key]["agent_steps"] or 0):
@@ -120,11 +121,11 @@ def ranking_table(entries: list[dict[str, Any]], n: int) -> str:
     return "\n".join(lines)
 
 
-def parts_table(entries: list[dict[str, Any]], n: int) -> str:
-    """Markdown: for each scenario at N = ``n`` on the test seeds, each policy's (the headline's rows) IQM at every
-    spacing threshold and in every phase beside the score, and its rank by each (1 the best): whether the
-    ranking changes across thresholds and phases."""
-    best = headline_rows(entries, n)
+def parts_table(entries: list[dict[str, Any]], n: int, split: str = "test") -> str:
+    """Markdown: for each scenario at N = ``n`` on the ``split``'s seeds (test by default), each policy's (the
+    headline's rows) IQM at every spacing threshold and in every phase beside the score, and its rank by each
+    (1 the best): whether the ranking changes across thresholds and phases."""
+    best = headline_rows(entries, n, split)
     keys = [PRIMARY, *PARTS]
     heads = ["score", *(f"{k.rsplit('_', 1)[1]}%" for k in PARTS[:len(SCORE_KEYS)]),
              *(k.removeprefix("formation_score_") for k in PARTS[len(SCORE_KEYS):-1]), "score 80–95%"]
@@ -145,15 +146,17 @@ def parts_table(entries: list[dict[str, Any]], n: int) -> str:
 
 
 def transfer_table(entries: list[dict[str, Any]], scenario: str) -> str:
-    """Markdown of :func:`transfer_matrix` with the analytic controller's row (its score at each N) below."""
+    """Markdown of :func:`transfer_matrix` with the controller's rows (its score at each N, the paper's gains and
+    the tuned ones where tuned) and the velocity field's below, on the test seeds."""
     rows, sizes, values = transfer_matrix(entries, scenario)
     lines = [f"| {scenario}: trained on ↓, evaluated at N → | " + " | ".join(str(n) for n in sizes) + " |",
              "|" + "---|" * (len(sizes) + 1)]
     for (policy, train_n), vals in zip(rows, values, strict=True):
         lines.append(f"| {policy}, N = {train_n} | " + " | ".join(fmt(v, "{:.3f}") for v in vals) + " |")
-    for reference, label in (("analytic", "analytic (2 ms)"), ("analytic-velocity", "analytic-velocity")):
+    for reference, label in (("analytic", "analytic (2 ms)"), ("analytic-tuned", "analytic-tuned (2 ms)"),
+                             ("analytic-velocity", "analytic-velocity")):
         ref = {e["eval_num_robots"]: e[PRIMARY]["iqm"] for e in entries if e["scenario"] == scenario and
-               e["policy"] == reference}
+               e["policy"] == reference and e.get("split", "test") == "test"}
         if ref:
             lines.append(f"| {label} | " + " | ".join(fmt(ref.get(n), "{:.3f}") for n in sizes) + " |")
     return "\n".join(lines)

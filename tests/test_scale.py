@@ -217,14 +217,14 @@ def test_every_shipped_training_config_validates_with_its_task():
         assert cfg.total_timesteps >= 600_000, path.name
 
 
-def _evaluation(folder, policy, scores, n, scenario="level3_door"):
+def _evaluation(folder, policy, scores, n, scenario="level3_door", first_seed=1000, **extra):
     """A metrics.json as evaluate writes it: one episode per score (formation, inside, collisions)."""
     from baselines.results import write_metrics
 
-    rows = [{"scenario": scenario, "policy": policy, "seed": 1000 + i, "num_robots": n,
+    rows = [{"scenario": scenario, "policy": policy, "seed": first_seed + i, "num_robots": n,
              "formation_score": f - 0.1, "time_avg_fraction_in_formation": f, "time_avg_fraction_inside": f + 0.05,
              "min_pair_distance_over_rs": 0.5, "collisions_per_robot": c, "lost_per_robot": 0.0,
-             "paper_return_per_robot": -1.0} for i, (f, c) in enumerate(scores)]
+             "paper_return_per_robot": -1.0, **extra} for i, (f, c) in enumerate(scores)]
     folder.mkdir(parents=True)
     write_metrics(folder / "metrics.json", "evaluate", rows, ["time_avg_fraction_in_formation"])
 
@@ -246,10 +246,14 @@ def test_leaderboard_rows_carry_sizes_budget_and_tails(tmp_path):
     (mixed / "train_config.yaml").write_text("scenario: level3_door\nalgo: ppo\ntotal_timesteps: 5000000\n"
                                              "mixed_sizes: {10: 16, 100: 2}\nenv: {num_robots: 100}\n")
     _evaluation(runs / "level3_door" / "reference" / "eval_n100", "analytic", [(0.9, 1.5), (0.95, 1.0)], 100)
+    thresholds = {f"time_avg_fraction_in_formation_{k}": v for k, v in zip((80, 85, 90, 95, 100),
+                                                                           (0.9, 0.8, 0.7, 0.2, 0.0), strict=True)}
+    _evaluation(runs / "level3_door" / "reference" / "eval_n100_validation", "analytic", [(0.9, 1.5)], 100,
+                first_seed=500, **thresholds)
     (runs / "ceiling.json").write_text(json.dumps([{"scenario": "level3_door", "num_robots": 100, "mean": 0.997}]))
     text = build(runs, tmp_path / "board")
     rows = json.loads((tmp_path / "board" / "leaderboard.json").read_text())
-    by = {(r["policy"], r["train_num_robots"], r["eval_num_robots"]): r for r in rows}
+    by = {(r["policy"], r["train_num_robots"], r["eval_num_robots"]): r for r in rows if r["split"] == "test"}
     learned = by[("ppo-set", 100, 100)]
     assert learned["agent_steps"] == 5_000_000 and learned["runs"] == 5 and learned["episodes"] == 15
     assert learned["split"] == "test" and learned["tuning"] is None and learned["expert_labels"] is None
@@ -275,6 +279,11 @@ def test_leaderboard_rows_carry_sizes_budget_and_tails(tmp_path):
     ci = learned["formation_score"]
     assert f"{ci['iqm']:.3f} [{ci['ci_low']:.3f}, {ci['ci_high']:.3f}] " in ranking[3]
     assert ranking[3].endswith("| – | 5 M | – |")
+    # the validation rows' parts, with the score without its 1.00 r·s threshold (0.65 = mean of 0.9 … 0.2)
+    validation = next(r for r in rows if r["split"] == "validation")
+    assert validation["formation_score_80_95"]["iqm"] == pytest.approx(0.65)
+    parts = (tmp_path / "board" / "parts_n100_validation.md").read_text()
+    assert "score 80–95%" in parts.splitlines()[0] and "| 0.650 (1) |" in parts
 
 
 def test_the_reference_velocity_policy_commands_the_controllers_velocity_field():
