@@ -100,6 +100,8 @@ class Backend:
     force_command = staticmethod(kernels.force_command)
     # (R, 2) flow-relative velocity commands: ẋ_o − C⁻¹Ċ (x − x_o) + Rᵀ a (actions.to_command)
     flow_velocity_targets = staticmethod(kernels.flow_velocity_targets)
+    # Φ (R,) = −sat(d / d0) of outside distances (R,) and the region scale: the learner's shaping potential
+    region_potential = staticmethod(kernels.region_potential)
     # (B,) the row of each body id through the world's sorted ids (−1: not a robot, e.g. the static body)
     rows_of = staticmethod(kernels.rows_of)
     # one physics step's arbiters (pymunk's records, (4A,) int64) into the env step's contact counts, in place

@@ -18,7 +18,6 @@ from swarm_region_env.actions import first_non_finite
 from swarm_region_env.backend import Backend, register_backend
 from swarm_region_env.config import RewardConfig
 from swarm_region_env.interfaces.learner import LearnerInterface
-from swarm_region_env.interfaces.learner import saturate as saturate_unit
 from swarm_region_env.kernels import PassArrays
 from swarm_region_env.metrics import _COL, SCORE_KEYS, SCORE_SPACINGS, STEP_KEYS, outside_distances
 from swarm_region_env.motion import RegionMotion, RegionStates
@@ -269,6 +268,11 @@ def contact_counts(records: list[np.ndarray], rows_of, swarm: np.ndarray, n: int
     return robot, wall, new_pairs, new_walls
 
 
+
+def saturate_unit(z: np.ndarray) -> np.ndarray:
+    """z / (1 + z) (kernels.saturated)."""
+    return z / (1.0 + z)
+
 def saturate(u: np.ndarray, u_max: float) -> np.ndarray:
     """Forces (N, 2) scaled down, in place, to ‖u‖ ≤ u_max."""
     norm = np.hypot(u[:, 0], u[:, 1])
@@ -451,7 +455,7 @@ def learner_reward(iface: LearnerInterface, snap: Snapshot, prev_potential: np.n
     if w.w_formation != 0.0:
         r -= w.w_formation * t["formation"]
     if w.shaping and prev_potential is not None:
-        r += w.shaping * (w.gamma * iface.potential(snap) - prev_potential)
+        r += w.shaping * (w.gamma * -saturate_unit(snap.outside / w.region_scale) - prev_potential)
     return r
 
 

@@ -75,11 +75,6 @@ def lost_penalty_bound(w, gamma: float) -> float:
     return step_bound(w) / (1.0 - gamma)
 
 
-def saturate(z: np.ndarray) -> np.ndarray:
-    """z / (1 + z) for z ≥ 0: 0 at 0, ½ at 1, below 1 always."""
-    return z / (1.0 + z)
-
-
 class LearnerInterface:
     """Region-frame observations, bounded reward, lost robots ended (see the module docstring)."""
 
@@ -144,8 +139,8 @@ class LearnerInterface:
         return self.observation_space.low.astype(float), self.observation_space.high.astype(float)
 
     def potential(self, snap: Snapshot) -> np.ndarray:
-        """Φ (R,) = −sat(d / d0) of the shaping term."""
-        return -saturate(snap.outside / self.settings.reward.region_scale)
+        """Φ (R,) = −sat(d / d0) of the shaping term (the backend's kernel, the reward's own region term)."""
+        return self.backend.region_potential(snap.outside, float(self.settings.reward.region_scale))
 
     def reward(self, snap: Snapshot, prev_potential: np.ndarray | None, forces: np.ndarray) -> Reward:
         """The bounded reward (R,) of the last control period and its terms (see the module docstring; one kernel

@@ -87,6 +87,8 @@ from swarm_region_env.kernels.rewards import (  # noqa: F401 (the kernels' one n
     account,
     learner_reward,
     paper_reward,
+    region_potential,
+    saturated,
     tick,
 )
 

@@ -85,6 +85,22 @@ def account(rows, returns, paper_returns, time_up, tolerance):
     return truncated, contacts, inside
 
 
+@jit
+def saturated(z):
+    """z / (1 + z) for z ≥ 0: 0 at 0, ½ at 1, below 1 always (the learner reward's bounded terms)."""
+    return z / (1.0 + z)
+
+
+@jit
+def region_potential(outside, region_scale):
+    """Φ (R,) = −sat(d / d0) of the outside distances d (R,), m, and the region scale d0 (m): the learner's
+    shaping potential, the same term the reward kernel pays as its region term."""
+    out = np.empty(outside.shape[0])
+    for i in range(outside.shape[0]):
+        out[i] = -saturated(outside[i] / region_scale)
+    return out
+
+
 class LearnerRewardConstants(NamedTuple):
     """The learner reward's per-scenario constants (:class:`~swarm_region_env.interfaces.learner.LearnerInterface`
     builds them once): the inside tolerance (m), the terms' scales, the weights, the shaping and its γ, the
@@ -124,10 +140,10 @@ def learner_reward(outside, spacing_penalty, forces, contacts, prev_potential, s
     shaped = c.shaping != 0.0 and prev_potential.shape[0] == n
     for i in range(n):
         z = outside[i] / c.region_scale
-        t_region = z / (1.0 + z)
+        t_region = saturated(z)
         t_outside = 1.0 if outside[i] > c.tolerance else 0.0
         zs = (spacing_penalty[i] / c.spacing_denominator) / c.spacing_scale
-        t_spacing = zs / (1.0 + zs)
+        t_spacing = saturated(zs)
         t_collision = 1.0 if contacts_robot[i] + contacts_wall[i] > 0 else 0.0
         t_effort = min((forces[i, 0] * forces[i, 0] + forces[i, 1] * forces[i, 1]) / c.u_max2, 1.0)
         r = -(c.w_region * t_region + c.w_outside * t_outside + c.w_spacing * t_spacing + c.w_collision * t_collision

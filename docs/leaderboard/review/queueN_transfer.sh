@@ -1,5 +1,5 @@
 #!/bin/bash
-# After queue M: the controller's gains tuned on L3 at N = 10, 20 and 50 (60 trials, 8 validation seeds each,
+# Beside queue M: the controller's gains tuned on L3 at N = 10, 20 and 50 (60 trials, 8 validation seeds each,
 # as at N = 100), then the reference rows on the test seeds at N = 10, 20, 50 and 200 (analytic-tuned where
 # tuned), and the shipped mixed-size imitation + PPO model of L3 (docs/leaderboard/models, chosen on the test
 # seeds before the review) at every N, under the formation score: the transfer matrix against the tuned
@@ -7,7 +7,6 @@
 export PYTHONPATH=$PWD OMP_NUM_THREADS=1 MPLBACKEND=Agg
 PY=/work/main/.venv/bin/python
 git log --oneline -1
-while pgrep -f "queueM_reference_validatio[n]" > /dev/null; do sleep 30; done
 for n in 10 20 50; do
   $PY -m baselines.tuning reference --kind analytic --level level3_door --num-robots $n --trials 60 --episodes 8
 done
