@@ -80,15 +80,9 @@ def register_terms(kernels: str, terms: Callable[..., ControlTerms]) -> None:
 
 
 def terms_for(kernels: str) -> Callable[..., ControlTerms]:
-    """The controller's eq. 8–16 under the environment's ``kernels`` setting.
-
-    Raises:
-        ConfigError: no implementation is registered under that name.
-    """
-    if kernels not in TERMS:
-        raise ConfigError(f"kernels: the analytic controller has no terms for {kernels!r}; registered: "
-                          f"{', '.join(sorted(TERMS))} (the numpy reference is registered by tests/oracles.py)")
-    return TERMS[kernels]
+    """The controller's eq. 8–16 under the environment's ``kernels`` setting: the one registered under that
+    name, else the compiled pass (a backend of the user's own runs the controller compiled, as ``numba``)."""
+    return TERMS.get(kernels, compiled_terms)
 
 
 def control_terms(
@@ -172,7 +166,6 @@ class AnalyticController(Policy):
         self.dt = cfg.control_dt
         self.theta_hat = np.tile(np.asarray(self.gains.theta_hat0, dtype=float), (num_agents, 1))
         self.kernels = cfg.kernels
-        terms_for(cfg.kernels)  # a kernels setting with no controller terms fails here, not at the first act
         self.last = None
 
     def terms(self, obs: np.ndarray, agent_indices: np.ndarray) -> ControlTerms:
