@@ -49,6 +49,11 @@ KEYS = [k for k, _, _ in COLUMNS]
 PAPER_POLICIES = ("analytic", "analytic-tuned")  # they run on the paper's interface at its period
 
 
+def level_period_row(task: SwarmConfig) -> str:
+    """The row name of the controller tuned at the task's own period: ``analytic-tuned@<ms>ms``."""
+    return f"analytic-tuned@{task.control_dt * 1000:g}ms"
+
+
 def entries(task: SwarmConfig, models: list[str], policies: list[str], analytic: bool = True
             ) -> list[tuple[str, str, SwarmConfig]]:
     """(row name, policy spec, config) for every row of the evaluation, the analytic ones first."""
@@ -60,11 +65,16 @@ def entries(task: SwarmConfig, models: list[str], policies: list[str], analytic:
             rows.append(("analytic-tuned", "analytic-tuned", paper))
         if task.control_dt != paper.control_dt or task.physics_dt != paper.physics_dt:
             rows.append((f"analytic@{task.control_dt * 1000:g}ms", "analytic", analytic_config(task, None)))
+            if "analytic-tuned@level" in available(task.name, task.num_robots):
+                rows.append((level_period_row(task), "analytic-tuned@level", analytic_config(task, None)))
     for name in policies:
-        if name in [row[0] for row in rows]:
+        if name in [row[0] for row in rows] or name in [row[1] for row in rows]:
             continue
         if name in TUNED and name not in available(task.name, task.num_robots):
             read_tuned(task.name, task.num_robots, TUNED[name])  # the error that says how to tune them
+        if name == "analytic-tuned@level":
+            rows.append((level_period_row(task), name, analytic_config(task, None)))
+            continue
         rows.append((name, name, analytic_config(task, PAPER_PERIOD) if name in PAPER_POLICIES else task))
     for path in models:
         rows.append((LearnedPolicy.files(path)[2], path, task))

@@ -132,18 +132,18 @@ def learner_tuning(train_config: dict[str, Any], runs: Path | None = None) -> di
 def reference_tuning(episode: dict[str, Any]) -> dict[str, Any] | None:
     """A tuned reference's search (its file in configs/tuned/: trials, validation episodes per trial); None for
     the others."""
-    from baselines.tuned import TUNED
+    from baselines.tuned import entry_of
 
-    if episode["policy"] not in TUNED:
+    if entry_of(episode["policy"]) is None:
         return None
     return _tuned_search(episode["policy"], episode["scenario"], int(episode["num_robots"]))
 
 
 @functools.lru_cache(maxsize=64)
 def _tuned_search(policy: str, scenario: str, num_robots: int) -> dict[str, Any]:
-    from baselines.tuned import TUNED, read_tuned
+    from baselines.tuned import entry_of, read_tuned
 
-    entry = read_tuned(scenario, num_robots, TUNED[policy])
+    entry = read_tuned(scenario, num_robots, entry_of(policy))
     return {"trials": entry["tuning"]["trials"], "agent_steps_per_trial": None,
             "episodes_per_trial": entry["tuning"]["episodes"]}
 

@@ -16,7 +16,7 @@ from baselines.analytic import AnalyticController, ReferenceVelocityPolicy
 from baselines.external import is_external, load_policy
 from baselines.learned import LearnedPolicy
 from baselines.policy import Policy
-from baselines.tuned import TunedController, TunedVelocityPolicy
+from baselines.tuned import LevelPeriodTunedController, TunedController, TunedVelocityPolicy
 from swarm_region_env.errors import UsageError
 
 
@@ -43,7 +43,8 @@ class RandomPolicy(Policy):
         return self._rng.uniform(self._low, self._high, size=(obs.shape[0], 2))
 
 
-POLICIES = ("analytic", "analytic-tuned", "analytic-velocity", "analytic-velocity-tuned", "zero", "random")
+POLICIES = ("analytic", "analytic-tuned", "analytic-tuned@level", "analytic-velocity", "analytic-velocity-tuned",
+            "zero", "random")
 
 
 def make_policy(name: str) -> Policy:
@@ -57,6 +58,8 @@ def make_policy(name: str) -> Policy:
         return AnalyticController()
     if name == "analytic-tuned":
         return TunedController()
+    if name == "analytic-tuned@level":
+        return LevelPeriodTunedController()
     if name == "analytic-velocity":
         return ReferenceVelocityPolicy()
     if name == "analytic-velocity-tuned":

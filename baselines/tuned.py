@@ -6,6 +6,7 @@ one file per level and swarm size, read when an episode of that level and size s
     level: level3_door
     num_robots: 100
     analytic:            {controller: {K_s: ..., k_p: ..., gamma: ..., alpha: ..., L: [..., ...]}, tuning: {...}}
+    analytic@level:      {controller: {...}, tuning: {...}}   # the same, tuned at the level's own period
     analytic-velocity:   {gain: ..., tuning: {...}}
 
 ``tuning`` records the search (trials, validation seeds, the best and the default's validation score).
@@ -23,7 +24,19 @@ from swarm_region_env.config import ControllerConfig, SwarmConfig
 from swarm_region_env.config.loading import configs_dir
 from swarm_region_env.errors import UsageError
 
-TUNED = {"analytic-tuned": "analytic", "analytic-velocity-tuned": "analytic-velocity"}
+LEVEL_PERIOD = "analytic@level"  # the entry of the controller's gains tuned at the level's own control period
+# a tuned row's policy → its entry in the tuned file
+TUNED = {"analytic-tuned": "analytic", "analytic-velocity-tuned": "analytic-velocity",
+         "analytic-tuned@level": LEVEL_PERIOD}
+
+
+def entry_of(policy: str) -> str | None:
+    """The tuned file's entry a row reads: ``analytic-tuned``'s, ``analytic-velocity-tuned``'s, and
+    ``analytic-tuned@<period>`` (the row of ``analytic-tuned@level``, named by its period) the
+    ``analytic@level`` one; None for an untuned row."""
+    if policy.startswith("analytic-tuned@"):
+        return LEVEL_PERIOD
+    return TUNED.get(policy)
 
 
 def tuned_path(level: str, num_robots: int, folder: Path | None = None) -> Path:
@@ -40,8 +53,9 @@ def read_tuned(level: str, num_robots: int, reference: str, folder: Path | None 
     path = tuned_path(level, num_robots, folder)
     data = yaml.safe_load(path.read_text()) if path.is_file() else {}
     if reference not in (data or {}):
+        how = "--kind analytic --period level" if reference == LEVEL_PERIOD else f"--kind {reference}"
         raise UsageError(f"no tuned {reference} gains for {level} at N = {num_robots} ({path}); tune them on the "
-                         f"validation seeds with: python -m baselines.tuning reference --kind {reference} "
+                         f"validation seeds with: python -m baselines.tuning reference {how} "
                          f"--level {level} --num-robots {num_robots}")
     return data[reference]
 
@@ -67,14 +81,23 @@ def write_tuned(level: str, num_robots: int, reference: str, entry: dict[str, An
 
 
 class TunedController(AnalyticController):
-    """The paper's controller with the gains tuned for the episode's level and size."""
+    """The paper's controller with the gains tuned for the episode's level and size (at the paper's 2 ms)."""
 
     name = "analytic-tuned"
+    entry = "analytic"
 
     def configure(self, cfg: SwarmConfig, num_agents: int) -> None:
-        entry = read_tuned(cfg.name, cfg.num_robots, "analytic")
+        entry = read_tuned(cfg.name, cfg.num_robots, self.entry)
         self._gains_override = ControllerConfig(**{**cfg.controller.model_dump(), **entry["controller"]})
         super().configure(cfg, num_agents)
+
+
+class LevelPeriodTunedController(TunedController):
+    """The same with the gains tuned at the level's own control period (the learners', 20 ms at N ≤ 100; force
+    actions on the paper interface): what the controller does at the period the learners act at."""
+
+    name = "analytic-tuned@level"
+    entry = LEVEL_PERIOD
 
 
 class TunedVelocityPolicy(ReferenceVelocityPolicy):

@@ -9,9 +9,10 @@ Each search is an Optuna study (TPE, seeded) kept in SQLite (``--storage``, defa
 where it stopped). A trial is scored by the mean ``formation_score`` over the first ``--episodes`` seeds of
 the validation split (:mod:`baselines.splits`); no test seed is read (:func:`baselines.splits.check_split`).
 
-- ``reference``: the paper's controller (K_s, k_p, γ, α, the adaptation gain L) at its 2 ms period, or the
-  velocity field's gain κ; the first trial is the paper's own (κ = 5). The best trial is written to
-  ``configs/tuned/<level>_n<N>.yaml`` (:mod:`baselines.tuned`), which the ``analytic-tuned`` and
+- ``reference``: the paper's controller (K_s, k_p, γ, α, the adaptation gain L) at its 2 ms period (or, with
+  ``--period level``, at the level's own period, the learners'), or the velocity field's gain κ; the first
+  trial is the paper's own (κ = 5). The best trial is written to ``configs/tuned/<level>_n<N>.yaml``
+  (:mod:`baselines.tuned`), which the ``analytic-tuned``, ``analytic-tuned@<ms>ms`` and
   ``analytic-velocity-tuned`` rows read.
 - ``learner``: a family's config (configs/train/families/, at N = 100) with the sampled keys
   (:data:`SPACES`, by the family's algorithm) set, trained for
@@ -159,19 +160,24 @@ def _finished(study) -> int:
 
 
 def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes: int, storage: str | None = None,
-                   seed: int = 0, write: bool = True) -> dict[str, Any]:
-    """Tune the ``analytic`` controller's gains or the ``analytic-velocity`` gain κ on validation seeds; write
-    the best to the level's tuned file (with the default's score on the same seeds); return its entry."""
+                   seed: int = 0, write: bool = True, period: str = "paper") -> dict[str, Any]:
+    """Tune the ``analytic`` controller's gains (at the paper's 2 ms, or at the level's own period with
+    ``period="level"``) or the ``analytic-velocity`` gain κ on validation seeds; write the best to the level's
+    tuned file (with the default's score on the same seeds); return its entry."""
     from baselines.analytic import AnalyticController, ReferenceVelocityPolicy
     from baselines.evaluate import PAPER_PERIOD, analytic_config
-    from baselines.tuned import write_tuned
+    from baselines.tuned import LEVEL_PERIOD, write_tuned
 
+    if period not in ("paper", "level") or (period == "level" and kind != "analytic"):
+        raise SwarmRegionError(f"--period: expected paper, or level with --kind analytic; got {period!r} with "
+                               f"--kind {kind}")
     seeds = validation_seeds(episodes)
     task = load_config(level, num_robots=num_robots)
-    name = f"{kind}_{level}_n{num_robots}"
+    entry_name = LEVEL_PERIOD if period == "level" else kind
+    name = f"{entry_name}_{level}_n{num_robots}"
     study = _study(name, storage, seed)
     if kind == "analytic":
-        paper = analytic_config(task, PAPER_PERIOD)
+        paper = analytic_config(task, PAPER_PERIOD if period == "paper" else None)
 
         def configured(params: dict[str, Any]) -> SwarmConfig:
             data = paper.model_dump()
@@ -215,8 +221,10 @@ def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes
                  "tuning": tuning}
     else:
         entry = {"gain": float(best.params["gain"]), "tuning": tuning}
+    if period == "level":
+        tuning["control_dt"] = float(task.control_dt)
     if write:
-        print(f"wrote {write_tuned(level, num_robots, kind, entry)}")
+        print(f"wrote {write_tuned(level, num_robots, entry_name, entry)}")
     return entry
 
 
@@ -299,6 +307,8 @@ def main(argv: list[str] | None = None, prog: str | None = None) -> int:
     r = sub.add_parser("reference", help="the analytic controller's gains or the velocity field's κ")
     r.add_argument("--kind", choices=("analytic", "analytic-velocity"), default="analytic")
     r.add_argument("--no-write", action="store_true", help="do not write configs/tuned/")
+    r.add_argument("--period", choices=("paper", "level"), default="paper",
+                   help="the controller's period: the paper's 2 ms (default) or the level's own (the learners')")
     lr = sub.add_parser("learner", help="a learned family's hyperparameters")
     lr.add_argument("--family", default="ppo", help="a family of configs/train/families/ (default ppo)")
     lr.add_argument("--trial-steps", type=int, default=2_000_000, help="agent-steps per trial (default 2 M)")
@@ -314,7 +324,7 @@ def main(argv: list[str] | None = None, prog: str | None = None) -> int:
     try:
         if args.what == "reference":
             entry = tune_reference(args.kind, args.level, args.num_robots, args.trials, args.episodes, args.storage,
-                                   args.seed, write=not args.no_write)
+                                   args.seed, write=not args.no_write, period=args.period)
         else:
             entry = tune_learner(args.family, args.level, args.trials, args.trial_steps, args.episodes, args.out,
                                  args.storage, args.seed)

@@ -179,3 +179,37 @@ def test_the_score_without_the_one_r_threshold_is_the_mean_of_the_other_four():
     assert score_80_95(episode) == pytest.approx(0.65)
     assert score_80_95({"time_avg_fraction_in_formation_80": 0.9}) is None
     assert PARTS[-1] == SCORE_80_95  # the parts table's last column
+
+
+def test_the_controller_tuned_at_the_levels_period_is_a_row_of_its_own(tmp_path, monkeypatch):
+    """tuning.tune_reference(period="level") searches the controller's gains at the level's own period (the
+    first trial the paper's gains) into the ``analytic@level`` entry; evaluate then adds the
+    ``analytic-tuned@<ms>ms`` row, whose controller runs at that period with those gains, and the board
+    finds the search behind it."""
+    from baselines import evaluate, tuned, tuning
+    from baselines.leaderboard import reference_tuning
+    from baselines.policies import make_policy
+
+    monkeypatch.setattr(tuned, "configs_dir", lambda: tmp_path)
+    entry = tuning.tune_reference("analytic", "level1_translating", 4, trials=2, episodes=1,
+                                  storage=f"sqlite:///{tmp_path}/study.db", period="level", write=False)
+    task = load_config("level1_translating", num_robots=4)
+    assert entry["tuning"]["trials"] == 2 and entry["tuning"]["control_dt"] == task.control_dt
+    assert set(entry["controller"]) == {"K_s", "k_p", "gamma", "alpha", "L"}
+    with pytest.raises(UsageError, match="--kind analytic --period level"):
+        tuned.read_tuned("level1_translating", 4, tuned.LEVEL_PERIOD)
+    tuned.write_tuned("level1_translating", 4, tuned.LEVEL_PERIOD, entry)
+    rows = {name: (spec, cfg) for name, spec, cfg in evaluate.entries(task, [], [])}
+    ms = f"{task.control_dt * 1000:g}"
+    spec, cfg = rows[f"analytic-tuned@{ms}ms"]
+    assert spec == "analytic-tuned@level" and cfg.control_dt == task.control_dt and "analytic-tuned" not in rows
+    env = make(config=cfg)
+    env.reset_arrays(seed=500)
+    policy = make_policy(spec)
+    policy.reset(env)
+    assert policy.gains.K_s == pytest.approx(entry["controller"]["K_s"]) and policy.dt == task.control_dt
+    env.close()
+    assert reference_tuning({"policy": f"analytic-tuned@{ms}ms", "scenario": "level1_translating",
+                             "num_robots": 4})["trials"] == 2
+    with pytest.raises(Exception, match="--period"):
+        tuning.tune_reference("analytic-velocity", "level1_translating", 4, 1, 1, period="level", write=False)
