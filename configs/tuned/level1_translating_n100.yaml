@@ -34,3 +34,24 @@ analytic-velocity:
     collisions_per_robot: 0.16499999999999998
     study: analytic-velocity_level1_translating_n100
     sampler: optuna TPE, seed 0
+analytic@level:
+  controller:
+    K_s: 28.40042378561051
+    k_p: 169.06626608799135
+    gamma: 16.033834812353383
+    alpha: 4.739059057394075
+    L:
+    - 0.020284299947242963
+    - 0.020284299947242963
+  tuning:
+    trials: 60
+    seeds:
+    - 500
+    - 507
+    episodes: 8
+    score: 0.76097
+    default_score: 0.691771
+    collisions_per_robot: 0.47875
+    study: analytic@level_level1_translating_n100
+    sampler: optuna TPE, seed 0
+    control_dt: 0.02

@@ -34,3 +34,24 @@ analytic-velocity:
     collisions_per_robot: 0.16875
     study: analytic-velocity_level3_door_n100
     sampler: optuna TPE, seed 0
+analytic@level:
+  controller:
+    K_s: 18.97540781985841
+    k_p: 21.54776874957285
+    gamma: 61.16127639709209
+    alpha: 5.9047290340126395
+    L:
+    - 0.0017206894126918443
+    - 0.0017206894126918443
+  tuning:
+    trials: 60
+    seeds:
+    - 500
+    - 507
+    episodes: 8
+    score: 0.749795
+    default_score: 0.544
+    collisions_per_robot: 0.07
+    study: analytic@level_level3_door_n100
+    sampler: optuna TPE, seed 0
+    control_dt: 0.02

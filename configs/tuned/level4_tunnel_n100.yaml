@@ -34,3 +34,24 @@ analytic-velocity:
     collisions_per_robot: 0.185
     study: analytic-velocity_level4_tunnel_n100
     sampler: optuna TPE, seed 0
+analytic@level:
+  controller:
+    K_s: 23.042300564587997
+    k_p: 166.75940366015297
+    gamma: 22.907796616359345
+    alpha: 6.320258072412904
+    L:
+    - 0.0204816062286509
+    - 0.0204816062286509
+  tuning:
+    trials: 60
+    seeds:
+    - 500
+    - 507
+    episodes: 8
+    score: 0.775918
+    default_score: 0.576778
+    collisions_per_robot: 0.6112500000000001
+    study: analytic@level_level4_tunnel_n100
+    sampler: optuna TPE, seed 0
+    control_dt: 0.02
