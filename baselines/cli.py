@@ -297,10 +297,10 @@ def build_parser() -> Parser:
                    help="a saved SB3 model .zip (the task is its own), or a torch module .pt/.pth/.ts (TorchScript "
                    "or torch.save'd) whose forward maps observations (N, D) to actions (N, 2); repeatable")
     p.add_argument("--policy", action="append", default=[], metavar="NAME|MODULE:ATTR|FILE.py:ATTR",
-                   help="a reference policy (analytic-velocity, analytic-velocity-tuned, zero, random), or an outside "
-                   "one: a Policy subclass or instance, or a callable observations (N, D) -> actions (N, 2); "
-                   "repeatable (the analytic rows, and analytic-tuned where the level and N have tuned gains, are "
-                   "always there)")
+                   help="a reference policy (analytic-velocity, analytic-velocity-tuned, analytic-tuned@level, zero, "
+                   "random), or an outside one: a Policy subclass or instance, or a callable observations (N, D) -> "
+                   "actions (N, 2); repeatable (the analytic rows, and analytic-tuned and analytic-tuned@<ms>ms where "
+                   "the level and N have gains tuned at 2 ms or at the level's period, are always there)")
     p.add_argument("--name", default=None, help="the row's name for the one outside policy (default its ATTR)")
     p.add_argument("--agent-steps", type=POSITIVE, default=None,
                    help="an outside policy's training budget in agent-steps, stated in its row")
