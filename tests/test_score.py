@@ -186,6 +186,7 @@ def test_the_controller_tuned_at_the_levels_period_is_a_row_of_its_own(tmp_path,
     first trial the paper's gains) into the ``analytic@level`` entry; evaluate then adds the
     ``analytic-tuned@<ms>ms`` row, whose controller runs at that period with those gains, and the board
     finds the search behind it."""
+    pytest.importorskip("optuna", reason="the searches use Optuna ('rl' extra)")
     from baselines import evaluate, tuned, tuning
     from baselines.leaderboard import reference_tuning
     from baselines.policies import make_policy
