@@ -29,6 +29,7 @@ import json
 import math
 import sys
 import time
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -142,14 +143,30 @@ def score_episodes(policy_factory, config: SwarmConfig, seeds: list[int]) -> tup
     return float(np.mean([r["formation_score"] for r in rows])), rows
 
 
+HEARTBEAT_S = 60  # a running trial's heartbeat; one silent for STALE_AFTER_S is failed when the study resumes
+STALE_AFTER_S = 600
+
+
 def _study(name: str, storage: str | None, seed: int):
+    """The study ``name`` in ``storage``, created or resumed.
+
+    A resumed study's sampler is seeded with ``seed`` plus the trials the study holds: seeded as at the start,
+    a restarted process would draw the first random trials' configurations again. Trials keep a heartbeat, so
+    one whose process died (a machine restarted) is marked failed on resume instead of staying "running".
+    """
     import optuna
 
     if storage is None:
         Path("runs/tune").mkdir(parents=True, exist_ok=True)
         storage = f"sqlite:///runs/tune/{name}.db"
-    sampler = optuna.samplers.TPESampler(seed=seed, n_startup_trials=10)
-    return optuna.create_study(study_name=name, storage=storage, direction="maximize", sampler=sampler,
+    with warnings.catch_warnings():  # the heartbeat is "experimental" in Optuna 5; it is what fails dead trials
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        rdb = optuna.storages.RDBStorage(storage, heartbeat_interval=HEARTBEAT_S, grace_period=STALE_AFTER_S)
+    held = 0
+    if name in optuna.get_all_study_names(rdb):
+        held = len(optuna.load_study(study_name=name, storage=rdb).trials)
+    sampler = optuna.samplers.TPESampler(seed=seed + held, n_startup_trials=10)
+    return optuna.create_study(study_name=name, storage=rdb, direction="maximize", sampler=sampler,
                                load_if_exists=True)
 
 
