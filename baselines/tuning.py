@@ -19,7 +19,9 @@ the validation split (:mod:`baselines.splits`); no test seed is read (:func:`bas
   ``--trial-steps`` agent-steps (training seed = the trial number + 100, apart from the record runs' 0–9)
   and evaluated on the validation seeds. Every family has the same trial count and budget per trial when
   run with the same flags; the best configuration is written to ``<out>/<study>/best.yaml``, a training
-  YAML to run at full budget.
+  YAML to run at full budget. A family that starts from another's run (``first:``, imitation + PPO) is
+  searched over both stages at once (:data:`TWO_STAGE_SPACES`): half of each trial's agent-steps train the
+  first stage, the other half the second from its model, and its first stage is written to ``best_first.yaml``.
 """
 
 from __future__ import annotations
@@ -119,7 +121,51 @@ def sac_space(trial) -> dict[str, Any]:
     }
 
 
+def imitation_ppo_space(trial) -> dict[str, Any]:
+    """imitation + PPO's two stages: DAgger's keys (:func:`imitation_space`) under ``first``, then PPO's from
+    that model: its learning rate, the cloned policy's action std, rollout length, swarms per batch, training
+    window, epochs, minibatches, entropy coefficient, GAE λ and clip range (the network is the first stage's)."""
+    first = imitation_space(trial)
+    n_steps = trial.suggest_categorical("ppo_n_steps", [16, 32, 64, 128])
+    swarms = trial.suggest_categorical("ppo_num_swarms", [2, 4, 8, 16])
+    minibatches = trial.suggest_categorical("ppo_minibatches", [4, 8, 16])
+    return {
+        "first": first,
+        "num_swarms": swarms,
+        "policy_net": first["policy_net"],
+        "train_env": {"duration": trial.suggest_categorical("ppo_window", [2.0, 4.0, 8.0, 16.0])},
+        "init_log_std": trial.suggest_float("ppo_log_std", -3.0, -0.5),
+        "hyperparams": {
+            "learning_rate": trial.suggest_float("ppo_learning_rate", 1e-5, 3e-4, log=True),
+            "n_steps": n_steps,
+            "batch_size": n_steps * swarms * 100 // minibatches,
+            "n_epochs": trial.suggest_categorical("ppo_n_epochs", [3, 5, 10]),
+            "ent_coef": trial.suggest_float("ppo_ent_coef", 1e-6, 1e-2, log=True),
+            "gae_lambda": trial.suggest_categorical("ppo_gae_lambda", [0.9, 0.95, 0.98]),
+            "clip_range": trial.suggest_categorical("ppo_clip_range", [0.1, 0.2, 0.3]),
+        },
+    }
+
+
 SPACES = {"ppo": ppo_space, "imitation": imitation_space, "sac": sac_space}  # by the family's algo
+TWO_STAGE_SPACES = {("imitation", "ppo"): imitation_ppo_space}  # by the first stage's algo and the second's
+
+
+def _space(family: str):
+    """The search space of ``family``: by its algorithm, or by both stages' for a family with ``first:``."""
+    from baselines.families import family_file
+
+    data = family_file(family)
+    algo = data.get("algo", "ppo")
+    if data.get("first") is not None:
+        pair = (family_file(data["first"]).get("algo", "ppo"), algo)
+        if pair not in TWO_STAGE_SPACES:
+            raise SwarmRegionError(f"--family: {family!r} trains {pair[1]!r} from a {pair[0]!r} run; the two-stage "
+                                   f"searches know {', '.join(f'{a} then {b}' for a, b in TWO_STAGE_SPACES)}")
+        return TWO_STAGE_SPACES[pair]
+    if algo not in SPACES:
+        raise SwarmRegionError(f"--family: {family!r} trains with {algo!r}; the searches know {', '.join(SPACES)}")
+    return SPACES[algo]
 
 
 def validation_seeds(episodes: int, first: int = VALIDATION.start) -> list[int]:
@@ -157,8 +203,9 @@ def _study(name: str, storage: str | None, seed: int):
     import optuna
 
     if storage is None:
-        Path("runs/tune").mkdir(parents=True, exist_ok=True)
         storage = f"sqlite:///runs/tune/{name}.db"
+    if storage.startswith("sqlite:///"):  # SQLite makes the file, not its folder
+        Path(storage.removeprefix("sqlite:///")).parent.mkdir(parents=True, exist_ok=True)
     with warnings.catch_warnings():  # the heartbeat is "experimental" in Optuna 5; it is what fails dead trials
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
         rdb = optuna.storages.RDBStorage(storage, heartbeat_interval=HEARTBEAT_S, grace_period=STALE_AFTER_S)
@@ -245,77 +292,104 @@ def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes
     return entry
 
 
-def learner_config(family: str, level: str, params: dict[str, Any], trial_steps: int, seed: int):
-    """The family's training config for ``level`` at N = 100 (configs/train/families/) with the sampled
-    ``params`` merged, at ``trial_steps`` agent-steps."""
-    from baselines.families import compose
+def _trial_config(data: dict[str, Any], params: dict[str, Any], level: str, steps: int, seed: int):
     from baselines.train import TrainConfig
     from swarm_region_env.config import deep_merge
 
-    data, first = compose(family, level, 100, seed)
-    if first is not None:
-        raise SwarmRegionError(f"--family: {family!r} starts from {first!r}'s runs; search the two stages' family "
-                               "first (a two-stage search is not built)")
     data = deep_merge(data, params)
     duration = (params.get("train_env") or {}).get("duration")
     if duration is not None:  # the sampled window starts anywhere in the episode it fits in
         length = load_config(level).duration
         duration = min(float(duration), length)
         data["train_env"].update(duration=duration, start_time=[0.0, length - duration])
-    data.update(total_timesteps=int(trial_steps), seed=int(seed), checkpoint_every=10 ** 12)
+    data.update(total_timesteps=int(steps), seed=int(seed), checkpoint_every=10 ** 12)
     return TrainConfig.model_validate(data)
+
+
+def learner_config(family: str, level: str, params: dict[str, Any], trial_steps: int, seed: int):
+    """The family's training config for ``level`` at N = 100 (configs/train/families/) with the sampled
+    ``params`` merged, at ``trial_steps`` agent-steps (a one-stage family; two stages: :func:`learner_stages`)."""
+    from baselines.families import compose
+
+    data, first = compose(family, level, 100, seed)
+    if first is not None:
+        raise SwarmRegionError(f"--family: {family!r} starts from {first!r}'s run; its configs are learner_stages'")
+    return _trial_config(data, params, level, trial_steps, seed)
+
+
+def learner_stages(family: str, level: str, params: dict[str, Any], trial_steps: int, seed: int) -> list:
+    """One trial's training configs, in order: one for a one-stage family; for a family that starts from
+    another's run (``first:``), that family's config with ``params["first"]`` merged, then this family's with
+    the rest, at half of ``trial_steps`` each (as imitation + PPO splits its budget). The trial sets the second
+    stage's ``init_from`` to the first stage's model."""
+    from baselines.families import compose
+
+    data, first = compose(family, level, 100, seed)
+    if first is None:
+        return [_trial_config(data, params, level, trial_steps, seed)]
+    head, _ = compose(first, level, 100, seed)
+    rest = {k: v for k, v in params.items() if k != "first"}
+    half = trial_steps // 2
+    return [_trial_config(head, params.get("first") or {}, level, half, seed),
+            _trial_config(data, rest, level, trial_steps - half, seed)]
 
 
 def tune_learner(family: str, level: str, trials: int, trial_steps: int, episodes: int, out: Path,
                  storage: str | None = None, seed: int = 0) -> dict[str, Any]:
     """Search a learned family's hyperparameters: each trial trains ``trial_steps`` agent-steps and is scored on
-    validation seeds; writes ``out/<study>/best.yaml`` (a training config) and ``trials.json``."""
+    validation seeds; writes ``out/<study>/best.yaml`` (a training config; a two-stage family's first stage in
+    ``best_first.yaml``) and ``trials.json``."""
     import yaml
 
     from baselines.evaluate import evaluate
-    from baselines.families import family_file
     from baselines.train import train
 
-    algo = family_file(family).get("algo", "ppo")
-    if algo not in SPACES:
-        raise SwarmRegionError(f"--family: {family!r} trains with {algo!r}; the searches know {', '.join(SPACES)}")
+    space = _space(family)
     seeds = validation_seeds(episodes)
     name = f"{family}_{level}_n100_{trial_steps // 1000}k"
     study = _study(name, storage, seed)
     folder = out / name
-    space = SPACES[algo]
 
     def objective(trial) -> float:
-        cfg = learner_config(family, level, space(trial), trial_steps, LEARNER_SEED_BASE + trial.number)
+        stages = learner_stages(family, level, space(trial), trial_steps, LEARNER_SEED_BASE + trial.number)
         run = folder / f"trial{trial.number:03d}"
         start = time.perf_counter()
-        train(cfg, run, progress=False, report=f"{name} trial {trial.number}")
+        for k, cfg in enumerate(stages):  # a first stage trains into run/first/, the last into run/
+            if k:
+                cfg = cfg.model_copy(update={"init_from": str(run / "first" / "model.zip")})
+            train(cfg, run if k == len(stages) - 1 else run / "first", progress=False,
+                  report=f"{name} trial {trial.number}")
         trial.set_user_attr("train_s", round(time.perf_counter() - start, 1))
         rows = evaluate([str(run / "model.zip")], [], None, len(seeds), run / "eval", seed=seeds[0], analytic=False)
         score = float(np.mean([r["formation_score"] for r in rows]))
         trial.set_user_attr("collisions_per_robot", float(np.mean([r["collisions_per_robot"] for r in rows])))
         trial.set_user_attr("time_avg_fraction_in_formation",
                             float(np.mean([r["time_avg_fraction_in_formation"] for r in rows])))
-        (run / "model.zip").unlink(missing_ok=True)  # a trial's model is not kept: its score and config are
+        for model in (run / "model.zip", run / "first" / "model.zip"):  # a trial's models are not kept
+            model.unlink(missing_ok=True)
         return score if math.isfinite(score) else 0.0
 
     study.optimize(objective, n_trials=max(0, trials - _finished(study)))
     best = study.best_trial
-    cfg = learner_config(family, level, space(best), trial_steps, 0)
-    data = cfg.model_dump(exclude_none=True)
-    data.pop("seed", None)
-    data.pop("checkpoint_every", None)
     tuning = {"trials": _finished(study), "agent_steps_per_trial": trial_steps, "validation_seeds":
               [seeds[0], seeds[-1]], "score": round(best.value, 6), "trial": best.number, "study": name}
-    data["tuning"] = tuning
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "best.yaml").write_text(f"# the best of {family}'s search on {level} (python -m baselines.tuning "
-                                      f"learner); set total_timesteps for the record runs\n"
-                                      + yaml.safe_dump(data, sort_keys=False))
+    stages = learner_stages(family, level, space(best), trial_steps, 0)
+    files = ["best_first.yaml", "best.yaml"][-len(stages):]  # a first stage's config, then the family's own
+    for cfg, file in zip(stages, files, strict=True):
+        data = cfg.model_dump(exclude_none=True)
+        for key in ("seed", "checkpoint_every", "init_from"):
+            data.pop(key, None)
+        data["tuning"] = tuning
+        then = "; it starts from best_first.yaml's run of the same seed (init_from)" if len(stages) > 1 and \
+            file == "best.yaml" else ""
+        (folder / file).write_text(f"# the best of {family}'s search on {level} (python -m baselines.tuning "
+                                   f"learner){then}; set total_timesteps for the record runs\n"
+                                   + yaml.safe_dump(data, sort_keys=False))
     (folder / "trials.json").write_text(json.dumps(
         [{"number": t.number, "value": t.value, "params": t.params, **t.user_attrs} for t in study.trials
          if t.value is not None], indent=1))
-    return {"best": data, "tuning": tuning}
+    return {"best": data, "tuning": tuning, "files": [str(folder / f) for f in files]}
 
 
 def main(argv: list[str] | None = None, prog: str | None = None) -> int:

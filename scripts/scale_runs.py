@@ -12,9 +12,9 @@ on the held-out seeds
 1000..1000+episodes−1 at each ``--sizes`` N (``eval_n<N>/``; the model's own task, with num_robots
 set). ``--references LEVEL``: the reference rows of a level (analytic at 2 ms and at the level's
 period, analytic-velocity, zero, random, and analytic-tuned, analytic-tuned@<ms>ms and
-analytic-velocity-tuned where configs/tuned/ has gains for the level and N) at each N, in ``OUT/<level>/reference/eval_n<N>/``. Jobs run
-``--parallel`` at a time, each its own process; a model or an evaluation already in place is kept,
-so an interrupted batch resumes where it stopped.
+analytic-velocity-tuned where configs/tuned/ has gains for the level and N) at each N, in
+``OUT/<level>/reference/eval_n<N>/``. Jobs run ``--parallel`` at a time, each its own process; a model or an
+evaluation already in place is kept, so an interrupted batch resumes where it stopped.
 """
 
 from __future__ import annotations
