@@ -75,15 +75,24 @@ def ppo_space(trial) -> dict[str, Any]:
         "policy_net": [width, width],
         "train_env": {"duration": window},
         "hyperparams": {
-            "learning_rate": trial.suggest_float("learning_rate", 3e-5, 1e-3, log=True),
-            "n_steps": n_steps,
-            "batch_size": n_steps * swarms * 100 // minibatches,
-            "n_epochs": trial.suggest_categorical("n_epochs", [3, 5, 10]),
-            "ent_coef": trial.suggest_float("ent_coef", 1e-6, 1e-2, log=True),
-            "gae_lambda": trial.suggest_categorical("gae_lambda", [0.9, 0.95, 0.98]),
-            "clip_range": trial.suggest_categorical("clip_range", [0.1, 0.2, 0.3]),
+            **_ppo_hyperparams(trial, "", (3e-5, 1e-3), n_steps, swarms, minibatches),
             "policy_kwargs": {"log_std_init": trial.suggest_float("log_std_init", -2.5, 0.0)},
         },
+    }
+
+
+def _ppo_hyperparams(trial, prefix: str, learning_rates: tuple[float, float], n_steps: int, swarms: int,
+                     minibatches: int) -> dict[str, Any]:
+    """PPO's optimiser keys, sampled under ``prefix`` + their names (one minibatch is a ``minibatches``-th of
+    a rollout of ``swarms`` swarms of 100 robots)."""
+    return {
+        "learning_rate": trial.suggest_float(f"{prefix}learning_rate", *learning_rates, log=True),
+        "n_steps": n_steps,
+        "batch_size": n_steps * swarms * 100 // minibatches,
+        "n_epochs": trial.suggest_categorical(f"{prefix}n_epochs", [3, 5, 10]),
+        "ent_coef": trial.suggest_float(f"{prefix}ent_coef", 1e-6, 1e-2, log=True),
+        "gae_lambda": trial.suggest_categorical(f"{prefix}gae_lambda", [0.9, 0.95, 0.98]),
+        "clip_range": trial.suggest_categorical(f"{prefix}clip_range", [0.1, 0.2, 0.3]),
     }
 
 
@@ -135,15 +144,7 @@ def imitation_ppo_space(trial) -> dict[str, Any]:
         "policy_net": first["policy_net"],
         "train_env": {"duration": trial.suggest_categorical("ppo_window", [2.0, 4.0, 8.0, 16.0])},
         "init_log_std": trial.suggest_float("ppo_log_std", -3.0, -0.5),
-        "hyperparams": {
-            "learning_rate": trial.suggest_float("ppo_learning_rate", 1e-5, 3e-4, log=True),
-            "n_steps": n_steps,
-            "batch_size": n_steps * swarms * 100 // minibatches,
-            "n_epochs": trial.suggest_categorical("ppo_n_epochs", [3, 5, 10]),
-            "ent_coef": trial.suggest_float("ppo_ent_coef", 1e-6, 1e-2, log=True),
-            "gae_lambda": trial.suggest_categorical("ppo_gae_lambda", [0.9, 0.95, 0.98]),
-            "clip_range": trial.suggest_categorical("ppo_clip_range", [0.1, 0.2, 0.3]),
-        },
+        "hyperparams": _ppo_hyperparams(trial, "ppo_", (1e-5, 3e-4), n_steps, swarms, minibatches),
     }
 
 
