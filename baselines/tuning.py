@@ -294,28 +294,19 @@ def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes
 
 
 def _trial_config(data: dict[str, Any], params: dict[str, Any], level: str, steps: int, seed: int):
+    """A composed family config ``data`` with the sampled ``params`` merged, as a TrainConfig of ``steps``
+    agent-steps (a sampled window starts anywhere in the level's episode it fits in)."""
     from baselines.train import TrainConfig
     from swarm_region_env.config import deep_merge
 
     data = deep_merge(data, params)
     duration = (params.get("train_env") or {}).get("duration")
-    if duration is not None:  # the sampled window starts anywhere in the episode it fits in
+    if duration is not None:
         length = load_config(level).duration
         duration = min(float(duration), length)
         data["train_env"].update(duration=duration, start_time=[0.0, length - duration])
     data.update(total_timesteps=int(steps), seed=int(seed), checkpoint_every=10 ** 12)
     return TrainConfig.model_validate(data)
-
-
-def learner_config(family: str, level: str, params: dict[str, Any], trial_steps: int, seed: int):
-    """The family's training config for ``level`` at N = 100 (configs/train/families/) with the sampled
-    ``params`` merged, at ``trial_steps`` agent-steps (a one-stage family; two stages: :func:`learner_stages`)."""
-    from baselines.families import compose
-
-    data, first = compose(family, level, 100, seed)
-    if first is not None:
-        raise SwarmRegionError(f"--family: {family!r} starts from {first!r}'s run; its configs are learner_stages'")
-    return _trial_config(data, params, level, trial_steps, seed)
 
 
 def learner_stages(family: str, level: str, params: dict[str, Any], trial_steps: int, seed: int) -> list:
