@@ -47,14 +47,13 @@ def main() -> None:
     p.add_argument("--split", default="validation", choices=("validation", "test"))
     args = p.parse_args()
 
-    rows = {}
     for std in (0.0, args.std):
         policy = NoisyPolicy.load(args.model)
         policy.std, policy.name = std, f"std={std:.4g}"
         row = evaluate_policy(policy, policy.train_config["scenario"], split=args.split, episodes=args.episodes,
                               overrides=policy.train_config.get("env") or {})
-        rows[policy.name] = {k: row[k]["iqm"] if isinstance(row.get(k), dict) else row.get(k) for k in KEYS}
-        print(policy.name, json.dumps(rows[policy.name]), flush=True)
+        scores = {k: row[k]["iqm"] if isinstance(row.get(k), dict) else row.get(k) for k in KEYS}
+        print(policy.name, json.dumps(scores), flush=True)
 
 
 if __name__ == "__main__":

@@ -18,7 +18,9 @@ from pathlib import Path
 import numpy as np
 from scipy.stats import spearmanr
 
-KEYS = [f"time_avg_fraction_in_formation_{k}" for k in (80, 85, 90, 95, 100)]
+from swarm_region_env.metrics import SCORE_KEYS
+
+KEYS = [f"time_avg_{k}" for k in SCORE_KEYS]  # 0.80, 0.85, 0.90, 0.95, 1.00 r·s
 REPEATS = ("-pick-c1", "analytic-velocity-tuned")  # rows that repeat another's policy or its numbers
 
 
