@@ -35,11 +35,14 @@ from swarm_region_env.config import ConfigError, deep_merge, load_config, load_y
 
 
 class Stage(BaseModel):
-    """One curriculum stage: training-only environment overrides for a share of the timesteps."""
+    """One curriculum stage: training-only environment overrides for a share of the timesteps, and the swarms
+    it trains on. SB3 keeps one rollout buffer through a run, so every stage has the same number of robots
+    stepped together: a stage at a smaller ``num_robots`` takes more swarms (10 × 80, 20 × 40, …, 100 × 8)."""
 
     model_config = ConfigDict(extra="forbid")
     fraction: float = Field(gt=0, le=1, description="share of total_timesteps")
-    overrides: dict[str, Any] = Field(default_factory=dict)
+    overrides: dict[str, Any] = Field(default_factory=dict, description="task keys for this stage (num_robots, …)")
+    num_swarms: int | None = Field(None, ge=1, description="swarms in this stage (None: the run's num_swarms)")
 
 
 class TrainConfig(BaseModel):
@@ -60,7 +63,9 @@ class TrainConfig(BaseModel):
     workers: int = Field(1, ge=1, description="processes sharing the swarms (1: in this process)")
     env: dict[str, Any] = Field(default_factory=dict, description="task overrides, kept at evaluation")
     train_env: dict[str, Any] = Field(default_factory=dict, description="overrides for training only")
-    curriculum: list[Stage] = Field(default_factory=list)
+    curriculum: list[Stage] = Field(
+        default_factory=list, description="stages trained in order, each a share of total_timesteps with its own "
+        "task keys and swarm count (the same robots stepped together in every stage); empty: one stage")
     normalize: bool = Field(True, description="VecNormalize observations and rewards")
     normalize_obs: bool | None = Field(None, description="VecNormalize the observations (None: as normalize); "
                                        "false for the neighbor_set extractor, which reads the mask as 0/1")
@@ -137,8 +142,7 @@ class TrainConfig(BaseModel):
             msgs = "; ".join(f"{'.'.join(map(str, e['loc']))}: {e['msg']}" for e in err.errors())
             raise ConfigError(f"invalid training config: {msgs}") from None
         scenario_names(cfg.scenario)
-        for stage in cfg.curriculum or [Stage(fraction=1.0)]:
-            cfg.check_discount(load_config(cfg.scenario, **cfg.stage_env(stage)))  # now, not after the first stage
+        cfg.check_stages()
         for n, k in (cfg.mixed_sizes or {}).items():
             if n < 1 or k < 1:
                 raise ConfigError(f"mixed_sizes: expected positive sizes and swarm counts, got {n}: {k}")
@@ -182,6 +186,32 @@ class TrainConfig(BaseModel):
         """Whether VecNormalize normalises the observations."""
         return self.normalize and (self.normalize_obs if self.normalize_obs is not None else True)
 
+    def check_stages(self) -> None:
+        """Refuse, before training starts, a stage whose task does not load, whose discount
+        :meth:`check_discount` refuses, or whose robots stepped together differ from the first stage's."""
+        stages = self.curriculum or [Stage(fraction=1.0)]
+        slots = []
+        for i, stage in enumerate(stages):
+            task = load_config(self.scenario, **self.stage_env(stage))
+            self.check_discount(task)
+            swarms = self.stage_swarms(stage)
+            if self.workers > swarms:
+                raise ConfigError(f"curriculum[{i}].num_swarms: {self.workers} workers need at least as many swarms, "
+                                  f"got {swarms}")
+            slots.append((task.num_robots * swarms, task.num_robots, swarms))
+        if self.curriculum and self.mixed_sizes:
+            raise ConfigError("curriculum: a run over mixed_sizes has no curriculum (set one or the other)")
+        for i, (n_slots, n, k) in enumerate(slots[1:], start=1):
+            if n_slots != slots[0][0]:
+                raise ConfigError(
+                    f"curriculum[{i}]: {n} robots × {k} swarms = {n_slots} robots stepped together, but the first "
+                    f"stage steps {slots[0][1]} × {slots[0][2]} = {slots[0][0]}; SB3 keeps one rollout buffer, so "
+                    f"set curriculum[{i}].num_swarms to {slots[0][0] / n:g} (or change num_robots)")
+
+    def stage_swarms(self, stage: Stage | None = None) -> int:
+        """The swarms a stage trains on."""
+        return stage.num_swarms if stage is not None and stage.num_swarms is not None else self.num_swarms
+
     def stage_env(self, stage: Stage | None = None) -> dict[str, Any]:
         """The environment overrides a stage trains on: task, then training-only, then the stage's."""
         return {**self.env, **self.train_env, **(stage.overrides if stage else {})}
@@ -197,13 +227,15 @@ def plan_rollout(total: int, slots: int, n_steps: int, batch_size: int) -> tuple
     return n_steps, batch, updates * rollout
 
 
-def make_vec_env(cfg: TrainConfig, env_overrides: dict[str, Any]):
+def make_vec_env(cfg: TrainConfig, stage: Stage | None = None):
+    """The VecEnv a stage trains on (None: the run without curriculum)."""
     from baselines.sb3_vec_env import SwarmVecEnv, VectorFactory, make_sb3_env
 
+    env_overrides = cfg.stage_env(stage)
     if cfg.mixed_sizes:
         fns = [VectorFactory(cfg.scenario, k, {**env_overrides, "num_robots": n}) for n, k in cfg.mixed_sizes.items()]
         return SwarmVecEnv(fns, residual=cfg.residual, residual_scale=cfg.residual_scale)
-    return make_sb3_env(cfg.scenario, cfg.num_swarms, cfg.workers, cfg.residual, cfg.residual_scale,
+    return make_sb3_env(cfg.scenario, cfg.stage_swarms(stage), cfg.workers, cfg.residual, cfg.residual_scale,
                         **env_overrides)
 
 
@@ -338,7 +370,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
     if cfg.algo == "imitation":
         from baselines.imitation import train_imitation
 
-        venv = make_vec_env(cfg, cfg.stage_env())
+        venv = make_vec_env(cfg)
         model, _ = build_model(cfg, venv, None, cfg.total_timesteps)
         train_imitation(cfg, out, venv, model, progress, report)
         path = out / "model.zip"
@@ -346,13 +378,13 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
         venv.close()
         return path
     stages = cfg.curriculum or [Stage(fraction=1.0)]
-    venv = make_vec_env(cfg, cfg.stage_env(stages[0]))
+    venv = make_vec_env(cfg, stages[0])
     if cfg.normalize:
         venv = VecNormalize(venv, norm_obs=cfg.norm_obs, norm_reward=True, gamma=cfg.gamma)
     model = None
     for i, stage in enumerate(stages):
         if i > 0:
-            new = make_vec_env(cfg, cfg.stage_env(stage))
+            new = make_vec_env(cfg, stage)
             if cfg.normalize:
                 stats = venv
                 new = VecNormalize(new, norm_obs=cfg.norm_obs, norm_reward=True, gamma=stats.gamma)

@@ -237,3 +237,33 @@ def test_sb3_seed_refuses_a_seed_that_is_not_a_non_negative_int():
         with pytest.raises(ValueError, match="seed: expected a non-negative int or None"):
             venv.seed(seed)
     assert venv.seed(5) == list(range(5, 5 + venv.num_envs)) and len(venv.seed()) == venv.num_envs
+
+
+def test_a_curriculum_over_swarm_sizes_keeps_the_robots_stepped_together(tmp_path, monkeypatch):
+    import baselines.train as train_module
+    from baselines.train import TrainConfig, train
+    from swarm_region_env.config import ConfigError
+
+    stages = [{"fraction": 0.5, "overrides": {"num_robots": 6}, "num_swarms": 2},
+              {"fraction": 0.5, "overrides": {"num_robots": 12}, "num_swarms": 1}]
+    made = []
+    real = train_module.make_vec_env
+
+    def recording(cfg, stage=None):
+        venv = real(cfg, stage)
+        made.append((venv.num_envs, venv.get_attr("num_swarms")[0]))
+        return venv
+
+    monkeypatch.setattr(train_module, "make_vec_env", recording)
+    cfg = TrainConfig(scenario="level3_door", total_timesteps=480, num_swarms=2, env={"num_robots": 6},
+                      train_env={"duration": 0.2}, curriculum=stages, policy_net=[8], checkpoint_every=10_000,
+                      hyperparams={"n_steps": 10, "batch_size": 60, "n_epochs": 1})
+    train(cfg, tmp_path / "run", progress=False)
+    assert made == [(12, 2), (12, 1)]  # 6 robots × 2 swarms, then 12 × 1
+    rows = (tmp_path / "run" / "curve.csv").read_text().splitlines()
+    assert len(rows) > 1
+
+    with pytest.raises(ConfigError, match=r"curriculum\[1\]: 12 robots × 2 swarms = 24 .* first stage steps 6 × 2 = "
+                                          r"12.*set curriculum\[1\]\.num_swarms to 1"):
+        TrainConfig.from_sources(None, None, scenario="level3_door", num_swarms=2, env={"num_robots": 6},
+                                 curriculum=[stages[0], {**stages[1], "num_swarms": None}])

@@ -124,8 +124,9 @@ def test_mixed_size_batches_are_the_single_size_batches_row_for_row():
     from baselines.sb3_vec_env import SwarmVecEnv, VectorFactory
     from baselines.train import TrainConfig, make_vec_env
 
-    cfg = TrainConfig(scenario="level1_translating", mixed_sizes={10: 3, 20: 2}, total_timesteps=1000)
-    mixed = make_vec_env(cfg, {"duration": 0.2})
+    cfg = TrainConfig(scenario="level1_translating", mixed_sizes={10: 3, 20: 2}, total_timesteps=1000,
+                      train_env={"duration": 0.2})
+    mixed = make_vec_env(cfg)
     alone = [SwarmVecEnv([VectorFactory("level1_translating", k, {"duration": 0.2, "num_robots": n})])
              for n, k in ((10, 3), (20, 2))]
     assert mixed.num_envs == 3 * 10 + 2 * 20
