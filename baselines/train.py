@@ -401,7 +401,9 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
         elif cfg.algo == "ppo":
             steps = plan_rollout(steps, venv.num_envs, model.n_steps, model.batch_size)[2]
         checkpoint = checkpoint_callback(out, cfg.checkpoint_every, cfg)
-        callbacks = [checkpoint, curve_callback(curve)] + ([report_callback(report, steps)] if report else [])
+        label = f"{report}, stage {i + 1} of {len(stages)}" if len(stages) > 1 else report
+        callbacks = [checkpoint, curve_callback(curve)]
+        callbacks += [report_callback(label, model.num_timesteps + steps)] if report else []  # the run's count
         model.learn(steps, callback=CallbackList(callbacks), progress_bar=progress,
                     reset_num_timesteps=(i == 0), tb_log_name=cfg.algo)
     path = out / "model.zip"

@@ -239,7 +239,7 @@ def test_sb3_seed_refuses_a_seed_that_is_not_a_non_negative_int():
     assert venv.seed(5) == list(range(5, 5 + venv.num_envs)) and len(venv.seed()) == venv.num_envs
 
 
-def test_a_curriculum_over_swarm_sizes_keeps_the_robots_stepped_together(tmp_path, monkeypatch):
+def test_a_curriculum_over_swarm_sizes_keeps_the_robots_stepped_together(tmp_path, monkeypatch, capsys):
     import baselines.train as train_module
     from baselines.train import TrainConfig, train
     from swarm_region_env.config import ConfigError
@@ -258,8 +258,10 @@ def test_a_curriculum_over_swarm_sizes_keeps_the_robots_stepped_together(tmp_pat
     cfg = TrainConfig(scenario="level3_door", total_timesteps=480, num_swarms=2, env={"num_robots": 6},
                       train_env={"duration": 0.2}, curriculum=stages, policy_net=[8], checkpoint_every=10_000,
                       hyperparams={"n_steps": 10, "batch_size": 60, "n_epochs": 1})
-    train(cfg, tmp_path / "run", progress=False)
+    train(cfg, tmp_path / "run", progress=False, report="run")
     assert made == [(12, 2), (12, 1)]  # 6 robots × 2 swarms, then 12 × 1
+    out = capsys.readouterr().out  # the progress lines count the run's agent-steps, not the stage's
+    assert "run, stage 1 of 2: training, 0.00024 M" in out and "run, stage 2 of 2: training, 0.00048 M" in out
     rows = (tmp_path / "run" / "curve.csv").read_text().splitlines()
     assert len(rows) > 1
 
