@@ -224,6 +224,17 @@ def _finished(study) -> int:
     return sum(t.state == optuna.trial.TrialState.COMPLETE for t in study.trials)
 
 
+def _optimize(study, objective, trials: int) -> None:
+    """Run trials until ``study`` holds ``trials`` complete ones, counting those of every process on it: the
+    same study through one storage URL in several processes or machines stops at the count (each process
+    ends after the trial in which it is met, so the study may end a trial or so past it per process)."""
+    from optuna.study import MaxTrialsCallback
+
+    remaining = trials - _finished(study)
+    if remaining > 0:
+        study.optimize(objective, n_trials=remaining, callbacks=[MaxTrialsCallback(trials)])
+
+
 def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes: int, storage: str | None = None,
                    seed: int = 0, write: bool = True, period: str = "paper") -> dict[str, Any]:
     """Tune the ``analytic`` controller's gains (at the paper's 2 ms, or at the level's own period with
@@ -273,7 +284,7 @@ def tune_reference(kind: str, level: str, num_robots: int, trials: int, episodes
             study.enqueue_trial({"gain": 5.0})
     else:
         raise SwarmRegionError(f"--kind: expected analytic or analytic-velocity, got {kind!r}")
-    study.optimize(objective, n_trials=max(0, trials - _finished(study)))
+    _optimize(study, objective, trials)
     best = study.best_trial
     default = study.trials[0]
     tuning = {"trials": _finished(study), "seeds": [seeds[0], seeds[-1]], "episodes": len(seeds),
@@ -361,7 +372,7 @@ def tune_learner(family: str, level: str, trials: int, trial_steps: int, episode
             model.unlink(missing_ok=True)
         return score if math.isfinite(score) else 0.0
 
-    study.optimize(objective, n_trials=max(0, trials - _finished(study)))
+    _optimize(study, objective, trials)
     best = study.best_trial
     tuning = {"trials": _finished(study), "agent_steps_per_trial": trial_steps, "validation_seeds":
               [seeds[0], seeds[-1]], "score": round(best.value, 6), "trial": best.number, "study": name}

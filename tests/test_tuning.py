@@ -86,3 +86,22 @@ def test_a_family_the_searches_do_not_know_is_refused_by_name(tmp_path):
 
     with pytest.raises(SwarmRegionError, match="family: 'nope' is not one of"):
         tuning.tune_learner("nope", "level3_door", 1, 1000, 1, tmp_path)
+
+
+def test_processes_sharing_a_study_stop_at_its_trial_count(tmp_path):
+    """A second process completes two trials while the first runs its first: the first stops at the study's
+    count (3), not after the three it set out to run when it started."""
+    url = f"sqlite:///{tmp_path}/study.db"
+    study = tuning._study("s", url, seed=0)
+    calls = []
+
+    def objective(trial):
+        if not calls:
+            tuning._study("s", url, seed=1).optimize(_draw, n_trials=2)  # the other process, meanwhile
+        calls.append(trial.number)
+        return _draw(trial)
+
+    tuning._optimize(study, objective, 3)
+    assert len(calls) == 1 and tuning._finished(study) == 3
+    tuning._optimize(study, objective, 3)  # the count met: nothing more
+    assert len(calls) == 1
