@@ -195,18 +195,20 @@ class TrainConfig(BaseModel):
             task = load_config(self.scenario, **self.stage_env(stage))
             self.check_discount(task)
             swarms = self.stage_swarms(stage)
-            if self.workers > swarms:
+            if self.curriculum and self.workers > swarms:
                 raise ConfigError(f"curriculum[{i}].num_swarms: {self.workers} workers need at least as many swarms, "
                                   f"got {swarms}")
             slots.append((task.num_robots * swarms, task.num_robots, swarms))
         if self.curriculum and self.mixed_sizes:
             raise ConfigError("curriculum: a run over mixed_sizes has no curriculum (set one or the other)")
+        first = slots[0][0]
         for i, (n_slots, n, k) in enumerate(slots[1:], start=1):
-            if n_slots != slots[0][0]:
+            if n_slots != first:
+                fix = (f"set curriculum[{i}].num_swarms to {first // n}" if first % n == 0 else
+                       f"no whole number of swarms of {n} makes {first}: change that stage's num_robots")
                 raise ConfigError(
                     f"curriculum[{i}]: {n} robots × {k} swarms = {n_slots} robots stepped together, but the first "
-                    f"stage steps {slots[0][1]} × {slots[0][2]} = {slots[0][0]}; SB3 keeps one rollout buffer, so "
-                    f"set curriculum[{i}].num_swarms to {slots[0][0] / n:g} (or change num_robots)")
+                    f"stage steps {slots[0][1]} × {slots[0][2]} = {first}; SB3 keeps one rollout buffer, so {fix}")
 
     def stage_swarms(self, stage: Stage | None = None) -> int:
         """The swarms a stage trains on."""

@@ -269,3 +269,6 @@ def test_a_curriculum_over_swarm_sizes_keeps_the_robots_stepped_together(tmp_pat
                                           r"12.*set curriculum\[1\]\.num_swarms to 1"):
         TrainConfig.from_sources(None, None, scenario="level3_door", num_swarms=2, env={"num_robots": 6},
                                  curriculum=[stages[0], {**stages[1], "num_swarms": None}])
+    with pytest.raises(ConfigError, match=r"no whole number of swarms of 5 makes 12"):
+        TrainConfig.from_sources(None, None, scenario="level3_door", num_swarms=2, env={"num_robots": 6},
+                                 curriculum=[stages[0], {**stages[1], "overrides": {"num_robots": 5}}])
