@@ -16,7 +16,6 @@ only, such as a random start phase and short episodes.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 import sys
@@ -28,8 +27,8 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from baselines.algorithms import ALGORITHMS, algorithm
+from baselines.callbacks import checkpoint_callback, curve_callback, report_callback
 from baselines.imitation import ImitationSettings
-from baselines.results import CURVE_KEYS
 from baselines.splits import training_seeds
 from swarm_region_env.config import ConfigError, deep_merge, load_config, load_yaml, scenario_names
 
@@ -241,87 +240,6 @@ def make_vec_env(cfg: TrainConfig, stage: Stage | None = None):
                         **env_overrides)
 
 
-def curve_callback(path: Path):
-    """An SB3 callback appending one row per finished swarm episode to ``path`` (CSV)."""
-    from stable_baselines3.common.callbacks import BaseCallback
-
-    class Curve(BaseCallback):
-        def _on_training_start(self) -> None:
-            self._file = open(path, "a", newline="")
-            self._writer = csv.writer(self._file)
-            if path.stat().st_size == 0:
-                self._writer.writerow(["timesteps", *CURVE_KEYS])
-
-        def _on_step(self) -> bool:
-            for info in self.locals.get("infos", ()):
-                if info.get("swarm_episode_end"):
-                    s = info["swarm"]
-                    self._writer.writerow([self.num_timesteps, *(f"{s.get(k, float('nan')):.6g}" for k in CURVE_KEYS)])
-            return True
-
-        def _on_training_end(self) -> None:
-            self._file.close()
-
-    return Curve()
-
-
-def checkpoint_callback(out: Path, every: int, cfg: TrainConfig):
-    """An SB3 callback saving, every ``every`` agent-steps and at the end, a loadable run under
-    ``out/checkpoints/<agent-steps>/``:
-    ``model.zip``, ``train_config.yaml`` and ``obs_rms.npz`` (the VecNormalize statistics of that moment), so
-    that a learning curve evaluates checkpoints as it evaluates runs (``swarm-region evaluate --model``)."""
-    from stable_baselines3.common.callbacks import BaseCallback
-
-    class Checkpoints(BaseCallback):
-        def _on_training_start(self) -> None:
-            self._next = (self.num_timesteps // every + 1) * every
-
-        def _on_step(self) -> bool:
-            if self.num_timesteps >= self._next:
-                self._next += every
-                self._save()
-            return True
-
-        def _on_training_end(self) -> None:  # the last point of a curve is the run's own end
-            if not (out / "checkpoints" / str(self.num_timesteps)).is_dir():
-                self._save()
-
-        def _save(self) -> None:
-            folder = out / "checkpoints" / str(self.num_timesteps)
-            folder.mkdir(parents=True, exist_ok=True)
-            self.model.save(folder / "model.zip")
-            (folder / "train_config.yaml").write_text(yaml.safe_dump(cfg.model_dump(), sort_keys=False))
-            venv = self.model.get_env()
-            if cfg.norm_obs and hasattr(venv, "obs_rms"):
-                np.savez(folder / "obs_rms.npz", mean=venv.obs_rms.mean, var=venv.obs_rms.var,
-                         clip=venv.clip_obs, epsilon=venv.epsilon)
-
-    return Checkpoints()
-
-
-def report_callback(label: str, total: int, every: float = 30.0):
-    """An SB3 callback printing one line of progress (``label``: agent-steps done of ``total``) at most every
-    ``every`` seconds: for runs without a progress bar (batches of runs in worker processes)."""
-    import time
-
-    from stable_baselines3.common.callbacks import BaseCallback
-
-    class Report(BaseCallback):
-        def _on_training_start(self) -> None:
-            self._start = self._last = time.perf_counter()
-            print(f"{label}: training, {total / 1e6:g} M agent-steps", flush=True)
-
-        def _on_step(self) -> bool:
-            now = time.perf_counter()
-            if now - self._last >= every:
-                self._last = now
-                print(f"{label}: {self.num_timesteps / 1e6:.2f} M of {total / 1e6:g} M agent-steps "
-                      f"({now - self._start:.0f} s)", flush=True)
-            return True
-
-    return Report()
-
-
 def build_model(cfg: TrainConfig, venv, tb_dir: Path | None, timesteps: int):
     params = dict(cfg.hyperparams)
     policy_kwargs = dict(params.pop("policy_kwargs", {}))
@@ -402,7 +320,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
             venv.seed(training_seeds(cfg.seed))
         elif cfg.algo == "ppo":
             steps = plan_rollout(steps, venv.num_envs, model.n_steps, model.batch_size)[2]
-        checkpoint = checkpoint_callback(out, cfg.checkpoint_every, cfg)
+        checkpoint = checkpoint_callback(out, cfg.checkpoint_every, cfg.model_dump(), cfg.norm_obs)
         label = f"{report}, stage {i + 1} of {len(stages)}" if len(stages) > 1 else report
         callbacks = [checkpoint, curve_callback(curve)]
         callbacks += [report_callback(label, model.num_timesteps + steps)] if report else []  # the run's count

@@ -35,8 +35,7 @@ from torchrl.envs.utils import ExplorationType, set_exploration_type
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from baselines.evaluate import KEYS, episode_row
-from baselines.results import write_metrics
-from baselines.train import CURVE_KEYS
+from baselines.results import CURVE_KEYS, write_metrics
 from swarm_region_env import list_scenarios
 from swarm_region_env.benchmarl_task import SwarmRegionTask
 from swarm_region_env.torchrl_env import SwarmTorchEnv

@@ -1,0 +1,95 @@
+"""The SB3 callbacks of a training run (:func:`baselines.train.train`): its curve (one CSV row per swarm
+episode), its checkpoints (each a loadable run) and its progress lines."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from baselines.results import CURVE_KEYS
+
+
+def curve_callback(path: Path):
+    """An SB3 callback appending one row per finished swarm episode to ``path`` (CSV)."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Curve(BaseCallback):
+        def _on_training_start(self) -> None:
+            self._file = open(path, "a", newline="")
+            self._writer = csv.writer(self._file)
+            if path.stat().st_size == 0:
+                self._writer.writerow(["timesteps", *CURVE_KEYS])
+
+        def _on_step(self) -> bool:
+            for info in self.locals.get("infos", ()):
+                if info.get("swarm_episode_end"):
+                    s = info["swarm"]
+                    self._writer.writerow([self.num_timesteps, *(f"{s.get(k, float('nan')):.6g}" for k in CURVE_KEYS)])
+            return True
+
+        def _on_training_end(self) -> None:
+            self._file.close()
+
+    return Curve()
+
+
+def checkpoint_callback(out: Path, every: int, config: dict[str, Any], norm_obs: bool):
+    """An SB3 callback saving, every ``every`` agent-steps and at the end, a loadable run under
+    ``out/checkpoints/<agent-steps>/``:
+    ``model.zip``, ``train_config.yaml`` (``config``, the run's training config as a mapping) and, with
+    ``norm_obs``, ``obs_rms.npz`` (the VecNormalize statistics of that moment), so that a learning curve
+    evaluates checkpoints as it evaluates runs (``swarm-region evaluate --model``)."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Checkpoints(BaseCallback):
+        def _on_training_start(self) -> None:
+            self._next = (self.num_timesteps // every + 1) * every
+
+        def _on_step(self) -> bool:
+            if self.num_timesteps >= self._next:
+                self._next += every
+                self._save()
+            return True
+
+        def _on_training_end(self) -> None:  # the last point of a curve is the run's own end
+            if not (out / "checkpoints" / str(self.num_timesteps)).is_dir():
+                self._save()
+
+        def _save(self) -> None:
+            folder = out / "checkpoints" / str(self.num_timesteps)
+            folder.mkdir(parents=True, exist_ok=True)
+            self.model.save(folder / "model.zip")
+            (folder / "train_config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+            venv = self.model.get_env()
+            if norm_obs and hasattr(venv, "obs_rms"):
+                np.savez(folder / "obs_rms.npz", mean=venv.obs_rms.mean, var=venv.obs_rms.var,
+                         clip=venv.clip_obs, epsilon=venv.epsilon)
+
+    return Checkpoints()
+
+
+def report_callback(label: str, total: int, every: float = 30.0):
+    """An SB3 callback printing one line of progress (``label``: agent-steps done of ``total``) at most every
+    ``every`` seconds: for runs without a progress bar (batches of runs in worker processes)."""
+    import time
+
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Report(BaseCallback):
+        def _on_training_start(self) -> None:
+            self._start = self._last = time.perf_counter()
+            print(f"{label}: training, {total / 1e6:g} M agent-steps", flush=True)
+
+        def _on_step(self) -> bool:
+            now = time.perf_counter()
+            if now - self._last >= every:
+                self._last = now
+                print(f"{label}: {self.num_timesteps / 1e6:.2f} M of {total / 1e6:g} M agent-steps "
+                      f"({now - self._start:.0f} s)", flush=True)
+            return True
+
+    return Report()
