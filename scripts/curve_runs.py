@@ -26,9 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 def run(job: tuple) -> str:
     family, level, size, seed, steps, at, episodes, out = job
-    from baselines.evaluate import evaluate
     from baselines.families import run_name
-    from baselines.splits import split_seeds
     from baselines.train import TrainConfig, train
 
     folder = out / run_name(family, level, size) / f"seed{seed}"
@@ -38,8 +36,20 @@ def run(job: tuple) -> str:
                                       overrides={"total_timesteps": steps, "checkpoint_every": 1_000_000})
         folder.mkdir(parents=True, exist_ok=True)
         train(cfg, folder, progress=False, report=label)
+    curve = checkpoint_curve(folder, at, episodes, size, label)
+    return f"{label}: " + ", ".join(f"{c['agent_steps'] / 1e6:g} M {c['formation_score']:.3f}" for c in curve)
+
+
+def checkpoint_curve(folder: Path, at: list[float] | None, episodes: int, size: int, label: str) -> list[dict]:
+    """A run's checkpoints nearest to ``at`` (millions of agent-steps; every checkpoint when None), each scored
+    on the first ``episodes`` validation seeds at ``size`` robots: ``[{agent_steps, formation_score,
+    collisions_per_robot}]``, means over the episodes, also written to ``folder/curve_validation.json``. An
+    evaluation already in place is read, not rerun."""
+    from baselines.evaluate import evaluate
+    from baselines.splits import split_seeds
+
     points = sorted(int(p.name) for p in (folder / "checkpoints").iterdir() if p.is_dir())
-    chosen = sorted({min(points, key=lambda p, m=m: abs(p - m * 1_000_000)) for m in at})
+    chosen = points if at is None else sorted({min(points, key=lambda p, m=m: abs(p - m * 1_000_000)) for m in at})
     seeds = split_seeds("validation", episodes)
     curve = []
     for steps_at in chosen:
@@ -52,7 +62,7 @@ def run(job: tuple) -> str:
         curve.append({"agent_steps": steps_at, "formation_score": float(np.mean([r["formation_score"] for r in rows])),
                       "collisions_per_robot": float(np.mean([r["collisions_per_robot"] for r in rows]))})
     (folder / "curve_validation.json").write_text(json.dumps(curve, indent=1))
-    return f"{label}: " + ", ".join(f"{c['agent_steps'] / 1e6:g} M {c['formation_score']:.3f}" for c in curve)
+    return curve
 
 
 def plot(out: Path, path: Path, references: dict[str, float]) -> None:

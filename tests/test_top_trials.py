@@ -1,0 +1,57 @@
+"""scripts/top_trials.py: a search's trial is rebuilt exactly from its stored parameters, and the rung takes the
+best trials but the skipped ones."""
+
+import importlib.util
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+optuna = pytest.importorskip("optuna")
+
+
+def _script():
+    spec = importlib.util.spec_from_file_location(
+        "top_trials", Path(__file__).resolve().parents[1] / "scripts" / "top_trials.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.parametrize("family", ["ppo", "imitation+ppo"])
+def test_a_trial_is_rebuilt_from_its_parameters_at_the_long_budget(family):
+    from baselines.tuning import _space, learner_stages
+
+    top = _script()
+    study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=3))
+    trial = study.ask()
+    searched = learner_stages(family, "level3_door", _space(family)(trial), 2_000_000, 7)
+    rebuilt = top.stages(family, "level3_door", trial.params, 2_000_000, 7)
+    assert len(rebuilt) == len(searched)
+    for a, b in zip(searched, rebuilt, strict=True):
+        a, b = a.model_dump(), b.model_dump()
+        a.pop("checkpoint_every")
+        b.pop("checkpoint_every")
+        assert a == b
+    assert rebuilt[-1].checkpoint_every == 1_000_000
+    long = top.stages(family, "level3_door", trial.params, 5_000_000, 0)
+    assert sum(c.total_timesteps for c in long) == 5_000_000 and all(c.seed == 0 for c in long)
+
+
+def test_the_rung_takes_the_best_trials_but_the_skipped_and_refuses_an_unknown_one():
+    top = _script()
+    trials = [SimpleNamespace(number=n, value=v) for n, v in [(23, 0.54), (9, 0.53), (4, 0.52), (30, 0.50)]]
+    assert [t.number for t in top.chosen(trials, 3, [23])] == [9, 4]
+    assert [t.number for t in top.chosen(trials, 2, [])] == [23, 9]
+    with pytest.raises(SystemExit, match="--skip: no completed trial numbered \\[5\\]"):
+        top.chosen(trials, 2, [5])
+
+
+def test_the_table_puts_each_checkpoint_beside_the_search_score():
+    top = _script()
+    trial = SimpleNamespace(number=9, value=0.53, params={"log_std_init": 0.0, "learning_rate": 4e-5, "window": 2.0})
+    curve = [{"agent_steps": 1_000_000, "formation_score": 0.2, "collisions_per_robot": 9.0},
+             {"agent_steps": 2_000_000, "formation_score": 0.45, "collisions_per_robot": 0.25}]
+    text = top.table([(trial, curve)])
+    assert "| 9 | 1.00 | 4.0e-05 | 2 s | – | – | – | – | 0.530 | 0.200 (9.00) | 0.450 (0.25) |" in text
+    assert "| 1 M | 2 M |" in text
