@@ -93,3 +93,33 @@ def report_callback(label: str, total: int, every: float = 30.0):
             return True
 
     return Report()
+
+
+def scheduled_std(start: np.ndarray, final: float, over: int, done: int) -> np.ndarray:
+    """(A,) the action std after ``done`` agent-steps of a schedule going linearly from ``start`` (A,) to
+    ``final`` over ``over`` agent-steps, then holding ``final``."""
+    progress = min(1.0, max(0, done) / over)
+    return np.asarray(start, dtype=float) + (float(final) - np.asarray(start, dtype=float)) * progress
+
+
+def std_schedule_callback(start: np.ndarray, final: float, over: int):
+    """An SB3 callback for a Gaussian policy (PPO) that sets its action std before each rollout to
+    :func:`scheduled_std` of the run's agent-steps so far, and freezes ``log_std`` so that the updates between
+    rollouts leave it: the std follows the schedule instead of being learnt."""
+    import torch
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class StdSchedule(BaseCallback):
+        def _on_training_start(self) -> None:
+            self.model.policy.log_std.requires_grad_(False)
+
+        def _on_rollout_start(self) -> None:
+            std = scheduled_std(start, final, over, self.model.num_timesteps)
+            log_std = self.model.policy.log_std
+            with torch.no_grad():
+                log_std.copy_(torch.as_tensor(np.log(std), dtype=log_std.dtype))
+
+        def _on_step(self) -> bool:
+            return True
+
+    return StdSchedule()

@@ -27,7 +27,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from baselines.algorithms import ALGORITHMS, algorithm
-from baselines.callbacks import checkpoint_callback, curve_callback, report_callback
+from baselines.callbacks import checkpoint_callback, curve_callback, report_callback, std_schedule_callback
 from baselines.imitation import ImitationSettings
 from baselines.splits import training_seeds
 from swarm_region_env.config import ConfigError, deep_merge, load_config, load_yaml, scenario_names
@@ -42,6 +42,17 @@ class Stage(BaseModel):
     fraction: float = Field(gt=0, le=1, description="share of total_timesteps")
     overrides: dict[str, Any] = Field(default_factory=dict, description="task keys for this stage (num_robots, …)")
     num_swarms: int | None = Field(None, ge=1, description="swarms in this stage (None: the run's num_swarms)")
+
+
+class StdSchedule(BaseModel):
+    """PPO's action std set by a schedule instead of learnt: linear in agent-steps from the policy's initial
+    std (``policy_kwargs.log_std_init``, or ``init_log_std``) to ``final``, reached after ``fraction`` of
+    ``total_timesteps``, then held. A policy trained at a wide, slowly learnt std learns a mean action that
+    compensates for that noise, and evaluation takes the mean alone (docs/results/late_fall.md)."""
+
+    model_config = ConfigDict(extra="forbid")
+    final: float = Field(gt=0, description="the std at the schedule's end, on the normalised action")
+    fraction: float = Field(1.0, gt=0, le=1, description="share of total_timesteps over which the std goes there")
 
 
 class TrainConfig(BaseModel):
@@ -85,6 +96,8 @@ class TrainConfig(BaseModel):
         "path, relative to the training YAML's folder or the current one")
     init_log_std: float | None = Field(None, description="with init_from: set the policy's log std to this (a "
                                        "cloned policy's std is 1, which would bury what it learnt in noise)")
+    std_schedule: StdSchedule | None = Field(None, description="algo ppo: set the action std by a schedule, not "
+                                             "learnt ({final, fraction}; StdSchedule); None: learnt")
     family: str | None = Field(None, description="the family file this config was composed from "
                                "(configs/train/families/; baselines.families), which names its rows")
     tuning: dict[str, Any] | None = Field(
@@ -154,6 +167,9 @@ class TrainConfig(BaseModel):
         if cfg.init_from is not None and (cfg.algo != "ppo" or not cfg.init_from.endswith(".zip")):
             raise ConfigError(f"init_from: {cfg.init_from!r} must be a saved model .zip to start PPO from "
                               f"(algo ppo; got algo {cfg.algo!r})")
+        if cfg.std_schedule is not None and cfg.algo != "ppo":
+            raise ConfigError(f"std_schedule: sets a Gaussian policy's std, for algo ppo only (got algo {cfg.algo!r}); "
+                              "remove it")
         if cfg.workers > cfg.num_swarms:
             raise ConfigError(f"workers: {cfg.workers} workers need at least as many swarms (num_swarms = "
                               f"{cfg.num_swarms})")
@@ -316,6 +332,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
         steps = max(1, round(stage.fraction * cfg.total_timesteps))
         if model is None:
             model, steps = build_model(cfg, venv, out / "tb", steps)
+            start_std = model.policy.log_std.detach().exp().numpy().astype(float) if cfg.std_schedule else None
         if i == 0:  # SB3 seeded the slots with seed + i; the training split's seeds instead (baselines.splits)
             venv.seed(training_seeds(cfg.seed))
         elif cfg.algo == "ppo":
@@ -324,6 +341,9 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
         label = f"{report}, stage {i + 1} of {len(stages)}" if len(stages) > 1 else report
         callbacks = [checkpoint, curve_callback(curve)]
         callbacks += [report_callback(label, model.num_timesteps + steps)] if report else []  # the run's count
+        if cfg.std_schedule is not None:  # over the run's agent-steps, across its stages
+            over = max(1, round(cfg.std_schedule.fraction * cfg.total_timesteps))
+            callbacks.append(std_schedule_callback(start_std, cfg.std_schedule.final, over))
         model.learn(steps, callback=CallbackList(callbacks), progress_bar=progress,
                     reset_num_timesteps=(i == 0), tb_log_name=cfg.algo)
     path = out / "model.zip"

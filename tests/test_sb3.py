@@ -272,3 +272,44 @@ def test_a_curriculum_over_swarm_sizes_keeps_the_robots_stepped_together(tmp_pat
     with pytest.raises(ConfigError, match=r"no whole number of swarms of 5 makes 12"):
         TrainConfig.from_sources(None, None, scenario="level3_door", num_swarms=2, env={"num_robots": 6},
                                  curriculum=[stages[0], {**stages[1], "overrides": {"num_robots": 5}}])
+
+
+def test_scheduled_std_goes_linearly_to_its_final_value_then_holds():
+    from baselines.callbacks import scheduled_std
+
+    start = np.array([0.8, 0.4])
+    np.testing.assert_allclose(scheduled_std(start, 0.2, 1000, 0), [0.8, 0.4])
+    np.testing.assert_allclose(scheduled_std(start, 0.2, 1000, 250), [0.65, 0.35])
+    np.testing.assert_allclose(scheduled_std(start, 0.2, 1000, 1000), [0.2, 0.2])
+    np.testing.assert_allclose(scheduled_std(start, 0.2, 1000, 5000), [0.2, 0.2])
+
+
+def test_a_std_schedule_sets_the_std_each_rollout_and_it_is_not_learnt(tmp_path, monkeypatch):
+    import torch
+
+    from baselines import callbacks
+    from baselines.train import TrainConfig, train
+
+    seen = []
+    original = callbacks.scheduled_std
+    monkeypatch.setattr(callbacks, "scheduled_std", lambda *a: seen.append(a[-1]) or original(*a))
+    cfg = TrainConfig(scenario="door_circle", total_timesteps=960, num_swarms=2, env=KW, policy_net=[16],
+                      hyperparams={"n_steps": 16, "batch_size": 48,
+                                   "policy_kwargs": {"log_std_init": float(np.log(0.8))}},
+                      std_schedule={"final": 0.1, "fraction": 0.5}, checkpoint_every=384)
+    model = PPO.load(train(cfg, tmp_path / "run", progress=False))
+    assert seen == [0, 192, 384, 576, 768]  # one rollout of 2 swarms × 6 robots × 16 steps each
+    np.testing.assert_allclose(torch.exp(model.policy.log_std).detach().numpy(), [0.1, 0.1], rtol=1e-6)
+    # saved at the last step of the rollout that started at 192 agent-steps, before its update
+    early = PPO.load(tmp_path / "run" / "checkpoints" / "384" / "model.zip")
+    np.testing.assert_allclose(torch.exp(early.policy.log_std).detach().numpy(), 0.8 - 0.7 * 192 / 480, rtol=1e-6)
+
+
+def test_a_std_schedule_is_for_ppo_only():
+    from baselines.train import TrainConfig
+    from swarm_region_env.config import ConfigError
+
+    with pytest.raises(ConfigError, match=r"std_schedule: .*algo ppo only"):
+        TrainConfig.from_sources(None, algo="sac", overrides={"std_schedule": {"final": 0.1}})
+    with pytest.raises(ConfigError, match=r"std_schedule\.final"):
+        TrainConfig.from_sources(None, overrides={"std_schedule": {"final": 0.0}})

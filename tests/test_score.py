@@ -214,3 +214,20 @@ def test_the_controller_tuned_at_the_levels_period_is_a_row_of_its_own(tmp_path,
                              "num_robots": 4})["trials"] == 2
     with pytest.raises(Exception, match="--period"):
         tuning.tune_reference("analytic-velocity", "level1_translating", 4, 1, 1, period="level", write=False)
+
+
+def test_every_family_file_composes_into_a_valid_config_at_each_of_its_sizes_and_levels():
+    """A family file with a key the trainer refuses fails here, not at the start of a long run."""
+    pytest.importorskip("stable_baselines3", reason="TrainConfig lives with the trainer ('rl' extra)")
+    from pathlib import Path
+
+    from baselines.families import family_file, list_families
+    from baselines.train import TrainConfig
+
+    assert {"ppo", "ppo-tuned", "ppo-anneal", "imitation+ppo"} <= set(list_families())
+    for family in list_families():
+        data = family_file(family)
+        for size in data.get("sizes") or {}:
+            for level in [*(data.get("levels") or {}), "level3_door"]:
+                cfg = TrainConfig.from_family(family, level, size, seed=1, runs=Path("runs/scale"))
+                assert cfg.family == family and cfg.scenario == level
