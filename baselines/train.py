@@ -47,8 +47,9 @@ class Stage(BaseModel):
 class StdSchedule(BaseModel):
     """PPO's action std set by a schedule instead of learnt: linear in agent-steps from the policy's initial
     std (``policy_kwargs.log_std_init``, or ``init_log_std``) to ``final``, reached after ``fraction`` of
-    ``total_timesteps``, then held. A policy trained at a wide, slowly learnt std learns a mean action that
-    compensates for that noise, and evaluation takes the mean alone (docs/results/late_fall.md)."""
+    ``total_timesteps``, then held: for a policy whose learnt std moves too slowly to shrink (ppo-tuned's goes
+    from 0.82 to 0.77 in 10 M agent-steps), while evaluation takes its mean alone. What it changed there:
+    docs/results/late_fall.md."""
 
     model_config = ConfigDict(extra="forbid")
     final: float = Field(gt=0, description="the std at the schedule's end, on the normalised action")

@@ -9,7 +9,8 @@ loadable run), then evaluates the checkpoints nearest to ``--at`` (millions) on 
 validation seeds: its curve is the formation score against agent-steps, one point per checkpoint
 (``OUT/<run>/seed<S>/curve_validation.json``). ``--plot`` draws every curve under ``OUT``: the IQM over seeds
 with a 95 % interval (rliable, as the board's), one line per family. A run or an evaluation already in place
-is kept, so an interrupted batch resumes.
+is kept, so an interrupted batch resumes. ``--set KEY=VALUE --tag T``: the family with those training keys
+over its own (a probe of one change), its runs in ``OUT/<level>_n<size>_<family>+T/``.
 """
 
 from __future__ import annotations
@@ -25,15 +26,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
 def run(job: tuple) -> str:
-    family, level, size, seed, steps, at, episodes, out = job
+    family, level, size, seed, steps, at, episodes, out, sets, tag = job
     from baselines.families import run_name
     from baselines.train import TrainConfig, train
 
-    folder = out / run_name(family, level, size) / f"seed{seed}"
+    folder = out / (run_name(family, level, size) + (f"+{tag}" if tag else "")) / f"seed{seed}"
     label = f"{folder.parent.name} seed {seed}"
     if not (folder / "model.zip").is_file():
-        cfg = TrainConfig.from_family(family, level, size, seed, runs=out,
-                                      overrides={"total_timesteps": steps, "checkpoint_every": 1_000_000})
+        cfg = TrainConfig.from_family(family, level, size, seed, runs=out, overrides={
+            **sets, "total_timesteps": steps, "checkpoint_every": 1_000_000})
         folder.mkdir(parents=True, exist_ok=True)
         train(cfg, folder, progress=False, report=label)
     curve = checkpoint_curve(folder, at, episodes, size, label)
@@ -114,15 +115,23 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--agent-steps", type=int, default=20_000_000)
     p.add_argument("--at", type=float, nargs="+", default=[1, 2, 5, 10, 20], help="millions of agent-steps")
     p.add_argument("--episodes", type=int, default=8, help="validation episodes per checkpoint (seeds 500…)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="a training key over the family's (std_schedule.fraction=0.5), repeatable; needs --tag")
+    p.add_argument("--tag", default=None, help="with --set: the runs go to <level>_n<size>_<family>+<tag>/")
     p.add_argument("--parallel", type=int, default=1)
     p.add_argument("--out", type=Path, default=Path("runs/curves"))
     p.add_argument("--plot", type=Path, default=None, help="draw every curve under --out here")
     p.add_argument("--reference", action="append", default=[], metavar="NAME=SCORE",
                    help="a horizontal line on the plot (a reference's validation score), repeatable")
     args = p.parse_args(argv)
+    if bool(args.set) != bool(args.tag):
+        p.error("--set and --tag go together: the tag names the folder of the family's runs with those keys")
     if args.family:
-        jobs = [(args.family, args.level, args.size, s, args.agent_steps, args.at, args.episodes, args.out)
-                for s in args.seeds]
+        from swarm_region_env.config import parse_set
+
+        sets = parse_set(args.set)
+        jobs = [(args.family, args.level, args.size, s, args.agent_steps, args.at, args.episodes, args.out, sets,
+                 args.tag) for s in args.seeds]
         from baselines.batches import run_reported
 
         run_reported(run, jobs, args.parallel, describe=lambda job: job[:4])

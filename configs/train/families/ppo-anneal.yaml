@@ -1,9 +1,10 @@
 # PPO from the reward alone, as ppo-tuned (its searched configuration, chosen on validation seeds 500-507 on L3
 # at N = 100), with its action std set by a schedule instead of learnt: from ppo-tuned's initial 0.82 to 0.1,
-# linearly over the run (std_schedule). At ppo-tuned's learning rate its learnt std only goes from 0.82 to 0.77
-# in 10 M agent-steps, and its mean action leaves the box (45 % of components at 10 M) to act at the bound
-# despite the noise, which its deterministic evaluation then does too (docs/results/late_fall.md). The final
-# std (0.1) and the schedule's shape were set before any run, not searched.
+# linearly over the run (std_schedule). The probe of one reading of ppo-tuned's late fall: at its learning rate
+# its learnt std only goes from 0.82 to 0.77 in 10 M agent-steps, and its mean action leaves the box (45 % of
+# components at 10 M). With the std annealed the mean stays in the box, and the validation score falls all the
+# same (0.49 at 2 M, 0.16 at 5 M): docs/results/late_fall.md. The final std (0.1) and the schedule's shape were
+# set before any run, not searched.
 algo: ppo
 normalize: true
 policy_net: [128, 128]
