@@ -83,16 +83,21 @@ def train_trial(family: str, level: str, trial, steps: int, seed: int, folder: P
 
 
 def table(rows: list[tuple]) -> str:
-    """Markdown: per trial its keys, the search's score and the score at every checkpoint (millions)."""
-    points = sorted({c["agent_steps"] for _, curve in rows for c in curve})
-    head = ["trial", *(name for _, name, _ in SHOWN), "search score", *(f"{p / 1e6:g} M" for p in points)]
+    """Markdown: per trial its keys, the search's score and each checkpoint's (a column per million, the nearest
+    checkpoint; the run's last one under "end")."""
+    def columns(curve: list[dict]) -> dict[str, dict]:
+        out = {f"{round(c['agent_steps'] / 1e6):g} M": c for c in curve[:-1]}
+        return {**out, "end": curve[-1]} if curve else out
+
+    per_trial = [(trial, columns(curve)) for trial, curve in rows]
+    millions = sorted({k for _, cols in per_trial for k in cols if k != "end"}, key=lambda k: float(k[:-2]))
+    head = ["trial", *(name for _, name, _ in SHOWN), "search score", *millions, "end"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for trial, curve in rows:
-        at = {c["agent_steps"]: c for c in curve}
+    for trial, cols in per_trial:
         cells = [str(trial.number), *(fmt(trial.params[k]) if k in trial.params else "–" for k, _, fmt in SHOWN),
                  f"{trial.value:.3f}",
-                 *(f"{at[p]['formation_score']:.3f} ({at[p]['collisions_per_robot']:.2f})" if p in at else "–"
-                   for p in points)]
+                 *(f"{cols[m]['formation_score']:.3f} ({cols[m]['collisions_per_robot']:.2f})" if m in cols else "–"
+                   for m in [*millions, "end"])]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 

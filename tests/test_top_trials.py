@@ -52,6 +52,9 @@ def test_the_table_puts_each_checkpoint_beside_the_search_score():
     trial = SimpleNamespace(number=9, value=0.53, params={"log_std_init": 0.0, "learning_rate": 4e-5, "window": 2.0})
     curve = [{"agent_steps": 1_000_000, "formation_score": 0.2, "collisions_per_robot": 9.0},
              {"agent_steps": 2_000_000, "formation_score": 0.45, "collisions_per_robot": 0.25}]
-    text = top.table([(trial, curve)])
-    assert "| 9 | 1.00 | 4.0e-05 | 2 s | – | – | – | – | 0.530 | 0.200 (9.00) | 0.450 (0.25) |" in text
-    assert "| 1 M | 2 M |" in text
+    other = SimpleNamespace(number=4, value=0.52, params={})
+    longer = [*curve, {"agent_steps": 2_019_200, "formation_score": 0.4, "collisions_per_robot": 0.5}]
+    text = top.table([(trial, curve), (other, longer)])
+    assert "| search score | 1 M | 2 M | end |" in text  # a run's last checkpoint is its end, the others by million
+    assert "| 9 | 1.00 | 4.0e-05 | 2 s | – | – | – | – | 0.530 | 0.200 (9.00) | – | 0.450 (0.25) |" in text
+    assert text.splitlines()[-1].endswith("| 0.520 | 0.200 (9.00) | 0.450 (0.25) | 0.400 (0.50) |")
