@@ -28,11 +28,11 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from scipy.stats import trim_mean
 
 from baselines.evaluate import evaluate_policy
 from baselines.leaderboard import collect
 from baselines.learned import LearnedPolicy
+from baselines.results import iqm
 from swarm_region_env import load_config
 
 KEYS = ("formation_score", "formation_score_gathering", "formation_score_manoeuvre", "formation_score_holding",
@@ -101,7 +101,8 @@ def score(model: str, std: str | float, episodes: int, split: str, window: float
         rows = collect(Path(tmp))
     keys = WINDOW_KEYS if window is not None else KEYS
     # the IQM over episodes of every key, the return too (the board's rows leave the learner's own reward out)
-    values = {k: float(trim_mean([r[k] for r in rows], 0.25)) for k in keys if all(r.get(k) is not None for r in rows)}
+    values = {k: iqm(np.array([r[k] for r in rows], dtype=float)) for k in keys
+              if all(r.get(k) is not None for r in rows)}
     if policy.components == 0:
         raise RuntimeError("the evaluation did not run this process's policy; the box share cannot be counted")
     values["mean_outside_box"] = policy.outside / policy.components

@@ -18,13 +18,9 @@ def test_a_failed_job_is_reported_and_the_others_finish(capsys):
 def test_a_collision_bounded_pick_skips_colliding_checkpoints():
     """scripts/pick_checkpoint.py's rule: the best score among checkpoints within the collision bound, the
     fewest collisions where none is within it, the best score where there is no bound."""
-    import importlib.util
-    from pathlib import Path
+    from tests.scripts import load_script
 
-    spec = importlib.util.spec_from_file_location(
-        "pick_checkpoint", Path(__file__).resolve().parents[1] / "scripts" / "pick_checkpoint.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = load_script("pick_checkpoint")
     scores = [(0.24, 11.8, 1), (0.46, 34.7, 2), (0.36, 159.1, 3), (0.22, 0.01, 5)]  # (score, collisions, step)
     assert module.choose(scores, None)[2] == 2
     assert module.choose(scores, 1.0)[2] == 5

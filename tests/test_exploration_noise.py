@@ -2,8 +2,6 @@
 that leave the box."""
 
 import argparse
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,16 +9,13 @@ import pytest
 pytest.importorskip("stable_baselines3")
 
 from swarm_region_env import make
+from tests.scripts import load_script
 
 KW = {"num_robots": 6, "region": {"radius": 0.5}, "duration": 0.04}
 
 
 def _script():
-    spec = importlib.util.spec_from_file_location(
-        "exploration_noise", Path(__file__).resolve().parents[1] / "scripts" / "exploration_noise.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script("exploration_noise")
 
 
 @pytest.fixture(scope="module")

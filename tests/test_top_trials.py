@@ -1,21 +1,17 @@
 """scripts/top_trials.py: a search's trial is rebuilt exactly from its stored parameters, and the rung takes the
 best trials but the skipped ones."""
 
-import importlib.util
-from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
+
+from tests.scripts import load_script
 
 optuna = pytest.importorskip("optuna")
 
 
 def _script():
-    spec = importlib.util.spec_from_file_location(
-        "top_trials", Path(__file__).resolve().parents[1] / "scripts" / "top_trials.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script("top_trials")
 
 
 @pytest.mark.parametrize("family", ["ppo", "imitation+ppo"])
