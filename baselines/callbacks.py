@@ -123,3 +123,22 @@ def std_schedule_callback(start: np.ndarray, final: float, over: int):
             return True
 
     return StdSchedule()
+
+
+def freeze_normalization_callback(until: int):
+    """An SB3 callback that stops the run's VecNormalize from updating its running statistics at the first
+    rollout starting at or after ``until`` agent-steps (``training = False``): the observations and rewards are
+    normalised with the statistics of then for the rest of the run, so that the policy's inputs and the value's
+    targets stop moving under it."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class FreezeNormalization(BaseCallback):
+        def _on_rollout_start(self) -> None:
+            venv = self.model.get_vec_normalize_env()
+            if venv is not None and self.model.num_timesteps >= until:
+                venv.training = False
+
+        def _on_step(self) -> bool:
+            return True
+
+    return FreezeNormalization()

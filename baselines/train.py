@@ -27,7 +27,13 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from baselines.algorithms import ALGORITHMS, algorithm
-from baselines.callbacks import checkpoint_callback, curve_callback, report_callback, std_schedule_callback
+from baselines.callbacks import (
+    checkpoint_callback,
+    curve_callback,
+    freeze_normalization_callback,
+    report_callback,
+    std_schedule_callback,
+)
 from baselines.imitation import ImitationSettings
 from baselines.splits import training_seeds
 from swarm_region_env.config import ConfigError, deep_merge, load_config, load_yaml, scenario_names
@@ -80,6 +86,10 @@ class TrainConfig(BaseModel):
     normalize: bool = Field(True, description="VecNormalize observations and rewards")
     normalize_obs: bool | None = Field(None, description="VecNormalize the observations (None: as normalize); "
                                        "false for the neighbor_set extractor, which reads the mask as 0/1")
+    normalize_until: int | None = Field(
+        None, ge=0, description="with normalize: agent-steps after which VecNormalize's running statistics "
+        "(observations and returns) stop updating, checked at each rollout's start, and are applied as they "
+        "are from then on; None: they update for the whole run")
     extractor: Literal["flat", "neighbor_set", "neighbor_graph"] = Field(
         "flat", description="the policy's input: the flat observation (an MLP), Deep Sets over the neighbour "
         "slots (baselines.extractors.NeighborSetExtractor), or one round of graph attention over them "
@@ -171,6 +181,9 @@ class TrainConfig(BaseModel):
         if cfg.std_schedule is not None and cfg.algo != "ppo":
             raise ConfigError(f"std_schedule: sets a Gaussian policy's std, for algo ppo only (got algo {cfg.algo!r}); "
                               "remove it")
+        if cfg.normalize_until is not None and not cfg.normalize:
+            raise ConfigError("normalize_until: freezes VecNormalize's statistics, and normalize is false; remove "
+                              "normalize_until or set normalize: true")
         if cfg.workers > cfg.num_swarms:
             raise ConfigError(f"workers: {cfg.workers} workers need at least as many swarms (num_swarms = "
                               f"{cfg.num_swarms})")
@@ -326,6 +339,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
                 stats = venv
                 new = VecNormalize(new, norm_obs=cfg.norm_obs, norm_reward=True, gamma=stats.gamma)
                 new.obs_rms, new.ret_rms = stats.obs_rms, stats.ret_rms
+                new.training = stats.training  # frozen by normalize_until stays frozen
             venv.close()
             venv = new
             model.set_env(venv)
@@ -345,6 +359,8 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
         if cfg.std_schedule is not None:  # over the run's agent-steps, across its stages
             over = max(1, round(cfg.std_schedule.fraction * cfg.total_timesteps))
             callbacks.append(std_schedule_callback(start_std, cfg.std_schedule.final, over))
+        if cfg.normalize_until is not None:
+            callbacks.append(freeze_normalization_callback(cfg.normalize_until))
         model.learn(steps, callback=CallbackList(callbacks), progress_bar=progress,
                     reset_num_timesteps=(i == 0), tb_log_name=cfg.algo)
     path = out / "model.zip"

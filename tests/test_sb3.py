@@ -313,3 +313,36 @@ def test_a_std_schedule_is_for_ppo_only():
         TrainConfig.from_sources(None, algo="sac", overrides={"std_schedule": {"final": 0.1}})
     with pytest.raises(ConfigError, match=r"std_schedule\.final"):
         TrainConfig.from_sources(None, overrides={"std_schedule": {"final": 0.0}})
+
+
+def _checkpoint_means(run):
+    return {int(p.parent.name): np.load(p)["mean"] for p in sorted(run.glob("checkpoints/*/obs_rms.npz"))}
+
+
+def test_normalize_until_freezes_the_running_statistics(tmp_path):
+    from baselines.train import TrainConfig, train
+
+    kw = dict(scenario="door_circle", total_timesteps=960, num_swarms=2, env=KW, policy_net=[16],
+              hyperparams={"n_steps": 16, "batch_size": 48}, checkpoint_every=384)
+    train(TrainConfig(**kw), tmp_path / "moving", progress=False)
+    train(TrainConfig(**kw, normalize_until=192), tmp_path / "frozen", progress=False)
+    moving, frozen = _checkpoint_means(tmp_path / "moving"), _checkpoint_means(tmp_path / "frozen")
+    assert sorted(frozen) == [384, 768, 960]
+    assert np.abs(frozen[384]).sum() > 0  # the first rollout did update them
+    # frozen at the start of the second rollout (192 agent-steps): every later checkpoint has the same statistics,
+    # those of the first rollout, which the unfrozen run shares and then moves on from
+    for at in (768, 960):
+        np.testing.assert_array_equal(frozen[at], frozen[384])
+        assert not np.allclose(moving[at], frozen[at])
+    final = np.load(tmp_path / "frozen" / "obs_rms.npz")["mean"]
+    np.testing.assert_array_equal(final, frozen[384])
+
+
+def test_normalize_until_needs_normalize():
+    from baselines.train import TrainConfig
+    from swarm_region_env.config import ConfigError
+
+    with pytest.raises(ConfigError, match=r"normalize_until: .*normalize is false"):
+        TrainConfig.from_sources(None, overrides={"normalize": False, "normalize_until": 1000})
+    with pytest.raises(ConfigError, match=r"normalize_until"):
+        TrainConfig.from_sources(None, overrides={"normalize_until": -1})
