@@ -31,5 +31,23 @@ class Reward(NamedTuple):
         """factor × the reward, term by term."""
         return Reward(factor * self.total, factor * self.terms, self.names)
 
+    def shared(self, neighbors: np.ndarray, share: float) -> Reward:
+        """The reward with ``share`` β of each robot's replaced by the mean of its neighbours': row i gets
+        (1 − β) r_i + β mean_j r_j over the valid entries j of ``neighbors[i]`` (R, K_nb) rows, −1 empty, and
+        keeps its own where it has none; term by term, so the terms still sum to the total."""
+        if share == 0.0 or len(self.total) == 0:
+            return self
+        valid = neighbors >= 0
+        count = valid.sum(axis=1)
+        rows = np.where(valid, neighbors, 0)
+        weight = np.where(count[:, None] > 0, valid / np.maximum(count, 1)[:, None], 0.0)  # (R, K_nb)
+        own = np.where(count > 0, 1.0 - share, 1.0)
+
+        def mix(x: np.ndarray) -> np.ndarray:  # (R,) or (R, T)
+            w = weight if x.ndim == 1 else weight[..., None]
+            return (own if x.ndim == 1 else own[:, None]) * x + share * (w * x[rows]).sum(axis=1)
+
+        return Reward(mix(self.total), mix(self.terms), self.names)
+
 
 __all__ = ["LEARNER_TERMS", "PAPER_TERMS", "Reward"]

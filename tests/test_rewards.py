@@ -120,3 +120,43 @@ def test_the_named_reward_terms_sum_to_the_reward_in_every_api():
     columns = infos["reward_terms"]
     np.testing.assert_allclose(sum(columns[name] for name in LEARNER_TERMS), rew, rtol=1e-12, atol=1e-12)
     assert columns["_region"].all()
+
+
+def test_a_shared_reward_mixes_each_robots_with_its_neighbours_mean_by_hand():
+    from swarm_region_env.rewards import Reward
+
+    total = np.array([1.0, 2.0, 4.0])
+    terms = np.array([[0.25, 0.75], [2.0, 0.0], [1.0, 3.0]])
+    neighbors = np.array([[1, 2], [0, -1], [-1, -1]])  # robot 2 senses nobody: it keeps its own
+    got = Reward(total, terms, ("a", "b")).shared(neighbors, 0.5)
+    np.testing.assert_allclose(got.total, [0.5 * 1 + 0.5 * 3.0, 0.5 * 2 + 0.5 * 1, 4.0])
+    np.testing.assert_allclose(got.terms, [[0.125 + 0.5 * 1.5, 0.375 + 0.5 * 1.5], [1.0 + 0.125, 0.375], [1.0, 3.0]])
+    np.testing.assert_allclose(got.terms.sum(axis=1), got.total)
+    same = Reward(total, terms, ("a", "b"))
+    assert same.shared(neighbors, 0.0) is same
+
+
+def test_the_env_pays_the_shared_reward_over_the_neighbours_it_senses():
+    """neighbor_share changes what is paid, not what happens: the same seed and actions give the same motion,
+    and each step's reward is the own reward mixed over the snapshot's neighbour rows."""
+    import pytest
+
+    from swarm_region_env.errors import ConfigError
+
+    own = make("level3_door", num_robots=30, duration=1.0)
+    shared = make("level3_door", num_robots=30, duration=1.0, interface={"reward": {"neighbor_share": 0.4}})
+    own.reset_arrays(seed=3)
+    shared.reset_arrays(seed=3)
+    rng = np.random.default_rng(2)
+    for _ in range(25):
+        a = rng.uniform(-1, 1, (30, 2))
+        r_own, r_shared = own.step_arrays(a), shared.step_arrays(a)
+        np.testing.assert_array_equal(own.positions, shared.positions)
+        nb = shared.core.snapshot.neighbors
+        sensed = (nb >= 0).any(axis=1)
+        assert sensed.mean() > 0.5
+        mean = np.array([r_own.rewards[row[row >= 0]].mean() if (row >= 0).any() else np.nan for row in nb])
+        expected = np.where(sensed, 0.6 * r_own.rewards + 0.4 * mean, r_own.rewards)  # alone: its own
+        np.testing.assert_allclose(r_shared.rewards, expected, rtol=1e-12, atol=1e-12)
+    with pytest.raises(ConfigError, match="neighbor_share"):
+        make("level3_door", interface={"reward": {"neighbor_share": 1.5}})

@@ -291,6 +291,10 @@ class LearnerRewardConfig(_Strict):
     shaping: float = Field(0.0, ge=0, description="weight of potential-based shaping γΦ(s') − Φ(s), Φ = −sat(d/d0)")
     gamma: float = Field(0.99, gt=0, lt=1, description="the learner's discount: the shaping's γ, and the default "
                          "lost penalty is the per-step bound / (1 − γ); train with a discount ≤ this")
+    neighbor_share: float = Field(
+        0.0, ge=0, le=1, description="β: each robot is paid (1 − β) its own reward plus β the mean of its sensed "
+        "neighbours' (the K slots it observes), term by term; 0: its own. A robot's spacing costs its neighbours "
+        "too, and a learner paid its own reward alone does not see that part")
 
 
 class InterfaceSettings(_Strict):

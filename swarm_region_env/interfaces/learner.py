@@ -29,6 +29,10 @@ neighbour too close), with equal weights; sat(z) = z / (1 + z); d the distance o
              + w_formation [a neighbour closer than formation_spacing · r·s] )
           + shaping (γ Φ(s') − Φ(s)),   Φ = −sat(d / d0)   (potential-based: it changes no optimal policy)
 
+With ``reward.neighbor_share`` β > 0 a robot is paid (1 − β) r_i + β mean_j r_j over its sensed neighbours
+(the K slots it observes; term by term): its crowding costs its neighbours as much as itself, and a learner
+paid r_i alone counts only its own half of that cost.
+
 A robot more than ``lost_distance`` outside is lost: it is terminated (it leaves the swarm, as a
 PettingZoo agent that is done) and paid −``lost_penalty`` once. The default penalty is the
 per-step bound over (1 − γ), γ = ``reward.gamma``: the most a robot could lose by staying, for a
@@ -147,7 +151,7 @@ class LearnerInterface:
         pass); ``prev_potential`` (R,) is Φ of each row before the step (None: no shaping this step)."""
         prev = prev_potential if (self._constants.shaping and prev_potential is not None) else _NO_POTENTIAL
         total, terms = self.backend.learner_reward(snap, prev, forces, self._constants)
-        return Reward(total, terms, LEARNER_TERMS)
+        return Reward(total, terms, LEARNER_TERMS).shared(snap.neighbors, self.settings.reward.neighbor_share)
 
     def lost(self, snap: Snapshot) -> np.ndarray:
         """(R,) robots more than ``lost_distance`` outside the region."""
