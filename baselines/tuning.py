@@ -152,7 +152,7 @@ SPACES = {"ppo": ppo_space, "imitation": imitation_space, "sac": sac_space}  # b
 TWO_STAGE_SPACES = {("imitation", "ppo"): imitation_ppo_space}  # by the first stage's algo and the second's
 
 
-def _space(family: str):
+def search_space(family: str):
     """The search space of ``family``: by its algorithm, or by both stages' for a family with ``first:``."""
     from baselines.families import family_file
 
@@ -347,7 +347,7 @@ def tune_learner(family: str, level: str, trials: int, trial_steps: int, episode
     from baselines.evaluate import evaluate
     from baselines.train import train
 
-    space = _space(family)
+    space = search_space(family)
     seeds = validation_seeds(episodes)
     name = f"{family}_{level}_n100_{trial_steps // 1000}k"
     study = _study(name, storage, seed)

@@ -63,9 +63,9 @@ def stages(family: str, level: str, params: dict, steps: int, seed: int) -> list
     (the search's own configs, :func:`baselines.tuning.learner_stages`)."""
     import optuna
 
-    from baselines.tuning import _space, learner_stages
+    from baselines.tuning import learner_stages, search_space
 
-    configs = learner_stages(family, level, _space(family)(optuna.trial.FixedTrial(params)), steps, seed)
+    configs = learner_stages(family, level, search_space(family)(optuna.trial.FixedTrial(params)), steps, seed)
     return [*configs[:-1], configs[-1].model_copy(update={"checkpoint_every": 1_000_000})]
 
 

@@ -16,12 +16,12 @@ def _script():
 
 @pytest.mark.parametrize("family", ["ppo", "imitation+ppo"])
 def test_a_trial_is_rebuilt_from_its_parameters_at_the_long_budget(family):
-    from baselines.tuning import _space, learner_stages
+    from baselines.tuning import learner_stages, search_space
 
     top = _script()
     study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=3))
     trial = study.ask()
-    searched = learner_stages(family, "level3_door", _space(family)(trial), 2_000_000, 7)
+    searched = learner_stages(family, "level3_door", search_space(family)(trial), 2_000_000, 7)
     rebuilt = top.stages(family, "level3_door", trial.params, 2_000_000, 7)
     assert len(rebuilt) == len(searched)
     for a, b in zip(searched, rebuilt, strict=True):
