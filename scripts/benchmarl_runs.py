@@ -95,7 +95,9 @@ def evaluate(policy, level: str, algo: str, episodes: int, out: Path, num_robots
 
 
 def write_curve(experiment_folder: Path, out: Path, agent_steps_per_iteration: int) -> None:
-    """BenchMARL's csv log of training episode returns (one row per iteration) as curve.csv, in agent-steps."""
+    """BenchMARL's csv log of training episode returns (one row per iteration) as curve.csv, in agent-steps: the
+    return in the ``return_per_robot`` column (BenchMARL's mean episode reward of an agent, of the
+    standardised reward with ``--normalize-reward``), every other column nan."""
     logs = list(experiment_folder.rglob("collection_*_reward_episode_reward_mean.csv")) or \
         list(experiment_folder.rglob("*episode_reward_mean.csv"))
     if not logs:
@@ -106,7 +108,8 @@ def write_curve(experiment_folder: Path, out: Path, agent_steps_per_iteration: i
         w = csv.writer(fh)
         w.writerow(["timesteps", *CURVE_KEYS])
         for step, value in steps:
-            w.writerow([(int(float(step)) + 1) * agent_steps_per_iteration, "nan", value, "nan", "nan", "nan", "nan"])
+            row = dict.fromkeys(CURVE_KEYS, "nan") | {"return_per_robot": value}
+            w.writerow([(int(float(step)) + 1) * agent_steps_per_iteration, *(row[k] for k in CURVE_KEYS)])
 
 
 def main(argv: list[str] | None = None) -> int:

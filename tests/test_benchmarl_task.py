@@ -38,3 +38,19 @@ def test_normalize_reward_standardises_by_the_running_statistics():
     # the last step's rewards are the raw ones standardised by the statistics after that step
     assert torch.allclose(norm[:, -1], (raw[:, -1] - loc) / scale, atol=1e-5)
     assert not torch.allclose(norm, raw)
+
+
+def test_the_runners_curve_puts_benchmarls_return_in_the_return_column(tmp_path):
+    import csv
+
+    from baselines.results import CURVE_KEYS
+    from tests.scripts import load_script
+
+    log = tmp_path / "experiment" / "scalars" / "collection_agents_reward_episode_reward_mean.csv"
+    log.parent.mkdir(parents=True)
+    log.write_text("0,-4.5\n1,2.25\n")
+    load_script("benchmarl_runs").write_curve(tmp_path / "experiment", tmp_path, 600)
+    rows = list(csv.DictReader(open(tmp_path / "curve.csv")))
+    assert list(rows[0]) == ["timesteps", *CURVE_KEYS]
+    assert [(r["timesteps"], r["return_per_robot"]) for r in rows] == [("600", "-4.5"), ("1200", "2.25")]
+    assert all(r[k] == "nan" for r in rows for k in CURVE_KEYS if k != "return_per_robot")
