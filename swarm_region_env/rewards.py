@@ -40,12 +40,13 @@ class Reward(NamedTuple):
         valid = neighbors >= 0
         count = valid.sum(axis=1)
         rows = np.where(valid, neighbors, 0)
-        weight = np.where(count[:, None] > 0, valid / np.maximum(count, 1)[:, None], 0.0)  # (R, K_nb)
+        weight = valid / np.maximum(count, 1)[:, None]  # (R, K_nb): 1 / count on the valid slots, else 0
         own = np.where(count > 0, 1.0 - share, 1.0)
 
         def mix(x: np.ndarray) -> np.ndarray:  # (R,) or (R, T)
-            w = weight if x.ndim == 1 else weight[..., None]
-            return (own if x.ndim == 1 else own[:, None]) * x + share * (w * x[rows]).sum(axis=1)
+            flat = x.reshape(len(x), -1)
+            out = own[:, None] * flat + share * np.einsum("rk,rkt->rt", weight, flat[rows])
+            return out.reshape(x.shape)
 
         return Reward(mix(self.total), mix(self.terms), self.names)
 
