@@ -14,7 +14,11 @@ adapter does right (each is tested):
 - a robot that leaves reports ``done`` once, then its slot returns zero observations and rewards
   until its swarm's episode ends ("black death"); a robot that joins fills its reserved slot;
 - a swarm whose episode ends is reset at once, in the same array program;
-- runners can live in this process or in worker processes (``subprocess=True``).
+- runners can live in this process or in worker processes (``subprocess=True``);
+- ``stagger=True`` spreads the swarms' episodes over the episode's length: swarm j of the K in all runners has
+  its first episode cut after j/K of the time limit (truncated, bootstrapped, not logged as an episode), so
+  that from then on every rollout holds swarms in every phase of the episode. Without it swarms of one
+  length that reset together stay in step, and each rollout of ``n_steps`` sees one phase of the episode only.
 
 ``residual=True`` adds the analytic controller's action to the learned one (``residual_scale`` ×
 learned, clipped to the action box).
@@ -49,6 +53,8 @@ class SwarmRunner:
                  residual_scale: float = 0.25, info_terms: bool = False) -> None:
         self.env = venv = as_vector(env)
         self.info_terms = info_terms
+        self.stagger: tuple[int, int] | None = None  # (its first swarm's index, the swarms of all runners)
+        self._cuts = np.zeros(venv.num_swarms, dtype=np.int64)  # control periods; 0: no cut pending
         self.slots = venv.num_rows
         self.obs_dim = venv.obs_dim
         self.residual = AnalyticController() if residual else None
@@ -63,7 +69,25 @@ class SwarmRunner:
             self.residual.configure(self.env.config, self.slots)
         self._obs = self.env.paper_observations() if self.residual is not None else obs
         self._returns, self._lengths = np.zeros(self.slots), np.zeros(self.slots, dtype=int)
+        if self.stagger is not None:
+            first, total = self.stagger
+            limit = self.env.core.clock.max_steps
+            self._cuts = (first + np.arange(self.env.num_swarms, dtype=np.int64)) * limit // total  # 0: not cut
         return obs.astype(np.float32)
+
+    def _cut(self, res) -> tuple[np.ndarray, np.ndarray]:
+        """End the first episode of each swarm whose cut falls in this step (see the module docstring):
+        its robots are truncated and the swarm reset. → (rows truncated so, the observations to return)."""
+        venv, P = self.env, self.env.slots
+        due = (self._cuts > 0) & (venv.core.steps == self._cuts) & ~res.ended
+        self._cuts[res.ended | due] = 0
+        if not due.any():
+            return np.zeros(self.slots, dtype=bool), res.observations
+        swarm_rows = np.repeat(due, P)
+        obs = venv.reset_swarms(np.flatnonzero(due))
+        if self.residual is not None:  # θ̂ starts again with the swarm's new episode
+            self.residual.theta_hat[swarm_rows] = np.asarray(self.residual.gains.theta_hat0)
+        return swarm_rows & res.active, np.where(swarm_rows[:, None], obs, res.observations)
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
         """actions (slots, 2) → obs (slots, D), rewards (slots,), dones (slots,), infos (slots dicts)."""
@@ -77,6 +101,7 @@ class SwarmRunner:
         res = venv.step_arrays(a)
         self._returns += res.rewards
         self._lengths += res.active | res.terminated | res.truncated
+        cut, observations = self._cut(res) if self._cuts.any() else (None, res.observations)
         dones = res.terminated | res.truncated
         if self.info_terms:
             columns = [(key, v.tolist()) for key, v in res.infos.items() if key != "reward_terms"]
@@ -91,7 +116,13 @@ class SwarmRunner:
         # the first done row of each swarm that ended carries the flag loggers count episodes by
         first_done = {int(j) * P + int(np.flatnonzero(dones[j * P:(j + 1) * P])[0]) for j in np.flatnonzero(res.ended)}
         final = res.final_observations if dones.any() else None
-        for k in np.flatnonzero(dones):
+        if cut is not None and cut.any():
+            for k in np.flatnonzero(cut):  # an episode cut short: SB3 bootstraps it; no episode is logged
+                infos[k]["terminal_observation"] = res.observations[k].astype(np.float32)
+                infos[k]["TimeLimit.truncated"] = True
+                self._returns[k], self._lengths[k] = 0.0, 0
+            dones = dones | cut
+        for k in np.flatnonzero(dones & ~cut if cut is not None else dones):
             info = infos[k]
             info["terminal_observation"] = final[k].astype(np.float32)
             info["TimeLimit.truncated"] = bool(res.truncated[k] and not res.terminated[k])
@@ -107,8 +138,8 @@ class SwarmRunner:
             for k in np.flatnonzero(res.ended):
                 rows = slice(k * venv.slots, (k + 1) * venv.slots)
                 self.residual.theta_hat[rows] = np.asarray(self.residual.gains.theta_hat0)
-        self._obs = venv.paper_observations() if self.residual is not None else res.observations
-        return res.observations.astype(np.float32), res.rewards.astype(np.float32), dones, infos
+        self._obs = venv.paper_observations() if self.residual is not None else observations
+        return observations.astype(np.float32), res.rewards.astype(np.float32), dones, infos
 
     def call(self, name: str, *args: Any, **kwargs: Any) -> Any:
         return getattr(self.env, name)(*args, **kwargs)
@@ -139,6 +170,9 @@ def _worker(remote, parent_remote, fn_wrapper: CloudpickleWrapper, residual: boo
                 remote.send(runner.get(data))
             elif cmd == "set":
                 remote.send(runner.set(*data))
+            elif cmd == "stagger":
+                runner.stagger = data
+                remote.send(None)
             elif cmd == "call":
                 name, args, kwargs = data
                 remote.send(runner.call(name, *args, **kwargs))
@@ -174,6 +208,15 @@ class _Remote:
         self.pipe.send(("get", name))
         return self.pipe.recv()
 
+    @property
+    def stagger(self) -> None:
+        raise AttributeError("stagger is set in the worker; it is not read back")
+
+    @stagger.setter
+    def stagger(self, value: tuple[int, int] | None) -> None:
+        self.pipe.send(("stagger", value))
+        self.pipe.recv()
+
     def set(self, name: str, value: Any) -> None:
         self.pipe.send(("set", (name, value)))
         self.pipe.recv()
@@ -197,10 +240,13 @@ class SwarmVecEnv(VecEnv):
         residual: add the analytic controller's action (learned action scaled by ``residual_scale``).
         info_terms: also put each robot's reward terms (:data:`core.INFO_KEYS`) in its info every step
             (SB3 does not read them; they cost a dict per slot).
+        stagger: cut the swarms' first episodes so that their episodes are spread over its length (see the
+            module docstring).
     """
 
     def __init__(self, env_fns: Sequence[EnvFn], subprocess: bool = False, start_method: str | None = None,
-                 residual: bool = False, residual_scale: float = 0.25, info_terms: bool = False) -> None:
+                 residual: bool = False, residual_scale: float = 0.25, info_terms: bool = False,
+                 stagger: bool = False) -> None:
         if not env_fns:
             raise ValueError("env_fns: give at least one function that builds a SwarmVectorEnv")
         self.subprocess = subprocess
@@ -213,6 +259,10 @@ class SwarmVecEnv(VecEnv):
             obs_space = self.runners[0].env.single_observation_space
             act_space = self.runners[0].env.single_action_space
         self.offsets = np.cumsum([0] + [r.slots for r in self.runners])
+        if stagger:
+            swarms = np.cumsum([0] + [r.get("num_swarms") for r in self.runners])
+            for r, first in zip(self.runners, swarms[:-1], strict=True):
+                r.stagger = (int(first), int(swarms[-1]))
         super().__init__(int(self.offsets[-1]), obs_space, act_space)
         self._actions: np.ndarray | None = None
 
@@ -285,11 +335,11 @@ class VectorFactory:
 
 
 def make_sb3_env(scenario: str, num_swarms: int, workers: int = 1, residual: bool = False,
-                 residual_scale: float = 0.25, **overrides: Any) -> SwarmVecEnv:
+                 residual_scale: float = 0.25, stagger: bool = False, **overrides: Any) -> SwarmVecEnv:
     """``num_swarms`` swarms of a scenario as one SB3 VecEnv, split over ``workers`` processes (1: in process)."""
     num_swarms = checked_swarms(num_swarms)
     if not isinstance(workers, int) or workers < 1 or num_swarms < workers:
         raise ValueError(f"workers: expected 1 ≤ workers ≤ num_swarms ({num_swarms}), got {workers}")
     sizes = [num_swarms // workers + (i < num_swarms % workers) for i in range(workers)]
     fns = [VectorFactory(scenario, k, overrides) for k in sizes]
-    return SwarmVecEnv(fns, subprocess=workers > 1, residual=residual, residual_scale=residual_scale)
+    return SwarmVecEnv(fns, subprocess=workers > 1, residual=residual, residual_scale=residual_scale, stagger=stagger)

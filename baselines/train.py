@@ -80,6 +80,11 @@ class TrainConfig(BaseModel):
     workers: int = Field(1, ge=1, description="processes sharing the swarms (1: in this process)")
     env: dict[str, Any] = Field(default_factory=dict, description="task overrides, kept at evaluation")
     train_env: dict[str, Any] = Field(default_factory=dict, description="overrides for training only")
+    stagger: bool = Field(
+        False, description="spread the training swarms' episodes over the episode's length (swarm j of K has its "
+        "first episode cut, truncated, after j/K of it; baselines.sb3_vec_env), so that each rollout holds every "
+        "phase of the episode; false: swarms that reset together stay in step, and a rollout of n_steps shorter "
+        "than the episode sees one phase of it")
     curriculum: list[Stage] = Field(
         default_factory=list, description="stages trained in order, each a share of total_timesteps with its own "
         "task keys and swarm count (the same robots stepped together in every stage); empty: one stage")
@@ -265,9 +270,9 @@ def make_vec_env(cfg: TrainConfig, stage: Stage | None = None):
     env_overrides = cfg.stage_env(stage)
     if cfg.mixed_sizes:
         fns = [VectorFactory(cfg.scenario, k, {**env_overrides, "num_robots": n}) for n, k in cfg.mixed_sizes.items()]
-        return SwarmVecEnv(fns, residual=cfg.residual, residual_scale=cfg.residual_scale)
+        return SwarmVecEnv(fns, residual=cfg.residual, residual_scale=cfg.residual_scale, stagger=cfg.stagger)
     return make_sb3_env(cfg.scenario, cfg.stage_swarms(stage), cfg.workers, cfg.residual, cfg.residual_scale,
-                        **env_overrides)
+                        cfg.stagger, **env_overrides)
 
 
 def build_model(cfg: TrainConfig, venv, tb_dir: Path | None, timesteps: int):

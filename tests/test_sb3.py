@@ -9,7 +9,7 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecNormalize
 
 from baselines.sb3_vec_env import SwarmVecEnv
-from swarm_region_env import make
+from swarm_region_env import make, make_vector
 
 KW = {"num_robots": 6, "region": {"radius": 0.5}, "duration": 0.04}  # 20 env steps per episode
 
@@ -346,3 +346,65 @@ def test_normalize_until_needs_normalize():
         TrainConfig.from_sources(None, overrides={"normalize": False, "normalize_until": 1000})
     with pytest.raises(ConfigError, match=r"normalize_until"):
         TrainConfig.from_sources(None, overrides={"normalize_until": -1})
+
+
+def _stagger_dones(venv, steps):
+    venv.seed(3)
+    venv.reset()
+    out = []
+    for _ in range(steps):
+        _, _, done, infos = venv.step(np.zeros((venv.num_envs, 2)))
+        out.append((done, infos))
+    return out
+
+
+@pytest.mark.parametrize("subprocess", [False, True])
+def test_stagger_cuts_the_first_episodes_so_swarms_stay_spread(subprocess):
+    # two runners of two swarms of 6 robots, episodes of 20 steps: swarm j of the 4 is cut after 5·j steps
+    fns = [lambda: make_vector("door_circle", 2, **KW)] * 2
+    venv = SwarmVecEnv(fns, subprocess=subprocess, stagger=True)
+    steps = _stagger_dones(venv, 60)
+    ends = [[t + 1 for t, (done, _) in enumerate(steps) if done[6 * j]] for j in range(4)]
+    assert ends == [[20, 40, 60], [5, 25, 45], [10, 30, 50], [15, 35, 55]]
+    for j, first in ((1, 4), (2, 9), (3, 14)):  # a cut: truncated and bootstrapped, not an episode
+        done, infos = steps[first]
+        rows = range(6 * j, 6 * j + 6)
+        assert done[list(rows)].all() and done.sum() == 6
+        for k in rows:
+            assert infos[k]["TimeLimit.truncated"] is True
+            assert infos[k]["terminal_observation"].shape == venv.observation_space.shape
+            assert "episode" not in infos[k] and "swarm" not in infos[k]
+    done, infos = steps[24]  # swarm 1's first whole episode after the cut: a logged one of 20 steps
+    assert all(infos[k]["episode"]["l"] == 20 for k in range(6, 12))
+    venv.close()
+
+
+def test_stagger_changes_nothing_but_the_cut_swarms():
+    plain = _stagger_dones(SwarmVecEnv([lambda: make_vector("door_circle", 2, **KW)]), 4)
+    staggered = _stagger_dones(SwarmVecEnv([lambda: make_vector("door_circle", 2, **KW)], stagger=True), 4)
+    for (d0, _), (d1, _) in zip(plain, staggered, strict=True):
+        np.testing.assert_array_equal(d0, d1)  # swarm 1 is cut at step 10, after these
+    venv = SwarmVecEnv([lambda: make_vector("door_circle", 2, **KW)], stagger=True)
+    ref = SwarmVecEnv([lambda: make_vector("door_circle", 2, **KW)])
+    for v in (venv, ref):
+        v.seed(3)
+        v.reset()
+    for t in range(15):
+        o1, r1, _, _ = venv.step(np.zeros((12, 2)))
+        o0, r0, _, _ = ref.step(np.zeros((12, 2)))
+        np.testing.assert_array_equal(o1[:6], o0[:6])  # swarm 0 runs its whole first episode in both
+        np.testing.assert_array_equal(r1[:6], r0[:6])
+        if t < 9:
+            np.testing.assert_array_equal(o1[6:], o0[6:])
+        elif t == 9:  # swarm 1 starts again: a fresh placement, not the other's next state
+            assert not np.allclose(o1[6:], o0[6:])
+
+
+def test_train_config_stagger_reaches_the_vec_env():
+    from baselines.train import TrainConfig, make_vec_env
+
+    cfg = TrainConfig(scenario="door_circle", num_swarms=2, env=KW, stagger=True)
+    venv = make_vec_env(cfg)
+    assert [r.stagger for r in venv.runners] == [(0, 2)]
+    assert all(r.stagger is None for r in make_vec_env(TrainConfig(scenario="door_circle", num_swarms=2,
+                                                                   env=KW)).runners)
