@@ -125,6 +125,25 @@ def std_schedule_callback(start: np.ndarray, final: float, over: int):
     return StdSchedule()
 
 
+def lr_schedule_callback(start: float, final: float, over: int):
+    """An SB3 callback that sets the learning rate before each rollout to the value linear in the run's
+    agent-steps from ``start`` to ``final`` over ``over`` agent-steps, then held (:func:`scheduled_std`'s line):
+    SB3 applies ``model.lr_schedule`` at each update, and its own progress restarts with every ``learn`` call
+    (a curriculum's stage), where this one counts the whole run."""
+    from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.utils import ConstantSchedule
+
+    class LearningRateSchedule(BaseCallback):
+        def _on_rollout_start(self) -> None:
+            lr = float(scheduled_std(np.array([start]), final, over, self.model.num_timesteps)[0])
+            self.model.lr_schedule = ConstantSchedule(lr)
+
+        def _on_step(self) -> bool:
+            return True
+
+    return LearningRateSchedule()
+
+
 def freeze_normalization_callback(until: int):
     """An SB3 callback that stops the run's VecNormalize from updating its running statistics at the first
     rollout starting at or after ``until`` agent-steps (``training = False``): the observations and rewards are

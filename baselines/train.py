@@ -31,6 +31,7 @@ from baselines.callbacks import (
     checkpoint_callback,
     curve_callback,
     freeze_normalization_callback,
+    lr_schedule_callback,
     report_callback,
     std_schedule_callback,
 )
@@ -60,6 +61,16 @@ class StdSchedule(BaseModel):
     model_config = ConfigDict(extra="forbid")
     final: float = Field(gt=0, description="the std at the schedule's end, on the normalised action")
     fraction: float = Field(1.0, gt=0, le=1, description="share of total_timesteps over which the std goes there")
+
+
+class LearningRateSchedule(BaseModel):
+    """The learning rate annealed: linear in agent-steps from ``hyperparams.learning_rate`` (the algorithm's
+    default without it) to ``final``, reached after ``fraction`` of ``total_timesteps``, then held (CleanRL's
+    PPO anneals to 0 over the run by default; SB3 keeps it constant unless given a schedule)."""
+
+    model_config = ConfigDict(extra="forbid")
+    final: float = Field(ge=0, description="the learning rate at the schedule's end")
+    fraction: float = Field(1.0, gt=0, le=1, description="share of total_timesteps over which it goes there")
 
 
 class TrainConfig(BaseModel):
@@ -114,6 +125,8 @@ class TrainConfig(BaseModel):
                                        "cloned policy's std is 1, which would bury what it learnt in noise)")
     std_schedule: StdSchedule | None = Field(None, description="algo ppo: set the action std by a schedule, not "
                                              "learnt ({final, fraction}; StdSchedule); None: learnt")
+    lr_schedule: LearningRateSchedule | None = Field(
+        None, description="anneal the learning rate ({final, fraction}; LearningRateSchedule); None: constant")
     family: str | None = Field(None, description="the family file this config was composed from "
                                "(configs/train/families/; baselines.families), which names its rows")
     tuning: dict[str, Any] | None = Field(
@@ -186,6 +199,10 @@ class TrainConfig(BaseModel):
         if cfg.std_schedule is not None and cfg.algo != "ppo":
             raise ConfigError(f"std_schedule: sets a Gaussian policy's std, for algo ppo only (got algo {cfg.algo!r}); "
                               "remove it")
+        if cfg.lr_schedule is not None and (cfg.algo == "imitation" or callable(cfg.hyperparams.get("learning_rate"))):
+            raise ConfigError("lr_schedule: anneals an SB3 algorithm's constant hyperparams.learning_rate; algo "
+                              f"{cfg.algo!r} with learning_rate {cfg.hyperparams.get('learning_rate')!r} has none to "
+                              "anneal: remove lr_schedule")
         if cfg.normalize_until is not None and not cfg.normalize:
             raise ConfigError("normalize_until: freezes VecNormalize's statistics, and normalize is false; remove "
                               "normalize_until or set normalize: true")
@@ -353,6 +370,7 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
         if model is None:
             model, steps = build_model(cfg, venv, out / "tb", steps)
             start_std = model.policy.log_std.detach().exp().numpy().astype(float) if cfg.std_schedule else None
+            start_lr = float(model.lr_schedule(1.0))
         if i == 0:  # SB3 seeded the slots with seed + i; the training split's seeds instead (baselines.splits)
             venv.seed(training_seeds(cfg.seed))
         elif cfg.algo == "ppo":
@@ -366,6 +384,9 @@ def train(cfg: TrainConfig, out: Path, progress: bool = True, report: str | None
             callbacks.append(std_schedule_callback(start_std, cfg.std_schedule.final, over))
         if cfg.normalize_until is not None:
             callbacks.append(freeze_normalization_callback(cfg.normalize_until))
+        if cfg.lr_schedule is not None:  # from the model's own rate, over the run's agent-steps
+            over = max(1, round(cfg.lr_schedule.fraction * cfg.total_timesteps))
+            callbacks.append(lr_schedule_callback(start_lr, cfg.lr_schedule.final, over))
         model.learn(steps, callback=CallbackList(callbacks), progress_bar=progress,
                     reset_num_timesteps=(i == 0), tb_log_name=cfg.algo)
     path = out / "model.zip"

@@ -408,3 +408,29 @@ def test_train_config_stagger_reaches_the_vec_env():
     assert [r.stagger for r in venv.runners] == [(0, 2)]
     assert all(r.stagger is None for r in make_vec_env(TrainConfig(scenario="door_circle", num_swarms=2,
                                                                    env=KW)).runners)
+
+
+def test_lr_schedule_anneals_the_learning_rate_over_the_run(tmp_path):
+    from baselines.train import TrainConfig, train
+
+    # 2 swarms of 6 robots × n_steps 16: rollouts of 192 agent-steps, starting at 0, 192, ..., 768 of 960
+    kw = dict(scenario="door_circle", total_timesteps=960, num_swarms=2, env=KW, policy_net=[16],
+              hyperparams={"n_steps": 16, "batch_size": 48, "learning_rate": 1e-3})
+    model = PPO.load(train(TrainConfig(**kw, lr_schedule={"final": 0.0}), tmp_path / "annealed", progress=False))
+    # the saved optimizer holds the rate of the last update, the last rollout's (load rebuilds lr_schedule)
+    assert model.policy.optimizer.param_groups[0]["lr"] == pytest.approx(1e-3 * (1 - 768 / 960))
+    half = PPO.load(train(TrainConfig(**kw, lr_schedule={"final": 1e-4, "fraction": 0.5}), tmp_path / "half",
+                          progress=False))
+    assert half.policy.optimizer.param_groups[0]["lr"] == pytest.approx(1e-4)  # reached at 480, then held
+    constant = PPO.load(train(TrainConfig(**kw), tmp_path / "constant", progress=False))
+    assert constant.policy.optimizer.param_groups[0]["lr"] == pytest.approx(1e-3)
+
+
+def test_lr_schedule_is_refused_where_there_is_no_constant_rate_to_anneal():
+    from baselines.train import TrainConfig
+    from swarm_region_env.config import ConfigError
+
+    with pytest.raises(ConfigError, match=r"lr_schedule: .*algo 'imitation'"):
+        TrainConfig.from_sources(None, overrides={"algo": "imitation", "normalize": False, "lr_schedule": {"final": 0}})
+    with pytest.raises(ConfigError, match=r"lr_schedule"):
+        TrainConfig.from_sources(None, overrides={"lr_schedule": {"final": -1.0}})
