@@ -2,7 +2,8 @@
 # the run) with its learning rate annealed linearly to 0 over the run as well (lr_schedule). Chosen on the
 # validation seeds 500-507 (three training seeds): with the constant rate every run peaks at 3 M and falls
 # (0.349-0.442 at 5 M); annealed, each is at or near its best at 5 M (0.495-0.562) (docs/results/late_fall.md,
-# reading 10). Not searched beyond that one key.
+# reading 10). The schedule does not remove the fall (over 10 M the run falls from 4 M to 7 M); it stops the
+# policy where the rate runs out, so a 5 M run ends near its best. Not searched beyond that one key.
 algo: ppo
 normalize: true
 policy_net: [128, 128]
