@@ -209,13 +209,15 @@ class _Remote:
         return self.pipe.recv()
 
     @property
-    def stagger(self) -> None:
-        raise AttributeError("stagger is set in the worker; it is not read back")
+    def stagger(self) -> tuple[int, int] | None:
+        """The worker's runner's ``stagger``, as last set from here."""
+        return getattr(self, "_stagger", None)
 
     @stagger.setter
     def stagger(self, value: tuple[int, int] | None) -> None:
         self.pipe.send(("stagger", value))
         self.pipe.recv()
+        self._stagger = value
 
     def set(self, name: str, value: Any) -> None:
         self.pipe.send(("set", (name, value)))

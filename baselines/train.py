@@ -199,10 +199,9 @@ class TrainConfig(BaseModel):
         if cfg.std_schedule is not None and cfg.algo != "ppo":
             raise ConfigError(f"std_schedule: sets a Gaussian policy's std, for algo ppo only (got algo {cfg.algo!r}); "
                               "remove it")
-        if cfg.lr_schedule is not None and (cfg.algo == "imitation" or callable(cfg.hyperparams.get("learning_rate"))):
-            raise ConfigError("lr_schedule: anneals an SB3 algorithm's constant hyperparams.learning_rate; algo "
-                              f"{cfg.algo!r} with learning_rate {cfg.hyperparams.get('learning_rate')!r} has none to "
-                              "anneal: remove lr_schedule")
+        if cfg.lr_schedule is not None and cfg.algo == "imitation":
+            raise ConfigError("lr_schedule: anneals an SB3 algorithm's hyperparams.learning_rate; algo 'imitation' "
+                              "sets its own (imitation.learning_rate): remove lr_schedule")
         if cfg.normalize_until is not None and not cfg.normalize:
             raise ConfigError("normalize_until: freezes VecNormalize's statistics, and normalize is false; remove "
                               "normalize_until or set normalize: true")

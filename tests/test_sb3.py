@@ -366,6 +366,7 @@ def test_stagger_cuts_the_first_episodes_so_swarms_stay_spread(subprocess):
     steps = _stagger_dones(venv, 60)
     ends = [[t + 1 for t, (done, _) in enumerate(steps) if done[6 * j]] for j in range(4)]
     assert ends == [[20, 40, 60], [5, 25, 45], [10, 30, 50], [15, 35, 55]]
+    assert [r.stagger for r in venv.runners] == [(0, 4), (2, 4)]
     for j, first in ((1, 4), (2, 9), (3, 14)):  # a cut: truncated and bootstrapped, not an episode
         done, infos = steps[first]
         rows = range(6 * j, 6 * j + 6)
