@@ -121,8 +121,12 @@ def main(argv: list[str] | None = None) -> int:
     if "://" not in args.db and not Path(args.db).is_file():
         p.error(f"db: no such file {args.db}")
     name, trials = load_trials(storage, args.study)
+    picked = chosen(trials, args.top, args.skip)
+    if not picked:
+        p.error(f"--top {args.top} with --skip {' '.join(map(str, args.skip))}: the skipped trials are the first "
+                f"{args.top}, so none is left; --top counts the skipped ones (raise it)")
     rows = []
-    for trial in chosen(trials, args.top, args.skip):
+    for trial in picked:
         folder = args.out / name / f"trial{trial.number:03d}"
         train_trial(args.family, args.level, trial, args.agent_steps, args.seed, folder)
         curve = checkpoint_curve(folder, None, args.episodes, 100, f"{name} trial {trial.number}")

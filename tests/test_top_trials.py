@@ -54,3 +54,15 @@ def test_the_table_puts_each_checkpoint_beside_the_search_score():
     assert "| search score | 1 M | 2 M | end |" in text  # a run's last checkpoint is its end, the others by million
     assert "| 9 | 1.00 | 4.0e-05 | 2 s | – | – | – | – | 0.530 | 0.200 (9.00) | – | 0.450 (0.25) |" in text
     assert text.splitlines()[-1].endswith("| 0.520 | 0.200 (9.00) | 0.450 (0.25) | 0.400 (0.50) |")
+
+
+def test_a_skip_that_leaves_no_trial_is_refused_before_anything_trains(tmp_path, capsys):
+    top = _script()
+    db = tmp_path / "study.db"
+    study = optuna.create_study(study_name="s", storage=f"sqlite:///{db}", direction="maximize")
+    study.add_trial(optuna.trial.create_trial(params={"x": 1.0}, distributions={
+        "x": optuna.distributions.FloatDistribution(0, 2)}, value=0.5))
+    with pytest.raises(SystemExit):
+        top.main([str(db), "--family", "ppo", "--top", "1", "--skip", "0", "--out", str(tmp_path / "out")])
+    assert "--top counts the skipped ones" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
