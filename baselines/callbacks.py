@@ -135,7 +135,7 @@ def lr_schedule_callback(start: float, final: float, over: int):
 
     class LearningRateSchedule(BaseCallback):
         def _on_rollout_start(self) -> None:
-            lr = float(scheduled_std(np.array([start]), final, over, self.model.num_timesteps)[0])
+            lr = float(scheduled_std(start, final, over, self.model.num_timesteps))
             self.model.lr_schedule = ConstantSchedule(lr)
 
         def _on_step(self) -> bool:

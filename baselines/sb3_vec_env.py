@@ -55,6 +55,7 @@ class SwarmRunner:
         self.info_terms = info_terms
         self.stagger: tuple[int, int] | None = None  # (its first swarm's index, the swarms of all runners)
         self._cuts = np.zeros(venv.num_swarms, dtype=np.int64)  # control periods; 0: no cut pending
+        self._no_cut = np.zeros(venv.num_rows, dtype=bool)
         self.slots = venv.num_rows
         self.obs_dim = venv.obs_dim
         self.residual = AnalyticController() if residual else None
@@ -82,7 +83,7 @@ class SwarmRunner:
         due = (self._cuts > 0) & (venv.core.steps == self._cuts) & ~res.ended
         self._cuts[res.ended | due] = 0
         if not due.any():
-            return np.zeros(self.slots, dtype=bool), res.observations
+            return self._no_cut, res.observations
         swarm_rows = np.repeat(due, P)
         obs = venv.reset_swarms(np.flatnonzero(due))
         if self.residual is not None:  # θ̂ starts again with the swarm's new episode
@@ -101,7 +102,7 @@ class SwarmRunner:
         res = venv.step_arrays(a)
         self._returns += res.rewards
         self._lengths += res.active | res.terminated | res.truncated
-        cut, observations = self._cut(res) if self._cuts.any() else (None, res.observations)
+        cut, observations = self._cut(res) if self._cuts.any() else (self._no_cut, res.observations)
         dones = res.terminated | res.truncated
         if self.info_terms:
             columns = [(key, v.tolist()) for key, v in res.infos.items() if key != "reward_terms"]
@@ -116,13 +117,13 @@ class SwarmRunner:
         # the first done row of each swarm that ended carries the flag loggers count episodes by
         first_done = {int(j) * P + int(np.flatnonzero(dones[j * P:(j + 1) * P])[0]) for j in np.flatnonzero(res.ended)}
         final = res.final_observations if dones.any() else None
-        if cut is not None and cut.any():
+        if cut.any():
             for k in np.flatnonzero(cut):  # an episode cut short: SB3 bootstraps it; no episode is logged
                 infos[k]["terminal_observation"] = res.observations[k].astype(np.float32)
                 infos[k]["TimeLimit.truncated"] = True
                 self._returns[k], self._lengths[k] = 0.0, 0
             dones = dones | cut
-        for k in np.flatnonzero(dones & ~cut if cut is not None else dones):
+        for k in np.flatnonzero(dones & ~cut):
             info = infos[k]
             info["terminal_observation"] = final[k].astype(np.float32)
             info["TimeLimit.truncated"] = bool(res.truncated[k] and not res.terminated[k])
@@ -191,6 +192,7 @@ class _Remote:
                                                          residual_scale, info_terms), daemon=True)
         self.process.start()
         child.close()
+        self._stagger: tuple[int, int] | None = None
         self.pipe.send(("info", None))
         self.slots, self.observation_space, self.action_space = self.pipe.recv()
 
@@ -211,7 +213,7 @@ class _Remote:
     @property
     def stagger(self) -> tuple[int, int] | None:
         """The worker's runner's ``stagger``, as last set from here."""
-        return getattr(self, "_stagger", None)
+        return self._stagger
 
     @stagger.setter
     def stagger(self, value: tuple[int, int] | None) -> None:
