@@ -401,9 +401,23 @@ def learner_terms(iface: LearnerInterface, snap: Snapshot, forces: np.ndarray) -
         "spacing": saturate_unit(spacing / w.spacing_scale),
         "collision": ((snap.contacts_robot + snap.contacts_wall) > 0).astype(float),
         "effort": np.minimum(effort, 1.0),
-        "formation": (crowded(iface, snap) | ((snap.outside > cfg.inside_tolerance) | (snap.contacts_robot > 0))
-                      & (w.formation == "out_of_formation")).astype(float),
+        "formation": np.where(((snap.outside > cfg.inside_tolerance) | (snap.contacts_robot > 0))
+                              & (w.formation == "out_of_formation"), 1.0, crowding(iface, snap)),
     }
+
+
+def crowding(iface: LearnerInterface, snap: Snapshot) -> np.ndarray:
+    """(R,) the formation term's crowded part: 1.0 or 0.0 (:func:`crowded`), or with ``formation_spacings``
+    the fraction of those spacings × r at which the robot's closest pair (region frame) is closer."""
+    spacings = iface.settings.reward.formation_spacings
+    if spacings is None:
+        return crowded(iface, snap).astype(float)
+    nearest = np.full(len(snap.outside), np.inf)
+    if len(snap.spacing_pairs):
+        for side in (0, 1):
+            np.minimum.at(nearest, snap.spacing_pairs[:, side], snap.spacing_d2)
+    levels = (np.asarray(spacings) * iface.cfg.spacing_radius) ** 2
+    return (nearest[:, None] < levels[None, :]).mean(axis=1)
 
 
 def crowded(iface: LearnerInterface, snap: Snapshot) -> np.ndarray:

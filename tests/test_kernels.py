@@ -224,15 +224,17 @@ def test_outside_distances_agree(shape):
     np.testing.assert_allclose(ref2[two == 0], ref[two == 0], rtol=1e-13)
 
 
-@pytest.mark.parametrize("scenario,formation", [("level3_door", "crowded"), ("level4_tunnel", "crowded"),
-                                                ("level3_door", "out_of_formation")])
-def test_velocity_commands_are_bit_identical_between_the_backends(scenario, formation):
-    """The learner's path (observation, reward with shaping and either formation term, flow-velocity actions
-    tracked by the P loop at every 1 ms physics step), in a region that scales and in one that turns."""
+@pytest.mark.parametrize("scenario,formation,spacings", [
+    ("level3_door", "crowded", None), ("level4_tunnel", "crowded", None), ("level3_door", "out_of_formation", None),
+    ("level3_door", "crowded", (0.8, 0.85, 0.9, 0.95, 1.0)), ("level4_tunnel", "out_of_formation", (0.95, 1.0))])
+def test_velocity_commands_are_bit_identical_between_the_backends(scenario, formation, spacings):
+    """The learner's path (observation, reward with shaping and either formation term, at one spacing or
+    graded over several, flow-velocity actions tracked by the P loop at every 1 ms physics step), in a region
+    that scales and in one that turns."""
     out = []
     for choice in ("numba", "numpy"):
-        env = make(scenario, kernels=choice, start_time=2.5, learner={"reward": {"shaping": 0.5,
-                                                                                 "formation": formation}})
+        env = make(scenario, kernels=choice, start_time=2.5, learner={"reward": {
+            "shaping": 0.5, "formation": formation, "formation_spacings": spacings}})
         obs = env.reset_arrays(seed=3)
         iface = env.core.interface
         rng = np.random.default_rng(0)

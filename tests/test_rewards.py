@@ -160,3 +160,28 @@ def test_the_env_pays_the_shared_reward_over_the_neighbours_it_senses():
         np.testing.assert_allclose(r_shared.rewards, expected, rtol=1e-12, atol=1e-12)
     with pytest.raises(ConfigError, match="neighbor_share"):
         make("level3_door", interface={"reward": {"neighbor_share": 1.5}})
+
+
+def test_the_graded_formation_term_pays_the_fraction_of_spacings_a_robot_is_crowded_at():
+    """formation_spacings: robots 0 and 1 at 0.92 r·s (s = 1) are crowded at 0.95 and 1.00 of the score's five
+    spacings, so each pays 2/5 of w_formation; robot 2, 1.5 r from both, pays nothing. At the default (0.9
+    alone) neither pays, and at [0.95] alone each pays all of it."""
+    import pytest
+
+    from swarm_region_env import swarm_region_v0
+    from swarm_region_env.errors import ConfigError
+
+    def formation_terms(**reward):
+        env = swarm_region_v0.parallel_env(scenario="level0_static", num_robots=3,
+                                           interface={"reward": {"w_formation": 2.0, **reward}})
+        env.reset(seed=0)
+        r = env.config.spacing_radius
+        env.reset(seed=0, options={"positions": np.array([[0.0, 0.0], [0.92 * r, 0.0], [0.46 * r, 1.5 * r]])})
+        _, _, _, _, infos = env.step({a: np.zeros(2) for a in env.agents})
+        return [infos[f"robot_{i}"]["reward_terms"]["formation"] for i in range(3)]
+
+    assert formation_terms(formation_spacings=[0.8, 0.85, 0.9, 0.95, 1.0]) == pytest.approx([-0.8, -0.8, 0.0])
+    assert formation_terms() == [0.0, 0.0, 0.0]
+    assert formation_terms(formation_spacings=[0.95]) == [-2.0, -2.0, 0.0]
+    with pytest.raises(ConfigError, match="formation_spacings"):
+        formation_terms(formation_spacings=[])

@@ -6,7 +6,7 @@ from __future__ import annotations
 import inspect
 import itertools
 import typing
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, create_model, field_validator, model_validator
 
@@ -288,6 +288,11 @@ class LearnerRewardConfig(_Strict):
         "crowded", description="what w_formation's indicator is 1 for: a neighbour closer than formation_spacing·r·s "
         "(crowded; w_outside covers the other half of the score), or the score's own test (out_of_formation: "
         "beyond inside_tolerance, touching a robot, or crowded)")
+    formation_spacings: Annotated[tuple[Annotated[float, Field(gt=0, le=2)], ...], Field(min_length=1)] | None = Field(
+        None, description="the spacings (× r·s) at which w_formation's indicator is averaged: a robot "
+        "pays the fraction of them at which a neighbour is closer (1 while out of formation, if formation is "
+        "out_of_formation); [0.8, 0.85, 0.9, 0.95, 1.0] pays what formation_score measures (metrics.SCORE_SPACINGS). "
+        "None: formation_spacing alone")
     shaping: float = Field(0.0, ge=0, description="weight of potential-based shaping γΦ(s') − Φ(s), Φ = −sat(d/d0)")
     gamma: float = Field(0.99, gt=0, lt=1, description="the learner's discount: the shaping's γ, and the default "
                          "lost penalty is the per-step bound / (1 − γ); train with a discount ≤ this")

@@ -113,7 +113,8 @@ class LearnerInterface:
             float(cfg.inside_tolerance), float(w.region_scale), float(self._spacing_unit), float(w.spacing_scale),
             float(self._effort_unit), float(w.w_region), float(w.w_outside), float(w.w_spacing),
             float(w.w_collision), float(w.w_effort), float(w.shaping), float(w.gamma), float(self._formation_d2),
-            float(w.w_formation), w.formation == "out_of_formation")
+            float(w.w_formation), w.formation == "out_of_formation",
+            (np.asarray(w.formation_spacings or (), dtype=float) * cfg.spacing_radius) ** 2)
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Low and high (D,): ±clip, [0, clip] for the outside distance, [0, 1] for mask and wall distance."""

@@ -105,7 +105,8 @@ class LearnerRewardConstants(NamedTuple):
     """The learner reward's per-scenario constants (:class:`~swarm_region_env.interfaces.learner.LearnerInterface`
     builds them once): the inside tolerance (m), the terms' scales, the weights, the shaping and its γ, the
     squared region-frame spacing below which a robot is crowded, and whether ``w_formation`` pays for being out
-    of formation (not only crowded)."""
+    of formation (not only crowded); ``formation_levels`` (S,): the squared region-frame spacings at which the
+    crowded indicator is averaged instead (``formation_spacings``), empty for ``formation_d2`` alone."""
 
     tolerance: float
     region_scale: float
@@ -122,6 +123,7 @@ class LearnerRewardConstants(NamedTuple):
     formation_d2: float
     w_formation: float
     formation_any: bool
+    formation_levels: np.ndarray
 
 
 @jit
@@ -129,14 +131,27 @@ def learner_reward(outside, spacing_penalty, forces, contacts, prev_potential, s
     """:meth:`interfaces.learner.LearnerInterface.reward` in one pass, term by term in the same order;
     ``contacts`` = (robot, wall) contact counts (R,); ``prev_potential`` (R,) or empty for no shaping this
     step; ``spacing_pairs`` = (pairs (Q, 2), d2 (Q,)), a robot in a pair closer than √c.formation_d2 is
-    crowded; ``c`` the
+    crowded (with ``c.formation_levels``, crowded by the fraction of those levels its closest pair is below); ``c`` the
     :class:`LearnerRewardConstants`. ``terms`` (R, 8) receives each row's signed terms (LEARNER_TERMS: region,
     outside, spacing, collision, effort, formation, shaping, and 0 for lost, which the engine pays)."""
     contacts_robot, contacts_wall = contacts
     pairs, d2 = spacing_pairs
     n = outside.shape[0]
     out = np.empty(n)
-    near = crowded(pairs, d2, c.formation_d2 if c.w_formation != 0.0 else -np.inf, n)
+    levels = c.formation_levels
+    graded = c.w_formation != 0.0 and levels.shape[0] > 0
+    near = crowded(pairs, d2, c.formation_d2 if c.w_formation != 0.0 and not graded else -np.inf, n)
+    crowding = np.zeros(n)  # the fraction of the levels at which each robot is crowded (graded only)
+    if graded:
+        nearest = np.full(n, np.inf)
+        for p in range(pairs.shape[0]):
+            nearest[pairs[p, 0]] = min(nearest[pairs[p, 0]], d2[p])
+            nearest[pairs[p, 1]] = min(nearest[pairs[p, 1]], d2[p])
+        for i in range(n):
+            below = 0
+            for level in levels:
+                below += 1 if nearest[i] < level else 0
+            crowding[i] = below / levels.shape[0]
     shaped = c.shaping != 0.0 and prev_potential.shape[0] == n
     for i in range(n):
         z = outside[i] / c.region_scale
@@ -152,9 +167,10 @@ def learner_reward(outside, spacing_penalty, forces, contacts, prev_potential, s
         terms[i, 2], terms[i, 3] = -(c.w_spacing * t_spacing), -(c.w_collision * t_collision)
         terms[i, 4], terms[i, 5], terms[i, 6], terms[i, 7] = -(c.w_effort * t_effort), 0.0, 0.0, 0.0
         if c.w_formation != 0.0:
-            out_of = near[i] or (c.formation_any and not placed(outside[i], contacts_robot[i], c.tolerance))
-            r -= c.w_formation * (1.0 if out_of else 0.0)
-            terms[i, 5] = -(c.w_formation * (1.0 if out_of else 0.0))
+            unplaced = c.formation_any and not placed(outside[i], contacts_robot[i], c.tolerance)
+            t_formation = 1.0 if near[i] or unplaced else crowding[i]
+            r -= c.w_formation * t_formation
+            terms[i, 5] = -(c.w_formation * t_formation)
         if shaped:
             shaping = c.shaping * (c.gamma * -t_region - prev_potential[i])
             r += shaping
