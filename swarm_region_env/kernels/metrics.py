@@ -41,6 +41,17 @@ def crowded(pairs, d2, formation_d2, n):
 
 
 @jit
+def closest_pair_d2(pairs, d2, n):
+    """(n,) each robot's smallest squared region-frame distance over the spacing pairs (``pairs`` (Q, 2),
+    ``d2`` (Q,)); inf for a robot in none."""
+    nearest = np.full(n, np.inf)
+    for p in range(pairs.shape[0]):
+        nearest[pairs[p, 0]] = min(nearest[pairs[p, 0]], d2[p])
+        nearest[pairs[p, 1]] = min(nearest[pairs[p, 1]], d2[p])
+    return nearest
+
+
+@jit
 def placed(outside, contacts, tolerance):
     """A robot inside the region (its outside distance within ``tolerance``, m) and touching no robot."""
     return not (outside > tolerance or contacts > 0)
@@ -63,10 +74,7 @@ def step_metrics(arrays, constants, out):
     S = score_d2.shape[0]
     first = out.shape[1] - S
     bad = crowded(pairs, d2, formation_d2, swarm.shape[0])
-    nearest = np.full(swarm.shape[0], np.inf)  # each robot's closest spacing pair, squared, region frame
-    for p in range(pairs.shape[0]):
-        nearest[pairs[p, 0]] = min(nearest[pairs[p, 0]], d2[p])
-        nearest[pairs[p, 1]] = min(nearest[pairs[p, 1]], d2[p])
+    nearest = closest_pair_d2(pairs, d2, swarm.shape[0])
     formed = np.zeros(K)
     formed_at = np.zeros((K, S))
     robots, inside, strict, sum_x = np.zeros(K), np.zeros(K), np.zeros(K), np.zeros(K)

@@ -7,7 +7,7 @@ from typing import NamedTuple
 import numpy as np
 
 from swarm_region_env.kernels._jit import jit
-from swarm_region_env.kernels.metrics import crowded, placed
+from swarm_region_env.kernels.metrics import closest_pair_d2, crowded, placed
 
 PAPER_TERMS = ("region", "spacing", "effort", "collision")
 LEARNER_TERMS = ("region", "outside", "spacing", "collision", "effort", "formation", "shaping", "lost")
@@ -143,10 +143,7 @@ def learner_reward(outside, spacing_penalty, forces, contacts, prev_potential, s
     near = crowded(pairs, d2, c.formation_d2 if c.w_formation != 0.0 and not graded else -np.inf, n)
     crowding = np.zeros(n)  # the fraction of the levels at which each robot is crowded (graded only)
     if graded:
-        nearest = np.full(n, np.inf)
-        for p in range(pairs.shape[0]):
-            nearest[pairs[p, 0]] = min(nearest[pairs[p, 0]], d2[p])
-            nearest[pairs[p, 1]] = min(nearest[pairs[p, 1]], d2[p])
+        nearest = closest_pair_d2(pairs, d2, n)
         for i in range(n):
             below = 0
             for level in levels:
