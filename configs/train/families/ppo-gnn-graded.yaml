@@ -2,7 +2,8 @@
 # validation seeds 500-507 (docs/results/gnn.md): the crowding indicator of its reward graded over the score's
 # five spacings (interface.reward.formation_spacings) and its learning rate annealed linearly to 0 over the
 # run, trained 20 M agent-steps. One probe (training seed 0) scored 0.713, 0.694, 0.700 and 0.676 at 5, 10, 15
-# and 20 M where ppo-gnn-tuned fell to 0.431 at 20 M. No record runs yet. The score is the level's own
+# and 20 M where ppo-gnn-tuned fell to 0.431 at 20 M. Record runs (5 seeds, final models): 0.690 [0.640, 0.712]
+# on the test seeds, no collision (docs/results/gnn.md). The score is the level's own
 # formation_score; only the learner's reward changes.
 algo: ppo
 normalize: true
