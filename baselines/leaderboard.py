@@ -120,11 +120,13 @@ def expert_labels(train_config: dict[str, Any], runs: Path | None = None) -> int
 
 
 def learner_tuning(train_config: dict[str, Any], runs: Path | None = None) -> dict[str, Any] | None:
-    """The search that chose a run's config (``tuning`` in its training config: trials, agent-steps per trial),
+    """The search that chose a run's config (``tuning`` in its training config: trials, agent-steps per trial,
+    and ``probed``, the keys changed after it by one-seed probes on validation seeds, where there are any),
     or that of the run it started from; None for a config chosen without one on validation seeds."""
     own = train_config.get("tuning")
     if own:
-        return {"trials": own.get("trials"), "agent_steps_per_trial": own.get("agent_steps_per_trial")}
+        found = {"trials": own.get("trials"), "agent_steps_per_trial": own.get("agent_steps_per_trial")}
+        return {**found, "probed": list(own["probed"])} if own.get("probed") else found
     before = _init_config(train_config, runs)
     return learner_tuning(before, runs) if before else None
 

@@ -99,7 +99,8 @@ def headline(entries: list[dict[str, Any]], n: int, ceilings: dict[tuple[str, in
 def ranking_table(entries: list[dict[str, Any]], n: int) -> str:
     """Markdown: one row per policy of the headline (test seeds, N = ``n``), one column per scenario with its
     formation score's IQM [95 % CI] and collisions per robot (IQM) in brackets, and what chose it: the search
-    (trials) and the budget (agent-steps, expert labels). The references first, then the learned rows by their
+    (trials; "+ probes" where keys were changed after it on one-seed validation probes, ``tuning.probed``) and
+    the budget (agent-steps, expert labels). The references first, then the learned rows by their
     mean IQM over the scenarios they have."""
     best = headline_rows(entries, n)
     scenarios = sorted({s for s, _ in best})
@@ -114,8 +115,11 @@ def ranking_table(entries: list[dict[str, Any]], n: int) -> str:
         cells = ["–" if e is None else
                  f"{_cell(e[PRIMARY], '{:.3f}')} ({fmt(e['collisions_per_robot']['iqm'], '{:.2f}')})" for e in rows]
         some = next(e for e in rows if e is not None)
-        trials = sorted({(e.get("tuning") or {}).get("trials") for e in rows if e is not None} - {None})
+        searches = [e.get("tuning") or {} for e in rows if e is not None]
+        trials = sorted({t.get("trials") for t in searches} - {None})
         search = f"{', '.join(map(str, trials))} trials" if trials else "–"
+        if trials and any(t.get("probed") for t in searches):
+            search += " + probes"
         lines.append(f"| {p} | " + " | ".join(cells) + f" | {search} | {_steps(some['agent_steps'])} | "
                      f"{_steps(some.get('expert_labels'))} |")
     return "\n".join(lines)

@@ -131,7 +131,8 @@ class TrainConfig(BaseModel):
                                "(configs/train/families/; baselines.families), which names its rows")
     tuning: dict[str, Any] | None = Field(
         None, description="the search on validation seeds that chose this config (baselines.tuning writes it: "
-        "trials, agent_steps_per_trial, validation_seeds, score, study); recorded in the run's rows, not used")
+        "trials, agent_steps_per_trial, validation_seeds, score, study; a family adds ``probed``, the keys it "
+        "changed after the search on one-seed validation probes); recorded in the run's rows, not used")
 
     @classmethod
     def from_family(cls, family: str, level: str, size: int | str, seed: int = 0, runs: Path | None = None,

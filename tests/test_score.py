@@ -140,6 +140,24 @@ def test_rows_say_the_expert_labels_and_the_search_behind_them(tmp_path):
     assert expert_labels(second) == 2_500_000 and expert_labels({"algo": "ppo", "total_timesteps": 5}) is None
     assert learner_tuning(second) == {"trials": 30, "agent_steps_per_trial": 2_000_000}
     assert learner_tuning({"algo": "ppo"}) is None
+    probed = {**second, "tuning": {**second["tuning"], "probed": ["lr_schedule"]}}
+    assert learner_tuning(probed)["probed"] == ["lr_schedule"]
+
+
+def test_the_search_cell_says_keys_probed_after_the_search():
+    from baselines.tables import ranking_table
+
+    def row(policy, tuning):
+        cell = {"iqm": 0.5, "ci_low": 0.4, "ci_high": 0.6}
+        return {"scenario": "level3_door", "policy": policy, "eval_num_robots": 100, "train_num_robots": 100,
+                "split": "test", "agent_steps": 5_000_000, "expert_labels": None, "tuning": tuning,
+                "formation_score": cell, "collisions_per_robot": {**cell, "iqm": 0.0}}
+
+    searched = {"trials": 40, "agent_steps_per_trial": 2_000_000}
+    lines = ranking_table([row("a", searched), row("b", {**searched, "probed": ["lr_schedule"]}),
+                           row("c", None)], 100).splitlines()
+    cells = {line.split(" | ")[0].strip("| "): line.split(" | ")[-3] for line in lines[2:]}
+    assert cells == {"a": "40 trials", "b": "40 trials + probes", "c": "–"}
 
 
 @pytest.mark.parametrize("family, level, size, old", [

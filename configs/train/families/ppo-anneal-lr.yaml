@@ -20,5 +20,8 @@ hyperparams:
   policy_kwargs: {log_std_init: -0.1947514486888557}
 std_schedule: {final: 0.1, fraction: 1.0}
 lr_schedule: {final: 0.0, fraction: 1.0}
+tuning: {trials: 40, agent_steps_per_trial: 2000000, validation_seeds: [500, 507], score: 0.539118, trial: 23,
+         study: ppo_level3_door_n100_2000k,        # ppo-tuned's search; then probes on validation seeds:
+         probed: [train_env.duration, std_schedule, lr_schedule]}
 sizes:
   100: {total_timesteps: 5000000, num_swarms: 8}

@@ -18,6 +18,7 @@ hyperparams: {n_steps: 64, batch_size: 3200, n_epochs: 10, learning_rate: 0.0009
               gae_lambda: 0.9, ent_coef: 4.828588838582615e-05, clip_range: 0.2,
               policy_kwargs: {log_std_init: -0.9612162144378504}}
 tuning: {trials: 40, agent_steps_per_trial: 2000000, validation_seeds: [500, 507], score: 0.676062, trial: 45,
-         study: ppo-gnn_level3_door_n100_2000k}
+         study: ppo-gnn_level3_door_n100_2000k,    # ppo-gnn-tuned's search; then four one-seed probes:
+         probed: [interface.reward.formation_spacings, lr_schedule]}
 sizes:
   100: {total_timesteps: 20000000, num_swarms: 8}

@@ -52,4 +52,18 @@ lr_schedule:
   final: 0.0
   fraction: 1.0
 family: ppo-anneal-lr
-tuning: null
+# tuning: added to this record on 2026-12-24 for the board's search cell; the run trained with tuning: null
+# (training never reads it). Its hyperparameters are ppo-tuned's search's trial 23, then three keys probed.
+tuning:
+  trials: 40
+  agent_steps_per_trial: 2000000
+  validation_seeds:
+  - 500
+  - 507
+  score: 0.539118
+  trial: 23
+  study: ppo_level3_door_n100_2000k
+  probed:
+  - train_env.duration
+  - std_schedule
+  - lr_schedule

@@ -69,3 +69,8 @@ tuning:
   score: 0.676062
   trial: 45
   study: ppo-gnn_level3_door_n100_2000k
+  # probed: added to this record on 2026-12-24 for the board's search cell (the keys changed after the search
+  # on one-seed validation probes); the run trained without it, and training never reads tuning
+  probed:
+  - interface.reward.formation_spacings
+  - lr_schedule
