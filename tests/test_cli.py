@@ -4,7 +4,6 @@ status 2 for every mistake, before any simulation; a closed pipe ends quietly; o
 import json
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -38,12 +37,19 @@ def test_mistakes_are_one_line_with_status_2(args, fragment, tmp_path):
     assert fragment in res.stderr and res.stderr.count("\n") == 1 and "Traceback" not in res.stderr
 
 
-def test_an_existing_file_as_out_is_refused_before_any_simulation(tmp_path):
-    (tmp_path / "taken").write_text("x")
-    start = time.perf_counter()
-    res = run("reproduce", "--scenario", "door_circle", "--out", "taken", cwd=tmp_path)
+def test_an_existing_file_as_out_is_refused_before_any_simulation(tmp_path, monkeypatch, capsys):
+    from baselines import cli, reproduce
+
+    def simulate(*args, **kwargs):
+        raise AssertionError("the reproduction ran before --out was checked")
+
+    monkeypatch.setattr(reproduce, "run", simulate)
+    taken = tmp_path / "taken"
+    taken.write_text("x")
+    assert cli.main(["reproduce", "--scenario", "door_circle", "--out", str(taken)]) == 2
+    assert "is a file, not a folder" in capsys.readouterr().err and taken.read_text() == "x"
+    res = run("reproduce", "--scenario", "door_circle", "--out", "taken", cwd=tmp_path)  # the console script too
     assert res.returncode == 2 and "--out: 'taken' is a file, not a folder" in res.stderr
-    assert time.perf_counter() - start < 15  # a reproduction takes minutes
 
 
 def test_a_closed_pipe_ends_quietly():
